@@ -1,0 +1,44 @@
+"""Shared fixtures: every test builds its envs through the public routes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import suite
+
+MUJOCO_TASKS = tuple(t for t in suite.TASKS if t != "fourrooms_grid")
+ARM_TASKS = tuple(t for t in suite.TASKS if t.startswith("arm"))
+
+
+def rollout(env, actions, seed=0, options=None):
+    """Observations, rewards and flags of a fixed action sequence, resetting at episode ends."""
+    obs, _ = env.reset(seed=seed, options=options)
+    trace = [obs]
+    for action in actions:
+        obs, reward, terminated, truncated, _ = env.step(action)
+        trace.append((obs, reward, terminated, truncated))
+        if terminated or truncated:
+            obs, _ = env.reset()
+            trace.append(obs)
+    return trace
+
+
+def random_actions(env, n, seed=0):
+    env.action_space.seed(seed)
+    return [env.action_space.sample() for _ in range(n)]
+
+
+def flatten(trace) -> np.ndarray:
+    parts = []
+    for item in trace:
+        obs = item[0] if isinstance(item, tuple) else item
+        parts.append(np.asarray(obs, dtype=np.float64).ravel())
+        if isinstance(item, tuple):
+            parts.append(np.array(item[1:], dtype=np.float64))
+    return np.concatenate(parts)
+
+
+@pytest.fixture(params=suite.TASKS)
+def task(request):
+    return request.param
