@@ -82,7 +82,12 @@ def run(args: argparse.Namespace) -> dict:
 
 
 def main(argv=None) -> int:
-    summary = run(parse_args(argv))
+    args = parse_args(argv)
+    try:
+        summary = run(args)
+    except ValueError as error:  # e.g. a --size the offscreen framebuffer cannot hold
+        print(f"python -m suite.demo: error: {error}", file=sys.stderr)
+        return 2
     print(
         f"{summary['task']}: {summary['steps']} steps of the {summary['policy']} policy in "
         f"{summary['episodes']} episode(s), return {summary['return']:g}, "

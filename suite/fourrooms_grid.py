@@ -51,7 +51,8 @@ class FourRoomsGridEnv(MazeMixin, TaskEnv):
 
     `obs_type="pixels"`: `Box(0, 255, (19, 19, 1), uint8)`, one pixel (255) on the
     agent and 0 elsewhere (the paper's image input). `obs_type="both"`:
-    `Dict(proprio=..., pixels=...)`. With `layout="tworooms"` the grid is 10x19.
+    `Dict(proprio=..., pixels=...)`. With `layout="tworooms"` the grid is 10x19
+    (rows 0-9).
 
     ## Rewards
     1 on reaching the goal cell, else 0. With `terminate_on_success=False` the
@@ -105,7 +106,8 @@ class FourRoomsGridEnv(MazeMixin, TaskEnv):
 
     # -- observations -------------------------------------------------------------
     def _proprio_space(self):
-        return spaces.Box(0, max(self.layout.shape) - 1, (2,), np.float32)
+        rows, cols = self.layout.shape
+        return spaces.Box(np.zeros(2, np.float32), np.array([rows - 1, cols - 1], np.float32))
 
     def _pixels_space(self):
         return spaces.Box(0, 255, (*self.layout.shape, 1), np.uint8)

@@ -171,15 +171,18 @@ def test_bad_task_specific_arguments():
         suite.make("fourrooms", continuous="yes")
 
 
-@pytest.mark.parametrize("action", [4, -1, 1.0, np.float32(2), "up", None, True, np.array([1]), np.array(2.0)])
-def test_invalid_discrete_action(task, action):
+@pytest.mark.parametrize(
+    "make_action",  # each builds a bad action from the number of actions n
+    [lambda n: n, lambda n: -1, lambda n: np.int64(n), lambda n: 1.0, lambda n: np.float32(2), lambda n: "up",
+     lambda n: None, lambda n: True, lambda n: np.array([1]), lambda n: np.array(2.0)],
+    ids=["n", "-1", "int64-n", "float", "float32", "str", "None", "bool", "shape-1", "float-array"],
+)
+def test_invalid_discrete_action(task, make_action):
     env = suite.make(task)
     env.reset(seed=0)
-    n = env.action_space.n
-    if isinstance(action, int) and not isinstance(action, bool) and 0 <= action < n:
-        return  # 4 is valid where there are more than 4 actions
+    n = int(env.action_space.n)
     with pytest.raises(ValueError, match=r"invalid action .*(0\.\.|\[0, )" + str(n - 1)):
-        env.step(action)
+        env.step(make_action(n))
 
 
 def test_valid_discrete_action_types():
@@ -258,6 +261,19 @@ def test_documented_success_lines():
     for cls in (Arm2DEnv, Arm10Env):
         assert "y < 11.0" in cls.__doc__ and "y < 9.0" in cls.__doc__
     assert suite.make("arm2d_easy").task_line == 11.0 and suite.make("arm2d_hard").task_line == 9.0
+
+
+@pytest.mark.parametrize("task_name", MUJOCO_TASKS)
+def test_every_mjcf_element_is_named(task_name):
+    import mujoco
+
+    model = suite.make(task_name).model
+    kinds = {"body": model.nbody, "geom": model.ngeom, "joint": model.njnt, "actuator": model.nu,
+             "camera": model.ncam, "site": model.nsite, "light": model.nlight}
+    unnamed = [(kind, i) for kind, count in kinds.items() for i in range(count)
+               if not (kind == "body" and i == 0)  # the world body
+               and not mujoco.mj_id2name(model, getattr(mujoco.mjtObj, f"mjOBJ_{kind.upper()}"), i)]
+    assert unnamed == []
 
 
 @pytest.mark.parametrize("task_name", MUJOCO_TASKS)
