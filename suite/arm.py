@@ -87,6 +87,24 @@ class _ArmEnv(MujocoTaskEnv):
         """The servo targets in whole degrees (what the actions have commanded)."""
         return self._targets.copy()
 
+    def observation_at(self, angles, ball=None):
+        """The observation of the arm at rest at `angles` (degrees), ball at `ball` (default: its start).
+
+        For analysis (pictures of abstractions over poses); the env's own state is left as it was.
+        """
+        angles = np.asarray(angles, dtype=np.float64)
+        if angles.shape != (self.n_joints,):
+            raise ValueError(f"angles must have shape ({self.n_joints},), got {angles.shape}")
+        ball = self._ball_origin if ball is None else np.asarray(ball, dtype=np.float64)
+        saved = self.get_state()
+        self.data.qpos[: self.n_joints] = np.deg2rad(angles)
+        self.data.qpos[self._ball_qadr : self._ball_qadr + 2] = ball - self._ball_origin
+        self.data.qvel[:] = 0.0
+        mujoco.mj_forward(self.model, self.data)
+        obs = self._observation()
+        super().set_state(saved)  # the physics only: the servo targets were never touched
+        return obs
+
     # -- dynamics -----------------------------------------------------------------
     def _reset_task(self, options):
         check_options(options, ())

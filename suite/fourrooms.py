@@ -196,8 +196,9 @@ class FourRoomsEnv(MazeMixin, MujocoTaskEnv):
         obs[2:] = self.data.qvel
         return obs
 
-    def _goal_observation(self):
-        position = self.position_of(self._goal)
+    def observation_at(self, cell) -> object:
+        """The observation of the mass at rest in `cell` (any obs_type); the env's state is left as it was."""
+        position = self.position_of(self.layout.check_free(cell, "cell"))
         proprio = np.array([*position, 0.0, 0.0], dtype=np.float32)
         if self.obs_type == "proprio":
             return proprio
@@ -220,7 +221,7 @@ class FourRoomsEnv(MazeMixin, MujocoTaskEnv):
         goal_xy = self.position_of(self._goal) if self._goal is not None else (-10.0, -10.0)
         self.model.site_pos[self._goal_site, :2] = goal_xy
         mujoco.mj_forward(self.model, self.data)
-        goal_obs = None if self._goal is None else self._goal_observation()
+        goal_obs = None if self._goal is None else self.observation_at(self._goal)
         return {"start": self._start, "goal": self._goal, "goal_obs": goal_obs}
 
     def _apply_action(self, action) -> dict:

@@ -120,7 +120,9 @@ class FourRoomsGridEnv(MazeMixin, TaskEnv):
         image[cell[0], cell[1], 0] = 255
         return image
 
-    def _observation_at(self, cell: Cell):
+    def observation_at(self, cell) -> object:
+        """The observation the agent sees in `cell` (any obs_type)."""
+        cell = self.layout.check_free(cell, "cell")
         if self.obs_type == "proprio":
             return self._proprio_at(cell)
         if self.obs_type == "pixels":
@@ -137,7 +139,7 @@ class FourRoomsGridEnv(MazeMixin, TaskEnv):
     def _reset_task(self, options):
         self._start, self._goal = draw_start_and_goal(self.layout, self.np_random, options)
         self._cell = self._start
-        goal_obs = None if self._goal is None else self._observation_at(self._goal)
+        goal_obs = None if self._goal is None else self.observation_at(self._goal)
         return {"start": self._start, "goal": self._goal, "goal_obs": goal_obs}
 
     def _apply_action(self, action: int) -> dict:

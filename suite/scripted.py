@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from collections import deque
 
+import numpy as np
+
 
 from suite.arm import _ArmEnv
 from suite.fourrooms import FourRoomsEnv
@@ -48,17 +50,40 @@ def shortest_path_actions(layout: Layout, start: Cell, goal: Cell) -> list[int]:
     return actions[::-1]
 
 
+def distances_to(layout: Layout, goal: Cell) -> np.ndarray:
+    """Grid distance from every cell to `goal` (inf on walls and unreachable cells), by breadth-first search."""
+    distance = np.full(layout.shape, np.inf)
+    distance[goal] = 0
+    queue = deque([goal])
+    while queue:
+        cell = queue.popleft()
+        for action in range(len(MOVES)):  # moves are reversible, so neighbours of cell are one step nearer to it
+            nxt = layout.step(cell, action)
+            if distance[nxt] == np.inf:
+                distance[nxt] = distance[cell] + 1
+                queue.append(nxt)
+    return distance
+
+
+def greedy_action(layout: Layout, distance: np.ndarray, cell: Cell) -> int:
+    """The first action that brings `cell` one step nearer (on `distance` from distances_to)."""
+    return int(np.argmin([distance[layout.step(cell, action)] for action in range(len(MOVES))]))
+
+
 class MazeShortestPathPolicy:
-    """Walks a shortest path to the goal on either FourRooms task (replans from the current cell)."""
+    """Walks a shortest path to the goal on either FourRooms task (from the cell the agent is in)."""
 
     def __init__(self, env):
         self.env = env.unwrapped
+        self._distance: dict[Cell, np.ndarray] = {}
 
     def __call__(self, obs, info) -> int:
         env = self.env
         if env.goal is None or env.cell == env.goal:
             return 0
-        return shortest_path_actions(env.layout, env.cell, env.goal)[0]
+        if env.goal not in self._distance:
+            self._distance[env.goal] = distances_to(env.layout, env.goal)
+        return greedy_action(env.layout, self._distance[env.goal], env.cell)
 
 
 class ArmSweepPolicy:

@@ -1,0 +1,75 @@
+"""The abstract graph: abstract states as nodes, observed abstract transitions as edges.
+
+Built from a dataset's abstract transitions (phi(x), phi(x')) with their counts. A rarely seen edge is
+pruned: an edge s -> s' (s != s') is kept only if it was seen at least `min_count` times and makes up at
+least `min_fraction` of the transitions that leave s (defaults 3 and 1%: a crossing that a random walk
+makes once in a hundred exits is noise in phi, not a passage). Self-loops are kept (they stand for
+exploring inside an abstract state). Option executions record successes and failures on their edge;
+planning minimises -log of the edge success rates (a Beta(1, 1) prior, so untried edges cost log 2 each).
+"""
+
+from __future__ import annotations
+
+import math
+
+import networkx as nx
+import numpy as np
+
+MIN_COUNT = 3
+MIN_FRACTION = 0.01
+
+
+class AbstractGraph:
+    def __init__(self, n_states: int):
+        self.n_states = n_states
+        self.graph = nx.DiGraph()
+        self.graph.add_nodes_from(range(n_states))
+        self.counts = np.zeros((n_states, n_states), dtype=np.int64)  # abstract transitions in the data
+
+    @classmethod
+    def from_transitions(
+        cls, states: np.ndarray, next_states: np.ndarray, n_states: int,
+        min_count: int = MIN_COUNT, min_fraction: float = MIN_FRACTION,
+    ) -> "AbstractGraph":
+        graph = cls(n_states)
+        counts = np.zeros((n_states, n_states), dtype=np.int64)
+        np.add.at(counts, (np.asarray(states), np.asarray(next_states)), 1)
+        leaving = counts.sum(axis=1) - np.diag(counts)
+        for s in range(n_states):
+            if counts[s, s]:
+                graph.graph.add_edge(s, s, count=int(counts[s, s]), attempts=0, successes=0)
+            for t in range(n_states):
+                if t != s and counts[s, t] >= max(min_count, min_fraction * leaving[s]):
+                    graph.graph.add_edge(s, t, count=int(counts[s, t]), attempts=0, successes=0)
+        graph.counts = counts
+        return graph
+
+    def edges(self, self_loops: bool = False) -> list[tuple[int, int]]:
+        return [(s, t) for s, t in self.graph.edges if self_loops or s != t]
+
+    def neighbours(self, s: int) -> list[int]:
+        """Abstract states one option away from s (not s itself)."""
+        return [t for t in self.graph.successors(s) if t != s]
+
+    def success_rate(self, s: int, t: int) -> float:
+        edge = self.graph.edges[s, t]
+        return (edge["successes"] + 1) / (edge["attempts"] + 2)
+
+    def record(self, s: int, t: int, success: bool) -> None:
+        """An execution of option (s -> t): it reached t, or not."""
+        if not self.graph.has_edge(s, t):
+            raise ValueError(f"no edge {s} -> {t} in the abstract graph; edges: {self.edges()}")
+        edge = self.graph.edges[s, t]
+        edge["attempts"] += 1
+        edge["successes"] += int(success)
+
+    def plan(self, source: int, target: int) -> list[int] | None:
+        """The most probable path of abstract states from source to target, or None if there is none."""
+        if source == target:
+            return [source]
+        try:
+            return nx.shortest_path(
+                self.graph, source, target, weight=lambda s, t, _: -math.log(self.success_rate(s, t)) if s != t else None
+            )
+        except nx.NetworkXNoPath:
+            return None

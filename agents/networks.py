@@ -1,0 +1,122 @@
+"""Networks shared by every method: observation normalisation, MLP trunks, a small CNN.
+
+`make_encoder(space, out_dim)` picks the encoder from the observation space:
+a Box of rank 1 gets an MLP, an image Box (H, W, C) of uint8 gets the CNN.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+from gymnasium import spaces
+from torch import nn
+
+
+def mlp(sizes: list[int], activation=nn.LeakyReLU) -> nn.Sequential:
+    """Linear layers of the given sizes with `activation` between them (none after the last)."""
+    layers: list[nn.Module] = []
+    for i, (n_in, n_out) in enumerate(zip(sizes[:-1], sizes[1:])):
+        layers.append(nn.Linear(n_in, n_out))
+        if i < len(sizes) - 2:
+            layers.append(activation())
+    return nn.Sequential(*layers)
+
+
+class Normalize(nn.Module):
+    """Maps a bounded Box observation to [-1, 1] per dimension (unbounded dims pass through)."""
+
+    def __init__(self, space: spaces.Box):
+        super().__init__()
+        low, high = space.low.astype(np.float64), space.high.astype(np.float64)
+        bounded = np.isfinite(low) & np.isfinite(high) & (high > low)
+        centre = np.where(bounded, (low + high) / 2, 0.0)
+        scale = np.where(bounded, (high - low) / 2, 1.0)
+        self.register_buffer("centre", torch.as_tensor(centre, dtype=torch.float32))
+        self.register_buffer("scale", torch.as_tensor(scale, dtype=torch.float32))
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return (x.float() - self.centre) / self.scale
+
+
+class MLPEncoder(nn.Module):
+    """Proprioceptive input: normalise, then an MLP (hidden sizes as given)."""
+
+    def __init__(self, space: spaces.Box, hidden: tuple[int, ...], out_dim: int):
+        super().__init__()
+        self.normalize = Normalize(space)
+        self.net = mlp([int(np.prod(space.shape)), *hidden, out_dim])
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.net(self.normalize(x).flatten(1))
+
+
+class CNNEncoder(nn.Module):
+    """Pixel input (H, W, C) uint8, scaled to [0, 1]; then
+
+    conv 3x3 (16, stride 2) - conv 3x3 (32, stride 2) - conv 3x3 (32, stride 2) - flatten - MLP(hidden) - out,
+    LeakyReLU throughout, padding 1, no biases, then LayerNorm. Three strided layers take 19x19 to 3x3 and 64x64 to 8x8, so that the
+    MLP sees a few hundred features on either; small enough to train at hundreds of updates per minute on
+    a CPU. The paper does not give its image architecture.
+    """
+
+    def __init__(self, space: spaces.Box, hidden: tuple[int, ...], out_dim: int):
+        super().__init__()
+        height, width, channels = space.shape
+        self.conv = nn.Sequential(
+            nn.Conv2d(channels, 16, 3, stride=2, padding=1, bias=False), nn.LeakyReLU(),
+            nn.Conv2d(16, 32, 3, stride=2, padding=1, bias=False), nn.LeakyReLU(),
+            nn.Conv2d(32, 32, 3, stride=2, padding=1, bias=False), nn.LeakyReLU(),
+            nn.Flatten(),
+        )
+        with torch.no_grad():
+            n_flat = self.conv(torch.zeros(1, channels, height, width)).shape[1]
+        # Bias-free convolutions and a LayerNorm on their features: with biases, a sparse image (the grid's
+        # single lit pixel) gives features that the biases dominate, phi starts constant and the entropy
+        # term keeps it there (seen here: every cell in one abstract state). Without them the features
+        # are zero away from what the image shows, and normalised they differ from the first update on.
+        self.norm = nn.LayerNorm(n_flat)
+        self.head = mlp([n_flat, *hidden, out_dim])
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        x = x.float().permute(0, 3, 1, 2) / 255.0
+        return self.head(self.norm(self.conv(x)))
+
+
+def is_image_space(space: spaces.Space) -> bool:
+    return isinstance(space, spaces.Box) and len(space.shape) == 3 and space.dtype == np.uint8
+
+
+def make_encoder(space: spaces.Space, hidden: tuple[int, ...], out_dim: int) -> nn.Module:
+    """The encoder for an observation space: CNN for uint8 images (H, W, C), MLP for flat Boxes."""
+    if is_image_space(space):
+        return CNNEncoder(space, hidden, out_dim)
+    if isinstance(space, spaces.Box) and len(space.shape) == 1:
+        return MLPEncoder(space, hidden, out_dim)
+    raise ValueError(
+        f"no encoder for observation space {space}; supported: Box of rank 1 (proprio) "
+        "or uint8 Box (H, W, C) (pixels); for a Dict, pick one entry"
+    )
+
+
+def as_tensor(obs, device="cpu") -> torch.Tensor:
+    """A batch tensor from a numpy array (or list of arrays); uint8 stays uint8 (the CNN scales it)."""
+    array = np.asarray(obs)
+    return torch.as_tensor(array, device=device)
+
+
+def seeded(seed: int):
+    """A context in which torch's global generator is seeded with `seed` and restored afterwards.
+
+    Module constructors (nn.Linear, nn.Conv2d) draw their initial weights from the global generator;
+    building them inside `with seeded(seed):` makes the weights a function of `seed` alone without
+    leaving global state changed.
+    """
+    import contextlib
+
+    @contextlib.contextmanager
+    def _ctx():
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(seed)
+            yield
+
+    return _ctx()

@@ -1,0 +1,237 @@
+"""DSAA learns on small budgets: rooms recovered, options that reach their targets, goals solved quickly."""
+
+import json
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import torch
+
+import suite
+from agents import abstraction as abstraction_module
+from agents.abstraction import (AbstractionConfig, abstraction_metrics, load_checkpoint, save_checkpoint,
+                                train_abstraction)
+from agents.dsaa import DSAAConfig, DSAAGoalAgent
+from agents.explore import TransitionDataset, collect
+from agents.smdp import run_option
+
+SMALL = dict(n_updates=1500, batch_size=512)  # the paper's FourRooms model at a fraction of its budget
+
+
+@pytest.fixture(scope="module")
+def uniform_data():
+    return collect("fourrooms_grid", "uniform", n_steps=50_000, seed=0)
+
+
+@pytest.fixture(scope="module")
+def grid_cells():
+    env = suite.make("fourrooms_grid")
+    cells = env.layout.free_cells
+    return env, np.array([env.observation_at(c) for c in cells]), np.array([env.room_of(c) for c in cells])
+
+
+def _train(data, seed=0, **overrides):
+    config = AbstractionConfig.for_task("fourrooms_grid", **{**SMALL, **overrides})
+    return train_abstraction(data.obs, data.next_obs, data.terminated, data.obs_space, config, seed=seed)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [0, 1])
+def test_uniform_data_and_four_states_recover_the_four_rooms(uniform_data, grid_cells, seed):
+    _, obs, rooms = grid_cells
+    result = _train(uniform_data, seed=seed)
+    metrics = abstraction_metrics(result.model.assign(obs), 4, rooms)
+    assert metrics["adjusted_rand_index"] > 0.9 and metrics["balance"] > 0.95 and metrics["empty_states"] == 0
+
+
+def test_training_is_deterministic_for_a_seed(uniform_data):
+    a = _train(uniform_data, seed=3, n_updates=50)
+    b = _train(uniform_data, seed=3, n_updates=50)
+    c = _train(uniform_data, seed=4, n_updates=50)
+    for (name, x), (_, y) in zip(a.model.state_dict().items(), b.model.state_dict().items()):
+        torch.testing.assert_close(x, y, rtol=0, atol=0, msg=name)
+    assert not torch.equal(a.model.phi.net[0].weight, c.model.phi.net[0].weight)
+    assert a.history == b.history
+
+
+@pytest.mark.slow
+def test_marginal_and_per_sample_entropy_flags_really_differ(uniform_data, grid_cells):
+    _, obs, rooms = grid_cells
+    marginal = _train(uniform_data, n_updates=500)
+    per_sample = _train(uniform_data, n_updates=500, entropy="per_sample")
+    assert marginal.history[-1]["negentropy"] == pytest.approx(-np.log(4), abs=0.05)  # marginal is uniform
+    # per-sample entropy pushes every assignment towards uniform: the marginal term no longer holds the
+    # states apart, so the partition differs
+    assert not np.array_equal(marginal.model.assign(obs), per_sample.model.assign(obs))
+    assert per_sample.history[-1]["negentropy"] != pytest.approx(marginal.history[-1]["negentropy"], abs=0.05)
+
+
+def test_ablation_flags_train(uniform_data, grid_cells):
+    _, obs, _ = grid_cells
+    for overrides in ({"relaxation": "softmax", "beta": 1.0}, {"decoder": "reconstruction"}):
+        result = _train(uniform_data, n_updates=50, **overrides)
+        labels = result.model.assign(obs)
+        assert labels.shape == (260,) and labels.min() >= 0 and labels.max() < 4
+        assert np.isfinite(result.history[-1]["loss"])
+
+
+@pytest.mark.slow
+def test_pixel_input_learns_a_sensible_abstraction():
+    data = collect("fourrooms_grid", "uniform", n_steps=30_000, seed=0, obs_type="pixels")
+    env = suite.make("fourrooms_grid", obs_type="pixels")
+    obs = np.array([env.observation_at(c) for c in env.layout.free_cells])
+    rooms = np.array([env.room_of(c) for c in env.layout.free_cells])
+    config = AbstractionConfig.for_task("fourrooms_grid", "pixels", n_updates=1500, batch_size=256)
+    result = train_abstraction(data.obs, data.next_obs, data.terminated, data.obs_space, config, seed=0)
+    metrics = abstraction_metrics(result.model.assign(obs), 4, rooms)
+    assert metrics["adjusted_rand_index"] > 0.5 and metrics["balance"] > 0.5, metrics
+
+
+@pytest.fixture(scope="module")
+def agent(uniform_data):
+    config = DSAAConfig.for_task("fourrooms_grid")
+    config = replace(config, abstraction=replace(config.abstraction, **SMALL))
+    agent = DSAAGoalAgent(uniform_data.obs_space, 4, config, seed=0)
+    agent.pretrain(uniform_data)
+    return agent
+
+
+@pytest.mark.slow
+def test_learned_options_reach_their_target_from_random_starts(agent, grid_cells):
+    env, obs, _ = grid_cells
+    labels = agent.abstraction.assign(obs)
+    rng = np.random.default_rng(0)
+    reached = tried = 0
+    assert len(agent.graph.edges()) == 8  # the four rooms' ring, both ways
+    for source, target in agent.graph.edges():
+        starts = [cell for cell, label in zip(env.layout.free_cells, labels) if label == source]
+        for k in range(10):
+            start = starts[int(rng.integers(len(starts)))]
+            first, info = env.reset(seed=k, options={"start": start, "goal": None})
+            run = run_option(env, first, info, lambda o, s=source, t=target: agent.options.act(o, s, t),
+                             lambda o, s=source: agent.assign(o) != s, max_steps=100)
+            reached += agent.assign(run.obs) == target
+            tried += 1
+            assert run.steps > 1 or agent.assign(run.obs) == target  # no option is dead on arrival
+    assert reached / tried > 0.85
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("goal", [(3, 15), (15, 3)])
+def test_goal_in_another_room_is_solved_within_a_few_episodes(agent, goal):
+    env = suite.make("fourrooms_grid")
+    records = agent.solve(env, n_episodes=5, reset_options={"start": (2, 2), "goal": goal}, seed=0)
+    first_success = next(i for i, r in enumerate(records, 1) if r.success)
+    assert first_success <= 3
+    assert records[-1].success  # and it keeps getting there
+
+
+def test_goal_agent_uses_only_the_goal_observation(agent, monkeypatch):
+    env = suite.make("fourrooms_grid")
+    seen = []
+    monkeypatch.setattr(agent, "assign", lambda obs, inner=agent.assign: seen.append(np.asarray(obs)) or inner(obs))
+    agent.solve(env, n_episodes=1, reset_options={"start": (2, 2), "goal": (3, 15)}, seed=0)
+    assert any(np.array_equal(o, env.observation_at((3, 15))) for o in seen)
+
+
+# ----------------------------------------------------------------------------- datasets and checkpoints
+
+
+def test_datasets_behave_as_named():
+    expert = collect("fourrooms_grid", "expert", n_steps=3000, seed=0)
+    corner_room = np.mean([suite.make("fourrooms_grid").room_of(tuple(c)) == 3 for c in expert.next_cells])
+    assert corner_room > 0.35  # the expert spends its time on the way to, and in, the bottom-right room
+    options = collect("fourrooms_grid", "options", n_steps=20_000, seed=0)
+    uniform = collect("fourrooms_grid", "uniform", n_steps=20_000, seed=0)
+    env = suite.make("fourrooms_grid")
+
+    def exit_rate(data):  # how often a step in the first room leaves it
+        inside = [env.room_of(tuple(c)) == 0 for c in data.cells]
+        leaves = [i and env.room_of(tuple(n)) != 0 for i, n in zip(inside, data.next_cells)]
+        return sum(leaves) / sum(inside)
+
+    assert exit_rate(options) > 3 * exit_rate(uniform)
+    noisy = collect("fourrooms_grid", "noisy", n_steps=1000, seed=0)
+    assert noisy.obs.shape == (1000, 3) and set(np.unique(noisy.obs[:, 2])) == {0.0, 1.0}
+    np.testing.assert_array_equal(noisy.obs[1:], noisy.next_obs[:-1])  # one bit per visit, kept along it
+    assert noisy.obs_space.shape == (3,)
+
+
+def test_dataset_start_cell_and_transitions_are_consistent():
+    data = collect("fourrooms_grid", "uniform", n_steps=500, seed=1)
+    assert tuple(data.cells[0]) == (2, 2)
+    np.testing.assert_array_equal(data.obs[1:], data.next_obs[:-1])  # one walk, no resets
+    np.testing.assert_array_equal(data.obs.astype(int), data.cells)
+
+
+def test_dataset_round_trip_and_bad_files(tmp_path):
+    data = collect("arm2d_easy", "uniform", n_steps=300, seed=2)
+    path = data.save(tmp_path / "arm.npz")
+    loaded = TransitionDataset.load(path)
+    for name in ("obs", "actions", "next_obs", "terminated", "cells", "next_cells"):
+        np.testing.assert_array_equal(getattr(loaded, name), getattr(data, name))
+    assert loaded.meta == json.loads(json.dumps(data.meta))
+    assert loaded.meta["env_id"] == "dsaa/Arm2D-Easy-v0" and loaded.meta["mujoco_version"]
+    truncated = tmp_path / "truncated.npz"
+    truncated.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
+    with pytest.raises(ValueError, match="corrupt or truncated|cannot read"):
+        TransitionDataset.load(truncated)
+    other = tmp_path / "other.npz"
+    np.savez(other, weights=np.zeros(3))
+    with pytest.raises(ValueError, match="not a dsaa-bench dataset: missing obs"):
+        TransitionDataset.load(other)
+
+
+def test_dataset_arguments_are_checked():
+    with pytest.raises(ValueError, match=r"unknown dataset 'greedy'; valid datasets: uniform, expert"):
+        collect("fourrooms_grid", "greedy", n_steps=10)
+    with pytest.raises(ValueError, match="needs a FourRooms task"):
+        collect("arm2d_easy", "expert", n_steps=10)
+
+
+def test_checkpoint_round_trip_and_bad_checkpoints(tmp_path, uniform_data, grid_cells):
+    _, obs, _ = grid_cells
+    model = _train(uniform_data, n_updates=20).model
+    save_checkpoint(model, tmp_path / "ok")
+    loaded = load_checkpoint(tmp_path / "ok")
+    np.testing.assert_array_equal(loaded.assign(obs), model.assign(obs))
+    assert loaded.config == model.config
+
+    (tmp_path / "cut").mkdir()
+    for suffix in (".json",):
+        (tmp_path / "cut" / f"abstraction{suffix}").write_text((tmp_path / "ok" / f"abstraction{suffix}").read_text())
+    weights = (tmp_path / "ok" / "abstraction.pt").read_bytes()
+    (tmp_path / "cut" / "abstraction.pt").write_bytes(weights[: len(weights) // 2])
+    with pytest.raises(ValueError, match="corrupt or truncated"):
+        load_checkpoint(tmp_path / "cut")
+
+    meta = json.loads((tmp_path / "ok" / "abstraction.json").read_text())
+    meta["config"]["n_states"] = 8
+    (tmp_path / "mismatch").mkdir()
+    (tmp_path / "mismatch" / "abstraction.pt").write_bytes(weights)
+    (tmp_path / "mismatch" / "abstraction.json").write_text(json.dumps(meta))
+    with pytest.raises(ValueError, match="does not match an abstraction model"):
+        load_checkpoint(tmp_path / "mismatch")
+    with pytest.raises(ValueError, match="not found"):
+        load_checkpoint(tmp_path / "missing")
+
+
+def test_abstraction_cli_writes_its_outputs(tmp_path, capsys):
+    out = tmp_path / "run"
+    code = abstraction_module.main(["--task", "fourrooms_grid", "--n-states", "4", "--dataset", "uniform", "--seed",
+                                    "0", "--steps", "5000", "--updates", "30", "--batch-size", "128", "--out", str(out)])
+    assert code == 0
+    for name in ("abstraction.png", "graph.png", "metrics.json", "abstraction.pt", "abstraction.json"):
+        assert (out / name).is_file(), name
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert {"adjusted_rand_index", "balance", "empty_states", "final_sr_loss", "edges", "train_seconds"} <= set(metrics)
+    assert "wrote" in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        abstraction_module.main(["--task", "fourrooms_grid", "--dataset", "greedy"])
+
+
+def test_abstraction_cli_on_an_arm(tmp_path):
+    out = tmp_path / "arm"
+    assert abstraction_module.main(["--task", "arm2d_easy", "--steps", "2000", "--updates", "20", "--out", str(out)]) == 0
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert "adjusted_rand_index" not in metrics and 0 <= metrics["balance"] <= 1

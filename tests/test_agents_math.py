@@ -1,0 +1,166 @@
+"""The math of DSAA's pieces, on cases small enough to check by hand."""
+
+import math
+
+import numpy as np
+import pytest
+import torch
+
+from agents.abstraction import (AbstractionConfig, AbstractionModel, balance, gumbel_softmax, marginal_negentropy,
+                                per_sample_negentropy, sr_target, sr_td_loss)
+from agents.graph import AbstractGraph
+from agents.options import OptionConfig, option_loss
+from agents.replay import ReplayBuffer
+from agents.smdp import OptionRun
+from agents.soft_q import SoftQConfig, soft_policy, soft_value, td_target
+
+
+def test_marginal_negentropy_of_uniform_and_of_collapsed_assignments():
+    one_hot = torch.eye(4)  # four samples, each in its own state: the marginal is uniform
+    assert marginal_negentropy(one_hot).item() == pytest.approx(-math.log(4))
+    collapsed = torch.tensor([[1.0, 0, 0, 0]] * 4)
+    assert marginal_negentropy(collapsed).item() == pytest.approx(0.0)
+
+
+def test_marginal_and_per_sample_entropy_disagree_where_they_should():
+    one_hot = torch.eye(4)
+    assert per_sample_negentropy(one_hot).item() == pytest.approx(0.0)  # each sample is certain
+    uniform = torch.full((4, 4), 0.25)
+    assert per_sample_negentropy(uniform).item() == pytest.approx(-math.log(4))
+    assert marginal_negentropy(uniform).item() == pytest.approx(-math.log(4))
+
+
+def test_sr_target_holds_no_gradient_and_stops_at_terminals():
+    z = torch.tensor([[1.0, 0.0], [0.0, 1.0]], requires_grad=True)
+    psi_next = torch.tensor([[2.0, 3.0], [4.0, 5.0]], requires_grad=True)
+    target = sr_target(z, psi_next, 0.5, torch.tensor([False, True]))
+    assert not target.requires_grad
+    torch.testing.assert_close(target, torch.tensor([[2.0, 1.5], [0.0, 1.0]]))
+
+
+def test_sr_td_loss_sums_components_and_averages_the_batch():
+    psi = torch.tensor([[1.0, 2.0], [0.0, 0.0]])
+    target = torch.tensor([[0.0, 0.0], [0.0, 3.0]])
+    assert sr_td_loss(psi, target).item() == pytest.approx(((1 + 4) + 9) / 2)
+
+
+def test_the_sr_of_a_fixed_abstraction_is_what_td_converges_to():
+    # A two-state chain that stays with probability 0.9: psi = (I - gamma P)^-1 for one-hot z.
+    gamma, p_stay = 0.9, 0.9
+    P = np.array([[p_stay, 1 - p_stay], [1 - p_stay, p_stay]])
+    exact = np.linalg.inv(np.eye(2) - gamma * P)
+    psi = torch.zeros(2, 2)
+    for _ in range(2000):  # expected TD updates, lr 0.1
+        z = torch.eye(2)
+        expected_next = torch.as_tensor(P, dtype=torch.float32) @ psi
+        psi = psi + 0.1 * (sr_target(z, expected_next, gamma, torch.zeros(2)) - psi)
+    np.testing.assert_allclose(psi.numpy(), exact, rtol=1e-3)
+
+
+def test_gumbel_softmax_is_seeded_and_tempered():
+    logits = torch.tensor([[2.0, 0.0, -1.0]]).repeat(4000, 1)
+    a = gumbel_softmax(logits, 0.5, torch.Generator().manual_seed(3))
+    b = gumbel_softmax(logits, 0.5, torch.Generator().manual_seed(3))
+    torch.testing.assert_close(a, b)
+    torch.testing.assert_close(a.sum(-1), torch.ones(4000))
+    # argmax of a Gumbel sample is distributed as softmax(logits)
+    freq = np.bincount(a.argmax(-1).numpy(), minlength=3) / 4000
+    np.testing.assert_allclose(freq, torch.softmax(logits[0], 0).numpy(), atol=0.03)
+
+
+def test_assign_is_the_argmax_of_phi():
+    from gymnasium import spaces
+
+    model = AbstractionModel(spaces.Box(-1, 1, (3,)), AbstractionConfig(n_states=5))
+    x = np.random.default_rng(0).uniform(-1, 1, (50, 3)).astype(np.float32)
+    np.testing.assert_array_equal(model.assign(x), model.phi(torch.as_tensor(x)).argmax(-1).numpy())
+    assert model.assign(x[0]) == model.assign(x)[0]
+
+
+def test_config_rejects_bad_values():
+    with pytest.raises(ValueError, match=r"unknown entropy 'joint'; valid values: marginal, per_sample"):
+        AbstractionConfig(entropy="joint")
+    with pytest.raises(ValueError, match=r"gamma must be in \[0, 1\)"):
+        AbstractionConfig(gamma=1.0)
+    with pytest.raises(ValueError, match="n_states must be an integer >= 2"):
+        AbstractionConfig(n_states=1)
+
+
+def test_paper_presets():
+    fourrooms = AbstractionConfig.for_task("fourrooms_grid")
+    assert (fourrooms.n_states, fourrooms.tau, fourrooms.gamma, fourrooms.batch_size, fourrooms.n_updates,
+            fourrooms.beta, fourrooms.lr) == (4, 0.75, 0.9, 1024, 5000, 10.0, 1e-3)
+    arm = AbstractionConfig.for_task("arm2d_hard")
+    assert (arm.n_states, arm.tau, arm.gamma, arm.batch_size, arm.n_updates, arm.beta) == (8, 0.5, 0.95, 512, 20000, 25.0)
+
+
+def test_balance():
+    assert balance(np.array([0, 1, 2, 3]), 4) == pytest.approx(1.0)
+    assert balance(np.array([2, 2, 2]), 4) == pytest.approx(0.0)
+
+
+def test_soft_value_is_alpha_logsumexp():
+    q = torch.tensor([[1.0, 2.0, 3.0]])
+    for alpha in (0.1, 1.0, 5.0):
+        expected = alpha * math.log(sum(math.exp(v / alpha) for v in (1.0, 2.0, 3.0)))
+        assert soft_value(q, alpha).item() == pytest.approx(expected, rel=1e-6)
+    assert soft_value(q, 1e-3).item() == pytest.approx(3.0, abs=1e-2)  # alpha -> 0: the max
+    torch.testing.assert_close(soft_policy(q, 1.0).sum(-1), torch.ones(1))
+
+
+def test_td_target_discounts_and_terminates():
+    target = td_target(torch.tensor([1.0, 1.0]), torch.tensor([10.0, 10.0]), 0.9, torch.tensor([False, True]))
+    torch.testing.assert_close(target, torch.tensor([10.0, 1.0]))
+    k = torch.tensor([1.0, 3.0])  # an SMDP transition of k steps discounts by gamma^k
+    torch.testing.assert_close(td_target(torch.zeros(2), torch.ones(2), 0.5 ** k, torch.zeros(2)),
+                               torch.tensor([0.5, 0.125]))
+
+
+def test_option_run_discounted_return():
+    run = OptionRun(obs=None, info={}, rewards=[1.0, 0.0, 2.0])
+    assert run.discounted_return(0.5) == pytest.approx(1.0 + 0.0 + 0.25 * 2.0)
+
+
+def test_option_loss_rewards_the_target_head_and_terminates_on_leaving():
+    config = OptionConfig(soft_q=SoftQConfig(gamma=0.5), success_reward=200.0)
+    # Two transitions from abstract state 0: one stays in 0, one enters 2.
+    state, next_state = torch.tensor([0, 0]), torch.tensor([0, 2])
+    next_value = torch.full((2, 3), 10.0)
+    q_taken = torch.zeros(2, 3, requires_grad=True)
+    loss = option_loss(q_taken, next_value, state, next_state, torch.zeros(2), torch.zeros(2), config)
+    loss.backward()
+    # heads 1 and 2 count (head 0 is the source); targets: stay -> 0.5 * 10 = 5 for both heads;
+    # enter 2 -> terminal: head 1 gets 0, head 2 gets 200.
+    expected = (5**2 + 5**2 + 0**2 + 200**2) / 4
+    assert loss.item() == pytest.approx(expected)
+    assert q_taken.grad[:, 0].abs().sum() == 0  # the source head is left out
+
+
+def test_option_loss_adds_the_task_reward_when_rewarded():
+    config = OptionConfig(soft_q=SoftQConfig(gamma=0.5), success_reward=0.0, rewarded=True)
+    loss = option_loss(torch.zeros(1, 2), torch.zeros(1, 2), torch.tensor([0]), torch.tensor([0]),
+                       torch.tensor([3.0]), torch.tensor([True]), config)
+    assert loss.item() == pytest.approx(9.0)  # head 1: target = task reward 3, terminal
+
+
+def test_graph_counts_prunes_and_plans():
+    states = np.array([0] * 100 + [1] * 100 + [0, 0])
+    next_states = np.array([0] * 90 + [1] * 10 + [1] * 90 + [2] * 10 + [2, 2])  # 0 -> 2 seen twice: pruned
+    graph = AbstractGraph.from_transitions(states, next_states, 3)
+    assert graph.edges() == [(0, 1), (1, 2)]
+    assert (0, 0) in graph.edges(self_loops=True)
+    assert graph.plan(0, 2) == [0, 1, 2] and graph.plan(2, 0) is None
+    graph.record(0, 1, success=False)
+    assert graph.success_rate(0, 1) == pytest.approx(1 / 3)
+    with pytest.raises(ValueError, match=r"no edge 0 -> 2"):
+        graph.record(0, 2, True)
+
+
+def test_replay_buffer_ring_and_sampling():
+    buffer = ReplayBuffer(3)
+    buffer.add_batch(x=np.arange(5), y=np.arange(5) * 10)
+    assert len(buffer) == 3
+    batch = buffer.sample(100, np.random.default_rng(0))
+    assert set(batch["x"]) == {2, 3, 4} and np.all(batch["y"] == batch["x"] * 10)
+    with pytest.raises(ValueError, match="differ"):
+        buffer.add(x=1)
