@@ -1,9 +1,9 @@
-"""DSAA on goal-reaching tasks (the FourRooms tasks): abstraction, graph, options, planning.
+"""DSAA: abstraction, graph and options, used to reach goals (FourRooms) or maximize reward (arms).
 
-Pretraining (reward-free): train M(phi, psi) on the dataset, build the abstract graph from the
-dataset's abstract transitions, train the options off-policy on the same transitions.
+Pretraining (reward-free, `DSAA.pretrain`): train M(phi, psi) on the dataset, build the abstract graph
+from the dataset's abstract transitions, train the options off-policy on the same transitions.
 
-Solving one task (a start and a goal, episode after episode, learning throughout):
+Goal reaching (`DSAAGoalAgent.solve`: a start and a goal, episode after episode, learning throughout):
 - the goal's abstract state is phi(goal_obs), from the observation the env reports for the goal;
   nothing privileged (no grid, no cells) reaches the agent;
 - outside it: plan the most probable path on the graph, run the option for its first edge, record
@@ -11,15 +11,28 @@ Solving one task (a start and a goal, episode after episode, learning throughout
 - inside it: a low-level soft Q-learner restricted to the goal's abstract state explores and learns
   from the sparse task reward (leaving the abstract state ends its sub-episode without reward);
 - with no path to the goal's abstract state, a uniformly random primitive action.
+
+Reward maximization (`DSAARewardAgent.run`): SMDP Q-learning over (abstract state, abstract action),
+where an abstract action is an option to a neighbour on the graph or the self-loop (explore inside the
+abstract state with random actions); it acts greedily on its Q-values, and by the authors' lazy random
+walk (stay 25%, least-visited neighbour 25%, random neighbour 50%) with probability epsilon and wherever
+its Q-values are still all equal. The SMDP target discounts by gamma^k for a k-step abstract action.
+Online, the options keep training on the transitions it collects, with the task reward added.
+
+Iterative DSAA (`iterative_dsaa`): explore with the current options by a walk that prefers rarely
+visited abstract states, collect the next dataset, retrain abstraction, graph and options.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import json
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
 
 import numpy as np
 
-from agents.abstraction import AbstractionConfig, AbstractionModel, train_abstraction
+from agents.abstraction import AbstractionConfig, AbstractionModel, load_checkpoint, save_checkpoint, train_abstraction
+from agents.checkpoint import load, save
 from agents.graph import AbstractGraph
 from agents.options import OptionConfig, Options
 from agents.smdp import run_option
@@ -32,7 +45,8 @@ class DSAAConfig:
     options: OptionConfig = field(default_factory=OptionConfig)
     # The learner inside the goal's abstract state (the paper does not specify it; this project's choice):
     # a small net learning from its first transitions, with alpha scaled to the sparse reward of 1
-    # (options get 200 with alpha 0.1) so that it turns greedy once the goal's value has spread.
+    # (options get 200 with alpha 1) so that it turns greedy once the goal's value has spread.
+    walk: "WalkConfig" = field(default_factory=lambda: WalkConfig())
     goal_learner: SoftQConfig = field(
         default_factory=lambda: SoftQConfig(hidden=(128, 128), alpha=0.01, batch_size=64, learning_starts=32,
                                             buffer_size=20_000)
@@ -41,10 +55,25 @@ class DSAAConfig:
     @classmethod
     def for_task(cls, task: str) -> "DSAAConfig":
         if task.startswith("fourrooms"):
-            # FourRooms options: the Arm2D option settings with 6000 updates, which the learned options need to
-            # reach their targets from most starts (2000, the Arm2D value, gives about 40%; tests check it).
+            # FourRooms options: the Arm2D option settings with 6000 updates rather than 2000: measured with
+            # alpha 0.1, 4000 updates left 36% of options reaching their target from random starts, 6000 81%
+            # (and 97.5% with alpha 1); tests/test_agents_behaviour.py checks the rate.
             return cls(abstraction=AbstractionConfig.for_task(task), options=OptionConfig(n_updates=6000))
         return cls(abstraction=AbstractionConfig.for_task(task))
+
+
+@dataclass(frozen=True)
+class WalkConfig:
+    """Reward maximization and iterative exploration over the abstract graph."""
+
+    p_stay: float = 0.25  # lazy walk: authors' code
+    p_least_visited: float = 0.25  # lazy walk: authors' code (the rest goes to a random neighbour)
+    epsilon: float = 0.2  # probability of a lazy-walk step instead of the greedy SMDP choice (this project)
+    smdp_lr: float = 0.1  # tabular SMDP Q-learning step size (this project)
+    smdp_gamma: float = 0.99  # per primitive step; gamma^k per abstract action (this project)
+    explore_steps: int = 100  # the self-loop: random actions until leaving, at most this many (authors' cap)
+    option_updates_per_step: float = 0.1  # online option training while acting (this project)
+    explore_p_least_visited: float = 0.5  # iterative DSAA's walk prefers rarely visited states more
 
 
 @dataclass
@@ -56,7 +85,9 @@ class EpisodeRecord:
     option_successes: int
 
 
-class DSAAGoalAgent:
+class DSAA:
+    """What every DSAA agent shares: pretraining, abstract states, and running abstract actions."""
+
     def __init__(self, obs_space, n_actions: int, config: DSAAConfig, seed: int):
         self.obs_space, self.n_actions, self.config, self.seed = obs_space, n_actions, config, seed
         self.abstraction: AbstractionModel | None = None
@@ -78,19 +109,76 @@ class DSAAGoalAgent:
                          np.zeros(len(dataset), np.float32), dataset.terminated)
         option_losses = self.options.train()
         return {"abstraction_seconds": result.seconds, "abstraction_history": result.history,
-                "option_loss": option_losses[-1], "edges": self.graph.edges()}
+                "option_loss": option_losses[-1], "edges": self.graph.edges(), "states": states}
 
     def assign(self, obs) -> int:
         return int(self.abstraction.assign(obs))
 
-    # -- solving a goal, episode after episode --------------------------------------------
+    def _require_pretrained(self):
+        if self.abstraction is None:
+            raise RuntimeError("call pretrain(dataset) before using the agent")
+
+    def run_abstract_action(self, env, obs, info, state: int, target: int):
+        """The option (state -> target), or for target == state the self-loop: random actions inside state."""
+        if target == state:
+            policy = lambda o: int(self.rng.integers(self.n_actions))  # noqa: E731
+            max_steps = self.config.walk.explore_steps
+        else:
+            policy = lambda o: self.options.act(o, state, target)  # noqa: E731
+            max_steps = self.config.options.max_steps
+        return run_option(env, obs, info, policy, stop=lambda o: self.assign(o) != state, max_steps=max_steps)
+
+    def _record(self, state: int, target: int, run) -> None:
+        """Files an option's outcome on its edge; one cut short by the episode's end is no verdict."""
+        now = self.assign(run.obs)
+        if now == target:
+            self.graph.record(state, target, "reached")
+        elif not run.episode_over:
+            self.graph.record(state, target, "other" if now != state else "timeout")
+
+    # -- checkpoints ---------------------------------------------------------------
+    def save(self, directory) -> None:
+        """abstraction.pt/.json, options.pt/.json (network and config) and graph.json in `directory`."""
+        self._require_pretrained()
+        save_checkpoint(self.abstraction, directory)
+        save(directory, "options", self.options.net.state_dict(),
+             {"config": asdict(self.options.config), "n_states": self.options.n_states, "n_actions": self.n_actions})
+        (Path(directory) / "graph.json").write_text(json.dumps(self.graph.to_json()))
+
+    def load(self, directory) -> None:
+        """Restores what `save` wrote; a missing, corrupt or mismatched file raises ValueError."""
+        abstraction = load_checkpoint(directory)
+        state, meta = load(directory, "options")
+        graph_path = Path(directory) / "graph.json"
+        try:
+            graph = AbstractGraph.from_json(json.loads(graph_path.read_text()))
+            options = Options(self.obs_space, int(meta["n_states"]), self.n_actions, self.config.options, self.seed + 1)
+            options.net.load_state_dict(state)
+            options.target.load_state_dict(state)
+        except (OSError, KeyError, TypeError, ValueError, RuntimeError) as error:
+            raise ValueError(f"DSAA checkpoint in {directory} does not match this agent: {error}") from error
+        self.abstraction, self.graph, self.options = abstraction, graph, options
+
+    def lazy_walk(self, state: int, visits: np.ndarray, p_least_visited: float) -> int:
+        """The authors' lazy walk: stay, go to the least visited neighbour, or to a random one."""
+        neighbours = self.graph.neighbours(state)
+        u = self.rng.random()
+        if not neighbours or u < self.config.walk.p_stay:
+            return state
+        if u < self.config.walk.p_stay + p_least_visited:
+            return min(neighbours, key=lambda t: (visits[t], t))
+        return neighbours[int(self.rng.integers(len(neighbours)))]
+
+
+class DSAAGoalAgent(DSAA):
+    """Goal reaching by planning on the abstract graph (see the module docstring)."""
+
     def solve(self, env, n_episodes: int, reset_options: dict, seed: int) -> list[EpisodeRecord]:
         """Runs `n_episodes` episodes of one task (the same reset options), learning throughout.
 
         All episodes run: diffusion time is the index of the first success, return curves need the rest.
         """
-        if self.abstraction is None:
-            raise RuntimeError("call pretrain(dataset) before solve()")
+        self._require_pretrained()
         learner = SoftQLearner(self.obs_space, self.n_actions, self.config.goal_learner, seed=seed)
         records = []
         obs, info = env.reset(seed=seed, options=reset_options)
@@ -120,17 +208,141 @@ class DSAAGoalAgent:
                 total, length, done = total + reward, length + 1, terminated or truncated
                 continue
             target = path[1]
-            run = run_option(
-                env, obs, info,
-                policy=lambda o, s=state, t=target: self.options.act(o, s, t),
-                stop=lambda o, s=state: self.assign(o) != s,
-                max_steps=self.config.options.max_steps,
-            )
+            run = self.run_abstract_action(env, obs, info, state, target)
             reached = self.assign(run.obs) == target
-            if not run.episode_over or reached:  # an option cut short by the time limit is no verdict
-                self.graph.record(state, target, reached)
+            self._record(state, target, run)
             options_run += 1
             option_successes += int(reached)
             obs, info = run.obs, run.info
             total, length, done = total + sum(run.rewards), length + run.steps, run.episode_over
         return EpisodeRecord(bool(info["success"]), total, length, options_run, option_successes)
+
+
+class DSAARewardAgent(DSAA):
+    """Reward maximization by SMDP Q-learning over abstract actions (see the module docstring)."""
+
+    def __init__(self, obs_space, n_actions: int, config: DSAAConfig, seed: int):
+        super().__init__(obs_space, n_actions, config, seed)
+        n = config.abstraction.n_states
+        self.q = np.zeros((n, n))  # Q[s, t]: abstract action "go to t" (t == s: explore inside s)
+        self.visits = np.zeros(n, dtype=np.int64)
+
+    def pretrain(self, dataset) -> dict:
+        result = super().pretrain(dataset)
+        self.visits += np.bincount(result["states"], minlength=len(self.visits))
+        # From now on the options learn from the task reward too (the rewarded setting).
+        self.options.config = replace(self.options.config, rewarded=True)
+        return result
+
+    def choices(self, state: int) -> list[int]:
+        return [state, *self.graph.neighbours(state)]
+
+    def choose(self, state: int) -> int:
+        choices = self.choices(state)
+        values = self.q[state, choices]
+        if self.rng.random() < self.config.walk.epsilon or np.all(values == values[0]):
+            return self.lazy_walk(state, self.visits, self.config.walk.p_least_visited)
+        return choices[int(np.argmax(values))]
+
+    def smdp_update(self, state: int, target: int, run, next_state: int) -> None:
+        walk = self.config.walk
+        future = 0.0 if run.terminated else float(np.max(self.q[next_state, self.choices(next_state)]))
+        target_value = run.discounted_return(walk.smdp_gamma) + walk.smdp_gamma ** run.steps * future
+        self.q[state, target] += walk.smdp_lr * (target_value - self.q[state, target])
+
+    def run(self, env, n_episodes: int, seed: int, reset_options: dict | None = None) -> list[EpisodeRecord]:
+        """Runs `n_episodes` episodes, learning online; one record per episode."""
+        self._require_pretrained()
+        records = []
+        obs, info = env.reset(seed=seed, options=reset_options)
+        for _ in range(n_episodes):
+            if records:
+                obs, info = env.reset(options=reset_options)
+            total, length, options_run, option_successes, done = 0.0, 0, 0, 0, False
+            while not done:
+                state = self.assign(obs)
+                target = self.choose(state)
+                run = self.run_abstract_action(env, obs, info, state, target)
+                next_state = self.assign(run.obs)
+                self.smdp_update(state, target, run, next_state)
+                self._learn_options(run)
+                self.visits[next_state] += 1
+                if target != state:
+                    options_run += 1
+                    option_successes += int(next_state == target)
+                    self._record(state, target, run)
+                obs, info = run.obs, run.info
+                total, length, done = total + sum(run.rewards), length + run.steps, run.episode_over
+            records.append(EpisodeRecord(bool(info["success"]), total, length, options_run, option_successes))
+        return records
+
+    def _learn_options(self, run) -> None:
+        obs, actions, rewards, next_obs, terminated = (np.asarray(x) for x in zip(*run.transitions))
+        self.options.add(obs, actions, next_obs, self.abstraction.assign(obs), self.abstraction.assign(next_obs),
+                         rewards, terminated)
+        for _ in range(int(round(run.steps * self.config.walk.option_updates_per_step))):
+            self.options.update()
+
+
+def explore_with_options(agent: DSAA, task: str, n_steps: int, seed: int, obs_type: str = "proprio"):
+    """A dataset from a walk over the agent's graph that prefers rarely visited abstract states."""
+    import suite
+    from agents.explore import TransitionDataset, dataset_meta
+
+    maze = task.startswith("fourrooms")
+    env = suite.make(task, obs_type=obs_type, max_episode_steps=n_steps if maze else 5000, terminate_on_success=False)
+    base = env.unwrapped
+    cell_of = base.cell_of if maze else (lambda _obs: (-1, -1))  # the cells are for analysis only
+    visits = np.zeros(agent.config.abstraction.n_states, dtype=np.int64)
+    rows = []
+    obs, info = env.reset(seed=seed, options={"goal": None, "start": (2, 2)} if maze else None)
+    while len(rows) < n_steps:
+        state = agent.assign(obs)
+        target = agent.lazy_walk(state, visits, agent.config.walk.explore_p_least_visited)
+        run = agent.run_abstract_action(env, obs, info, state, target)
+        rows.extend((x, a, x_next, term, cell_of(x), cell_of(x_next)) for x, a, _r, x_next, term in run.transitions)
+        visits[agent.assign(run.obs)] += 1
+        obs, info = run.obs, run.info
+        if run.episode_over:
+            obs, info = env.reset(options={"goal": None, "start": (2, 2)} if maze else None)
+    rows = rows[:n_steps]
+    obs_a, actions, next_a, terminated, cells, next_cells = (np.asarray(col) for col in zip(*rows))
+    return TransitionDataset(obs=obs_a, actions=actions.astype(np.int64), next_obs=next_a,
+                             terminated=terminated.astype(bool), cells=cells.astype(np.int64),
+                             next_cells=next_cells.astype(np.int64),
+                             meta=dataset_meta(task, "dsaa_options", n_steps, seed, obs_type, env.observation_space))
+
+
+def iterative_dsaa(task: str, n_iterations: int, steps_per_iteration: int, config: DSAAConfig, seed: int,
+                   obs_type: str = "proprio"):
+    """Iterative DSAA: uniform data first, then each iteration's options explore for the next dataset.
+
+    Returns the last agent and, per iteration, the dataset's coverage and the abstraction's shape.
+    """
+    import suite
+    from agents.abstraction import balance
+    from agents.explore import collect
+
+    env = suite.make(task, obs_type=obs_type)
+    data = collect(task, "uniform", n_steps=steps_per_iteration, seed=seed, obs_type=obs_type)
+    history = []
+    for iteration in range(n_iterations):
+        agent = DSAA(env.observation_space, int(env.action_space.n), config, seed=seed + iteration)
+        result = agent.pretrain(data)
+        history.append({"iteration": iteration, "policy": data.meta["policy"], **coverage(task, data),
+                        "balance": balance(result["states"], config.abstraction.n_states),
+                        "edges": len(result["edges"])})
+        if iteration < n_iterations - 1:
+            data = explore_with_options(agent, task, steps_per_iteration, seed=seed + iteration + 1,
+                                        obs_type=obs_type)
+    return agent, history
+
+
+def coverage(task: str, data) -> dict:
+    """How much of the task a dataset saw: distinct cells (FourRooms), or distinct poses at 10-degree
+    resolution and the farthest the ball was pushed (arms; proprio observations)."""
+    if task.startswith("fourrooms"):
+        return {"distinct_cells": int(len(np.unique(data.next_cells, axis=0)))}
+    angles, ball = data.next_obs[:, :-2], data.next_obs[:, -2:]
+    return {"distinct_poses": int(len(np.unique(np.round(angles / 10), axis=0))),
+            "ball_pushed": float(np.max(np.linalg.norm(ball - data.obs[0, -2:], axis=1)))}

@@ -90,6 +90,21 @@ def _space_json(space: spaces.Box) -> dict:
             "shape": list(space.shape)}
 
 
+def dataset_meta(task: str, policy: str, n_steps: int, seed: int, obs_type: str, obs_space: spaces.Box) -> dict:
+    """The metadata every dataset carries: what made it, with which versions."""
+    return {
+        "task": task,
+        "env_id": suite.gym_id(task),
+        "dsaa_bench_version": metadata.version("dsaa-bench"),
+        "mujoco_version": mujoco.__version__,
+        "seed": seed,
+        "policy": policy,
+        "obs_type": obs_type,
+        "n_steps": n_steps,
+        "obs_space": _space_json(obs_space),
+    }
+
+
 def collect(
     task: str,
     dataset: str = "uniform",
@@ -161,21 +176,10 @@ def collect(
         obs_array = np.concatenate([obs_array, bits[:-1]], axis=1)
         next_array = np.concatenate([next_array, bits[1:]], axis=1)
         space = spaces.Box(np.append(space.low, 0.0).astype(np.float32), np.append(space.high, 1.0).astype(np.float32))
-    meta = {
-        "task": task,
-        "env_id": suite.gym_id(task),
-        "dsaa_bench_version": metadata.version("dsaa-bench"),
-        "mujoco_version": mujoco.__version__,
-        "seed": seed,
-        "policy": dataset,
-        "policy_params": {"expert": {"corner": EXPERT_CORNER, "epsilon": EXPERT_EPSILON},
-                          "options": {"probability": OPTION_PROBABILITY}}.get(dataset, {}),
-        "obs_type": obs_type,
-        "n_steps": n_steps,
-        "start": start,
-        "episode_steps": episode_steps,
-        "obs_space": _space_json(space),
-    }
+    meta = dataset_meta(task, dataset, n_steps, seed, obs_type, space)
+    meta.update(start=start, episode_steps=episode_steps,
+                policy_params={"expert": {"corner": EXPERT_CORNER, "epsilon": EXPERT_EPSILON},
+                               "options": {"probability": OPTION_PROBABILITY}}.get(dataset, {}))
     return TransitionDataset(
         obs=obs_array, actions=np.asarray(actions, np.int64), next_obs=next_array,
         terminated=np.asarray(terminated, bool), cells=np.asarray(cells, np.int64),

@@ -4,8 +4,9 @@ Built from a dataset's abstract transitions (phi(x), phi(x')) with their counts.
 pruned: an edge s -> s' (s != s') is kept only if it was seen at least `min_count` times and makes up at
 least `min_fraction` of the transitions that leave s (defaults 3 and 1%: a crossing that a random walk
 makes once in a hundred exits is noise in phi, not a passage). Self-loops are kept (they stand for
-exploring inside an abstract state). Option executions record successes and failures on their edge;
-planning minimises -log of the edge success rates (a Beta(1, 1) prior, so untried edges cost log 2 each).
+exploring inside an abstract state). Option executions record their outcome on their edge ("reached"
+the target, ended in an "other" abstract state, or "timeout" in the source); planning minimises -log of
+the edge success rates (a Beta(1, 1) prior, so untried edges cost log 2 each).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import numpy as np
 
 MIN_COUNT = 3
 MIN_FRACTION = 0.01
+OUTCOMES = ("reached", "other", "timeout")
 
 
 class AbstractGraph:
@@ -36,11 +38,10 @@ class AbstractGraph:
         np.add.at(counts, (np.asarray(states), np.asarray(next_states)), 1)
         leaving = counts.sum(axis=1) - np.diag(counts)
         for s in range(n_states):
-            if counts[s, s]:
-                graph.graph.add_edge(s, s, count=int(counts[s, s]), attempts=0, successes=0)
             for t in range(n_states):
-                if t != s and counts[s, t] >= max(min_count, min_fraction * leaving[s]):
-                    graph.graph.add_edge(s, t, count=int(counts[s, t]), attempts=0, successes=0)
+                kept = counts[s, t] > 0 if t == s else counts[s, t] >= max(min_count, min_fraction * leaving[s])
+                if kept:
+                    graph.graph.add_edge(s, t, count=int(counts[s, t]), **{outcome: 0 for outcome in OUTCOMES})
         graph.counts = counts
         return graph
 
@@ -53,15 +54,27 @@ class AbstractGraph:
 
     def success_rate(self, s: int, t: int) -> float:
         edge = self.graph.edges[s, t]
-        return (edge["successes"] + 1) / (edge["attempts"] + 2)
+        return (edge["reached"] + 1) / (sum(edge[o] for o in OUTCOMES) + 2)
 
-    def record(self, s: int, t: int, success: bool) -> None:
-        """An execution of option (s -> t): it reached t, or not."""
+    def record(self, s: int, t: int, outcome: str) -> None:
+        """The outcome of an execution of option (s -> t): "reached", "other" or "timeout"."""
+        if outcome not in OUTCOMES:
+            raise ValueError(f"unknown outcome {outcome!r}; valid outcomes: {', '.join(OUTCOMES)}")
         if not self.graph.has_edge(s, t):
             raise ValueError(f"no edge {s} -> {t} in the abstract graph; edges: {self.edges()}")
-        edge = self.graph.edges[s, t]
-        edge["attempts"] += 1
-        edge["successes"] += int(success)
+        self.graph.edges[s, t][outcome] += 1
+
+    def to_json(self) -> dict:
+        return {"n_states": self.n_states, "counts": self.counts.tolist(),
+                "edges": [[s, t, d] for s, t, d in self.graph.edges(data=True)]}
+
+    @classmethod
+    def from_json(cls, data: dict) -> "AbstractGraph":
+        graph = cls(int(data["n_states"]))
+        graph.counts = np.array(data["counts"], dtype=np.int64)
+        for s, t, attributes in data["edges"]:
+            graph.graph.add_edge(int(s), int(t), **attributes)
+        return graph
 
     def plan(self, source: int, target: int) -> list[int] | None:
         """The most probable path of abstract states from source to target, or None if there is none."""

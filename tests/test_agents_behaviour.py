@@ -235,3 +235,58 @@ def test_abstraction_cli_on_an_arm(tmp_path):
     assert abstraction_module.main(["--task", "arm2d_easy", "--steps", "2000", "--updates", "20", "--out", str(out)]) == 0
     metrics = json.loads((out / "metrics.json").read_text())
     assert "adjusted_rand_index" not in metrics and 0 <= metrics["balance"] <= 1
+
+
+@pytest.mark.slow
+def test_reward_maximization_learns_to_reach_the_reward(uniform_data):
+    from agents.dsaa import DSAARewardAgent
+
+    config = DSAAConfig.for_task("fourrooms_grid")
+    config = replace(config, abstraction=replace(config.abstraction, **SMALL))
+    agent = DSAARewardAgent(uniform_data.obs_space, 4, config, seed=0)
+    agent.pretrain(uniform_data)
+    env = suite.make("fourrooms_grid")
+    task = {"start": (2, 2), "goal": (15, 15)}  # two rooms away
+    records = agent.run(env, n_episodes=15, seed=0, reset_options=task)
+    # The same budget of uniformly random actions, for reference.
+    rng, random_successes = np.random.default_rng(0), 0
+    for episode in range(15):
+        env.reset(seed=episode, options=task)
+        for _ in range(200):
+            _, _, terminated, truncated, _ = env.step(int(rng.integers(4)))
+            if terminated or truncated:
+                random_successes += terminated
+                break
+    successes = sum(r.success for r in records)
+    assert successes >= 4 and successes > 2 * random_successes, (successes, random_successes)
+    goal_state = agent.assign(env.observation_at((15, 15)))
+    assert agent.q[:, goal_state].max() > 0  # the value of heading for the goal's abstract state
+
+
+def test_iterative_dsaa_explores_with_its_options():
+    from agents.dsaa import iterative_dsaa
+
+    config = DSAAConfig.for_task("arm2d_easy")
+    config = replace(config, abstraction=replace(config.abstraction, n_updates=100),
+                     options=replace(config.options, n_updates=20))
+    agent, history = iterative_dsaa("arm2d_easy", n_iterations=2, steps_per_iteration=1500, config=config, seed=0)
+    assert [h["policy"] for h in history] == ["uniform", "dsaa_options"]
+    for h in history:
+        assert {"distinct_poses", "ball_pushed", "balance", "edges"} <= set(h)
+    assert agent.abstraction is not None and agent.options.updates == 20
+
+
+@pytest.mark.slow
+def test_agent_checkpoint_round_trip(agent, tmp_path, grid_cells):
+    _, obs, _ = grid_cells
+    agent.save(tmp_path)
+    restored = DSAAGoalAgent(agent.obs_space, 4, agent.config, seed=0)
+    restored.load(tmp_path)
+    np.testing.assert_array_equal(restored.abstraction.assign(obs), agent.abstraction.assign(obs))
+    states = torch.as_tensor(agent.abstraction.assign(obs))
+    torch.testing.assert_close(restored.options.net(torch.as_tensor(obs), states),
+                               agent.options.net(torch.as_tensor(obs), states))
+    assert restored.graph.edges(self_loops=True) == agent.graph.edges(self_loops=True)
+    wrong = DSAAGoalAgent(agent.obs_space, 6, agent.config, seed=0)  # six actions: a different option head
+    with pytest.raises(ValueError, match="does not match this agent"):
+        wrong.load(tmp_path)

@@ -150,10 +150,19 @@ def test_graph_counts_prunes_and_plans():
     assert graph.edges() == [(0, 1), (1, 2)]
     assert (0, 0) in graph.edges(self_loops=True)
     assert graph.plan(0, 2) == [0, 1, 2] and graph.plan(2, 0) is None
-    graph.record(0, 1, success=False)
+    graph.record(0, 1, "timeout")
     assert graph.success_rate(0, 1) == pytest.approx(1 / 3)
+    graph.record(0, 1, "reached")
+    graph.record(0, 1, "other")
+    assert graph.success_rate(0, 1) == pytest.approx(2 / 5)
+    assert graph.graph.edges[0, 1]["other"] == 1
     with pytest.raises(ValueError, match=r"no edge 0 -> 2"):
-        graph.record(0, 2, True)
+        graph.record(0, 2, "reached")
+    with pytest.raises(ValueError, match=r"unknown outcome 'won'; valid outcomes: reached, other, timeout"):
+        graph.record(0, 1, "won")
+    again = AbstractGraph.from_json(__import__("json").loads(__import__("json").dumps(graph.to_json())))
+    assert again.edges(self_loops=True) == graph.edges(self_loops=True)
+    assert again.success_rate(0, 1) == graph.success_rate(0, 1)
 
 
 def test_replay_buffer_ring_and_sampling():
@@ -164,3 +173,45 @@ def test_replay_buffer_ring_and_sampling():
     assert set(batch["x"]) == {2, 3, 4} and np.all(batch["y"] == batch["x"] * 10)
     with pytest.raises(ValueError, match="differ"):
         buffer.add(x=1)
+
+
+def _reward_agent_on_a_star_graph():
+    """A reward agent whose graph is state 0 with neighbours 1, 2, 3 (no training needed)."""
+    from gymnasium import spaces
+
+    from agents.dsaa import DSAAConfig, DSAARewardAgent
+
+    agent = DSAARewardAgent(spaces.Box(-1, 1, (2,)), 4, DSAAConfig(abstraction=AbstractionConfig(n_states=4)), 0)
+    states = np.array([0, 0, 0, 1, 2, 3] * 10)
+    next_states = np.array([1, 2, 3, 0, 0, 0] * 10)
+    agent.graph = AbstractGraph.from_transitions(states, next_states, 4)
+    return agent
+
+
+def test_smdp_update_discounts_by_gamma_to_the_k():
+    agent = _reward_agent_on_a_star_graph()
+    walk = agent.config.walk
+    agent.q[2, [2, 0]] = [1.0, 4.0]  # from state 2 the best abstract action is worth 4
+    run = OptionRun(obs=None, info={}, steps=3, rewards=[0.0, 0.0, 1.0])
+    agent.smdp_update(0, 2, run, next_state=2)
+    expected = walk.smdp_lr * (walk.smdp_gamma**2 * 1.0 + walk.smdp_gamma**3 * 4.0)
+    assert agent.q[0, 2] == pytest.approx(expected)
+    run.terminated = True  # no bootstrap after termination
+    agent.q[1, 0] = 0.0
+    agent.smdp_update(1, 0, run, next_state=2)
+    assert agent.q[1, 0] == pytest.approx(walk.smdp_lr * walk.smdp_gamma**2)
+
+
+def test_lazy_walk_frequencies_follow_the_authors_rule():
+    agent = _reward_agent_on_a_star_graph()
+    visits = np.array([0, 5, 1, 9])  # state 2 is the least visited neighbour of 0
+    picks = np.bincount([agent.lazy_walk(0, visits, 0.25) for _ in range(8000)], minlength=4) / 8000
+    np.testing.assert_allclose(picks, [0.25, 0.5 / 3, 0.25 + 0.5 / 3, 0.5 / 3], atol=0.02)
+
+
+def test_reward_agent_acts_greedily_once_it_has_values():
+    agent = _reward_agent_on_a_star_graph()
+    agent.config = __import__("dataclasses").replace(
+        agent.config, walk=__import__("dataclasses").replace(agent.config.walk, epsilon=0.0))
+    agent.q[0, 3] = 1.0
+    assert {agent.choose(0) for _ in range(50)} == {3}
