@@ -272,10 +272,6 @@ def _space_from_json(data: dict) -> spaces.Box:
     return spaces.Box(np.array(data["low"], dtype=dtype), np.array(data["high"], dtype=dtype), dtype=dtype)
 
 
-def config_json(config: AbstractionConfig) -> str:
-    return json.dumps(asdict(config), indent=2)
-
-
 # ----------------------------------------------------------------------------- command line
 
 

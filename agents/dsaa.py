@@ -128,9 +128,11 @@ class DSAA:
             max_steps = self.config.options.max_steps
         return run_option(env, obs, info, policy, stop=lambda o: self.assign(o) != state, max_steps=max_steps)
 
-    def _record(self, state: int, target: int, run) -> None:
-        """Files an option's outcome on its edge; one cut short by the episode's end is no verdict."""
-        now = self.assign(run.obs)
+    def _record(self, state: int, target: int, run, now: int) -> None:
+        """Files the outcome of option (state -> target), which stopped in `now`, on its edge.
+
+        An option cut short by the episode's end is no verdict and is not filed.
+        """
         if now == target:
             self.graph.record(state, target, "reached")
         elif not run.episode_over:
@@ -209,8 +211,9 @@ class DSAAGoalAgent(DSAA):
                 continue
             target = path[1]
             run = self.run_abstract_action(env, obs, info, state, target)
-            reached = self.assign(run.obs) == target
-            self._record(state, target, run)
+            now = self.assign(run.obs)
+            reached = now == target
+            self._record(state, target, run, now)
             options_run += 1
             option_successes += int(reached)
             obs, info = run.obs, run.info
@@ -230,9 +233,16 @@ class DSAARewardAgent(DSAA):
     def pretrain(self, dataset) -> dict:
         result = super().pretrain(dataset)
         self.visits += np.bincount(result["states"], minlength=len(self.visits))
-        # From now on the options learn from the task reward too (the rewarded setting).
-        self.options.config = replace(self.options.config, rewarded=True)
+        self._reward_options()
         return result
+
+    def load(self, directory) -> None:
+        super().load(directory)
+        self._reward_options()
+
+    def _reward_options(self) -> None:
+        """From now on the options learn from the task reward too (the rewarded setting)."""
+        self.options.config = replace(self.options.config, rewarded=True)
 
     def choices(self, state: int) -> list[int]:
         return [state, *self.graph.neighbours(state)]
@@ -270,7 +280,7 @@ class DSAARewardAgent(DSAA):
                 if target != state:
                     options_run += 1
                     option_successes += int(next_state == target)
-                    self._record(state, target, run)
+                    self._record(state, target, run, next_state)
                 obs, info = run.obs, run.info
                 total, length, done = total + sum(run.rewards), length + run.steps, run.episode_over
             records.append(EpisodeRecord(bool(info["success"]), total, length, options_run, option_successes))

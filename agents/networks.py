@@ -98,12 +98,6 @@ def make_encoder(space: spaces.Space, hidden: tuple[int, ...], out_dim: int) -> 
     )
 
 
-def as_tensor(obs, device="cpu") -> torch.Tensor:
-    """A batch tensor from a numpy array (or list of arrays); uint8 stays uint8 (the CNN scales it)."""
-    array = np.asarray(obs)
-    return torch.as_tensor(array, device=device)
-
-
 def seeded(seed: int):
     """A context in which torch's global generator is seeded with `seed` and restored afterwards.
 

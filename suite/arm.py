@@ -13,7 +13,7 @@ DIFFICULTIES = ("easy", "hard")
 # Success when the ball's centre is below this height. source: paper, appendix
 # A.3 (easy y < 11, hard y < 9); the authors' config files say 13 and 11.
 TASK_LINES = {"easy": 11.0, "hard": 9.0}
-MOVE_OUTCOMES = ("ok", "joint_limit", "self_contact")
+MOVE_OUTCOMES = ("ok", "joint_limit", "self_contact")  # the values of info["move"]
 _OBS_ANGLE_MARGIN = 1.0  # degrees: MuJoCo joint limits are soft, a servo may overshoot a limit by a hair
 _OBS_BALL_BOUND = 40.0  # the ball moves only when pushed, so it stays within reach (30) + radius (2)
 

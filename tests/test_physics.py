@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 import suite
+from suite.arm import MOVE_OUTCOMES
 from suite.scripted import ArmSweepPolicy, shortest_path_actions
 
 from conftest import ARM_TASKS, MUJOCO_TASKS, random_actions
@@ -166,4 +167,5 @@ def test_joint_limit_refusal():
     env.reset(seed=0)
     outcomes = [env.step(5)[4]["move"] for _ in range(95)]  # joint 3 down to its -90 limit and past
     assert outcomes[:90] == ["ok"] * 90 and set(outcomes[90:]) == {"joint_limit"}
+    assert set(outcomes) <= set(MOVE_OUTCOMES)
     assert env.targets[2] == -90 and abs(env.joint_angles[2] + 90) < 0.1
