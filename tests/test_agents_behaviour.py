@@ -36,12 +36,18 @@ def _train(data, seed=0, **overrides):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("seed", [0, 1])
-def test_uniform_data_and_four_states_recover_the_four_rooms(uniform_data, grid_cells, seed):
+def test_uniform_data_and_four_states_recover_the_four_rooms(uniform_data, grid_cells):
+    # Not every seed gets there: at this budget seeds 0-9 gave ARI 1.0 for 8 of them, 0.67 for seed 6 and
+    # 0.21 for seed 7, whose loss is the lowest of all (the near-constant phi; see the README). So the
+    # test asks for most seeds, not all, and says how many did.
     _, obs, rooms = grid_cells
-    result = _train(uniform_data, seed=seed)
-    metrics = abstraction_metrics(result.model.assign(obs), 4, rooms)
-    assert metrics["adjusted_rand_index"] > 0.9 and metrics["balance"] > 0.95 and metrics["empty_states"] == 0
+    scores = []
+    for seed in range(4):
+        metrics = abstraction_metrics(_train(uniform_data, seed=seed).model.assign(obs), 4, rooms)
+        scores.append(metrics["adjusted_rand_index"])
+        if metrics["adjusted_rand_index"] > 0.9:
+            assert metrics["balance"] > 0.95 and metrics["empty_states"] == 0
+    assert sum(score > 0.9 for score in scores) >= 3, scores
 
 
 def test_training_is_deterministic_for_a_seed(uniform_data):
