@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 import time
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
@@ -369,7 +370,7 @@ def main(argv=None) -> int:
         "n_transitions": len(data),
         "config": asdict(config),
         "dataset": {k: data.meta[k] for k in ("task", "policy", "n_steps", "seed", "obs_type")},
-        "command": "python -m agents.abstraction " + " ".join(argv if argv is not None else __import__("sys").argv[1:]),
+        "command": "python -m agents.abstraction " + " ".join(argv if argv is not None else sys.argv[1:]),
     })
     (out / "metrics.json").write_text(json.dumps(metrics, indent=2))
     save_checkpoint(model, out, {"dataset": metrics["dataset"]})

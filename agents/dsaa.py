@@ -31,8 +31,11 @@ from pathlib import Path
 
 import numpy as np
 
-from agents.abstraction import AbstractionConfig, AbstractionModel, load_checkpoint, save_checkpoint, train_abstraction
+import suite
+from agents.abstraction import (AbstractionConfig, AbstractionModel, balance, load_checkpoint, save_checkpoint,
+                                train_abstraction)
 from agents.checkpoint import load, save
+from agents.explore import TransitionDataset, collect, dataset_meta
 from agents.graph import AbstractGraph
 from agents.options import OptionConfig, Options
 from agents.smdp import run_option
@@ -194,29 +197,29 @@ class DSAAGoalAgent(DSAA):
         goal_state = self.assign(info["goal_obs"])
         total, length, options_run, option_successes = 0.0, 0, 0, 0
         done = False
+        state = self.assign(obs)  # phi of the current observation, carried along (one forward per step)
         while not done:
-            state = self.assign(obs)
             if state == goal_state:
                 action = learner.act(obs)
                 next_obs, reward, terminated, truncated, info = env.step(action)
-                left = self.assign(next_obs) != goal_state
-                learner.observe(obs, action, reward, next_obs, terminated or left)
-                obs, done = next_obs, terminated or truncated
+                next_state = self.assign(next_obs)
+                learner.observe(obs, action, reward, next_obs, terminated or next_state != goal_state)
+                obs, state, done = next_obs, next_state, terminated or truncated
                 total, length = total + reward, length + 1
                 continue
             path = self.graph.plan(state, goal_state)
             if path is None:  # no known way: a random step
                 obs, reward, terminated, truncated, info = env.step(int(self.rng.integers(self.n_actions)))
+                state = self.assign(obs)
                 total, length, done = total + reward, length + 1, terminated or truncated
                 continue
             target = path[1]
             run = self.run_abstract_action(env, obs, info, state, target)
             now = self.assign(run.obs)
-            reached = now == target
             self._record(state, target, run, now)
             options_run += 1
-            option_successes += int(reached)
-            obs, info = run.obs, run.info
+            option_successes += int(now == target)
+            obs, info, state = run.obs, run.info, now
             total, length, done = total + sum(run.rewards), length + run.steps, run.episode_over
         return EpisodeRecord(bool(info["success"]), total, length, options_run, option_successes)
 
@@ -269,8 +272,8 @@ class DSAARewardAgent(DSAA):
             if records:
                 obs, info = env.reset(options=reset_options)
             total, length, options_run, option_successes, done = 0.0, 0, 0, 0, False
+            state = self.assign(obs)
             while not done:
-                state = self.assign(obs)
                 target = self.choose(state)
                 run = self.run_abstract_action(env, obs, info, state, target)
                 next_state = self.assign(run.obs)
@@ -281,7 +284,7 @@ class DSAARewardAgent(DSAA):
                     options_run += 1
                     option_successes += int(next_state == target)
                     self._record(state, target, run, next_state)
-                obs, info = run.obs, run.info
+                obs, info, state = run.obs, run.info, next_state
                 total, length, done = total + sum(run.rewards), length + run.steps, run.episode_over
             records.append(EpisodeRecord(bool(info["success"]), total, length, options_run, option_successes))
         return records
@@ -296,9 +299,6 @@ class DSAARewardAgent(DSAA):
 
 def explore_with_options(agent: DSAA, task: str, n_steps: int, seed: int, obs_type: str = "proprio"):
     """A dataset from a walk over the agent's graph that prefers rarely visited abstract states."""
-    import suite
-    from agents.explore import TransitionDataset, dataset_meta
-
     maze = task.startswith("fourrooms")
     env = suite.make(task, obs_type=obs_type, max_episode_steps=n_steps if maze else 5000, terminate_on_success=False)
     base = env.unwrapped
@@ -329,10 +329,6 @@ def iterative_dsaa(task: str, n_iterations: int, steps_per_iteration: int, confi
 
     Returns the last agent and, per iteration, the dataset's coverage and the abstraction's shape.
     """
-    import suite
-    from agents.abstraction import balance
-    from agents.explore import collect
-
     env = suite.make(task, obs_type=obs_type)
     data = collect(task, "uniform", n_steps=steps_per_iteration, seed=seed, obs_type=obs_type)
     history = []

@@ -10,7 +10,6 @@ from collections import deque
 
 import numpy as np
 
-
 from suite.arm import _ArmEnv
 from suite.fourrooms import FourRoomsEnv
 from suite.fourrooms_grid import FourRoomsGridEnv
@@ -26,28 +25,6 @@ class RandomPolicy:
 
     def __call__(self, obs, info) -> object:
         return self.action_space.sample()
-
-
-def shortest_path_actions(layout: Layout, start: Cell, goal: Cell) -> list[int]:
-    """The actions of a shortest grid path from start to goal (breadth-first search)."""
-    previous: dict[Cell, tuple[Cell, int] | None] = {start: None}
-    queue = deque([start])
-    while queue:
-        cell = queue.popleft()
-        if cell == goal:
-            break
-        for action in range(len(MOVES)):
-            nxt = layout.step(cell, action)
-            if nxt not in previous:
-                previous[nxt] = (cell, action)
-                queue.append(nxt)
-    if goal not in previous:
-        raise ValueError(f"goal {goal} is unreachable from {start}")
-    actions = []
-    while previous[goal] is not None:
-        goal, action = previous[goal]
-        actions.append(action)
-    return actions[::-1]
 
 
 def distances_to(layout: Layout, goal: Cell) -> np.ndarray:
@@ -68,6 +45,18 @@ def distances_to(layout: Layout, goal: Cell) -> np.ndarray:
 def greedy_action(layout: Layout, distance: np.ndarray, cell: Cell) -> int:
     """The first action that brings `cell` one step nearer (on `distance` from distances_to)."""
     return int(np.argmin([distance[layout.step(cell, action)] for action in range(len(MOVES))]))
+
+
+def shortest_path_actions(layout: Layout, start: Cell, goal: Cell) -> list[int]:
+    """The actions of a shortest grid path from start to goal."""
+    distance = distances_to(layout, goal)
+    if distance[start] == np.inf:
+        raise ValueError(f"goal {goal} is unreachable from {start}")
+    actions, cell = [], start
+    while cell != goal:
+        actions.append(greedy_action(layout, distance, cell))
+        cell = layout.step(cell, actions[-1])
+    return actions
 
 
 class MazeShortestPathPolicy:

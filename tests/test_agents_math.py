@@ -1,6 +1,8 @@
 """The math of DSAA's pieces, on cases small enough to check by hand."""
 
+import json
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -160,7 +162,7 @@ def test_graph_counts_prunes_and_plans():
         graph.record(0, 2, "reached")
     with pytest.raises(ValueError, match=r"unknown outcome 'won'; valid outcomes: reached, other, timeout"):
         graph.record(0, 1, "won")
-    again = AbstractGraph.from_json(__import__("json").loads(__import__("json").dumps(graph.to_json())))
+    again = AbstractGraph.from_json(json.loads(json.dumps(graph.to_json())))
     assert again.edges(self_loops=True) == graph.edges(self_loops=True)
     assert again.success_rate(0, 1) == graph.success_rate(0, 1)
 
@@ -211,7 +213,6 @@ def test_lazy_walk_frequencies_follow_the_authors_rule():
 
 def test_reward_agent_acts_greedily_once_it_has_values():
     agent = _reward_agent_on_a_star_graph()
-    agent.config = __import__("dataclasses").replace(
-        agent.config, walk=__import__("dataclasses").replace(agent.config.walk, epsilon=0.0))
+    agent.config = replace(agent.config, walk=replace(agent.config.walk, epsilon=0.0))
     agent.q[0, 3] = 1.0
     assert {agent.choose(0) for _ in range(50)} == {3}
