@@ -1,11 +1,13 @@
-"""DSAA (Discrete State-Action Abstraction via the Successor Representation) and its building blocks.
+"""DSAA (Discrete State-Action Abstraction via the Successor Representation), its baselines, and the
+building blocks they share.
 
-- `agents.networks`: MLP and CNN encoders chosen from the observation space.
-- `agents.abstraction`: the abstraction model M(phi, psi), its training and metrics
-  (CLI: `python -m agents.abstraction`).
-- `agents.graph`: the abstract graph with edge counts and option success rates.
-- `agents.soft_q`: canonical discrete soft Q-learning (shared by options and baselines).
-- `agents.options`: the learned phi-relative options, one network for all of them.
-- `agents.dsaa`: DSAA's goal-reaching agent.
-- `agents.explore`: the exploration datasets of the paper's Figure 5.
+- `agents.base`: the protocol every method implements (`pretrain(dataset)`, `solve(env, ...)`).
+- `agents.registry`: methods by name (`make_method`, `METHODS`).
+- DSAA: `agents.abstraction` (the model M(phi, psi), training, metrics; CLI `python -m agents.abstraction`),
+  `agents.graph`, `agents.options`, `agents.dsaa`.
+- Baselines: `agents.random_agent`, `agents.eigenoptions`, `agents.successor_options`,
+  `agents.contrastive`, `agents.soft_q_agent`; the option baselines share `agents.option_agent`,
+  `agents.tabular` and `agents.feature_options`.
+- Shared by all: `agents.networks` (MLP and CNN encoders), `agents.soft_q` (canonical soft Q-learning),
+  `agents.replay`, `agents.smdp` (running an option), `agents.explore` (the reward-free datasets).
 """

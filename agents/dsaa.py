@@ -34,6 +34,7 @@ import numpy as np
 import suite
 from agents.abstraction import (AbstractionConfig, AbstractionModel, balance, load_checkpoint, save_checkpoint,
                                 train_abstraction)
+from agents.base import EpisodeRecord, Method, run_episodes
 from agents.checkpoint import load, save
 from agents.explore import TransitionDataset, collect, dataset_meta
 from agents.graph import AbstractGraph
@@ -79,20 +80,14 @@ class WalkConfig:
     explore_p_least_visited: float = 0.5  # iterative DSAA's walk prefers rarely visited states more
 
 
-@dataclass
-class EpisodeRecord:
-    success: bool
-    episode_return: float
-    length: int
-    options_run: int
-    option_successes: int
-
-
-class DSAA:
+class DSAA(Method):
     """What every DSAA agent shares: pretraining, abstract states, and running abstract actions."""
 
+    name = "dsaa"
+
     def __init__(self, obs_space, n_actions: int, config: DSAAConfig, seed: int):
-        self.obs_space, self.n_actions, self.config, self.seed = obs_space, n_actions, config, seed
+        super().__init__(obs_space, n_actions, seed)
+        self.config = config
         self.abstraction: AbstractionModel | None = None
         self.graph: AbstractGraph | None = None
         self.options: Options | None = None
@@ -185,13 +180,7 @@ class DSAAGoalAgent(DSAA):
         """
         self._require_pretrained()
         learner = SoftQLearner(self.obs_space, self.n_actions, self.config.goal_learner, seed=seed)
-        records = []
-        obs, info = env.reset(seed=seed, options=reset_options)
-        for _ in range(n_episodes):
-            if records:
-                obs, info = env.reset(options=reset_options)
-            records.append(self._episode(env, obs, info, learner))
-        return records
+        return run_episodes(env, n_episodes, reset_options, seed, lambda obs, info: self._episode(env, obs, info, learner))
 
     def _episode(self, env, obs, info, learner: SoftQLearner) -> EpisodeRecord:
         goal_state = self.assign(info["goal_obs"])
@@ -263,31 +252,29 @@ class DSAARewardAgent(DSAA):
         target_value = run.discounted_return(walk.smdp_gamma) + walk.smdp_gamma ** run.steps * future
         self.q[state, target] += walk.smdp_lr * (target_value - self.q[state, target])
 
-    def run(self, env, n_episodes: int, seed: int, reset_options: dict | None = None) -> list[EpisodeRecord]:
-        """Runs `n_episodes` episodes, learning online; one record per episode."""
+    def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int) -> list[EpisodeRecord]:
+        """Runs `n_episodes` episodes, learning online (the SMDP values and the options persist across
+        calls: reward maximization is one task); one record per episode."""
         self._require_pretrained()
-        records = []
-        obs, info = env.reset(seed=seed, options=reset_options)
-        for _ in range(n_episodes):
-            if records:
-                obs, info = env.reset(options=reset_options)
-            total, length, options_run, option_successes, done = 0.0, 0, 0, 0, False
-            state = self.assign(obs)
-            while not done:
-                target = self.choose(state)
-                run = self.run_abstract_action(env, obs, info, state, target)
-                next_state = self.assign(run.obs)
-                self.smdp_update(state, target, run, next_state)
-                self._learn_options(run)
-                self.visits[next_state] += 1
-                if target != state:
-                    options_run += 1
-                    option_successes += int(next_state == target)
-                    self._record(state, target, run, next_state)
-                obs, info, state = run.obs, run.info, next_state
-                total, length, done = total + sum(run.rewards), length + run.steps, run.episode_over
-            records.append(EpisodeRecord(bool(info["success"]), total, length, options_run, option_successes))
-        return records
+        return run_episodes(env, n_episodes, reset_options, seed, lambda obs, info: self._episode(env, obs, info))
+
+    def _episode(self, env, obs, info) -> EpisodeRecord:
+        total, length, options_run, option_successes, done = 0.0, 0, 0, 0, False
+        state = self.assign(obs)
+        while not done:
+            target = self.choose(state)
+            run = self.run_abstract_action(env, obs, info, state, target)
+            next_state = self.assign(run.obs)
+            self.smdp_update(state, target, run, next_state)
+            self._learn_options(run)
+            self.visits[next_state] += 1
+            if target != state:
+                options_run += 1
+                option_successes += int(next_state == target)
+                self._record(state, target, run, next_state)
+            obs, info, state = run.obs, run.info, next_state
+            total, length, done = total + sum(run.rewards), length + run.steps, run.episode_over
+        return EpisodeRecord(bool(info["success"]), total, length, options_run, option_successes)
 
     def _learn_options(self, run) -> None:
         obs, actions, rewards, next_obs, terminated = (np.asarray(x) for x in zip(*run.transitions))
@@ -327,13 +314,14 @@ def iterative_dsaa(task: str, n_iterations: int, steps_per_iteration: int, confi
                    obs_type: str = "proprio"):
     """Iterative DSAA: uniform data first, then each iteration's options explore for the next dataset.
 
-    Returns the last agent and, per iteration, the dataset's coverage and the abstraction's shape.
+    Returns the last agent (a goal agent on FourRooms, a reward agent on the arms) and, per iteration, the dataset's coverage and the abstraction's shape.
     """
     env = suite.make(task, obs_type=obs_type)
     data = collect(task, "uniform", n_steps=steps_per_iteration, seed=seed, obs_type=obs_type)
     history = []
     for iteration in range(n_iterations):
-        agent = DSAA(env.observation_space, int(env.action_space.n), config, seed=seed + iteration)
+        agent_class = DSAAGoalAgent if task.startswith("fourrooms") else DSAARewardAgent
+        agent = agent_class(env.observation_space, int(env.action_space.n), config, seed=seed + iteration)
         result = agent.pretrain(data)
         history.append({"iteration": iteration, "policy": data.meta["policy"], **coverage(task, data),
                         "balance": balance(result["states"], config.abstraction.n_states),

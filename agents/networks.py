@@ -114,3 +114,12 @@ def seeded(seed: int):
             yield
 
     return _ctx()
+
+
+@torch.no_grad()
+def predict(net: nn.Module, observations, batch_size: int = 4096) -> np.ndarray:
+    """net(observations) as a numpy array, in batches (datasets of images do not fit one forward pass)."""
+    observations = np.asarray(observations)
+    outputs = [net(torch.as_tensor(observations[i:i + batch_size])).numpy()
+               for i in range(0, len(observations), batch_size)]
+    return np.concatenate(outputs) if outputs else np.zeros((0,))

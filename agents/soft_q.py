@@ -79,8 +79,11 @@ class SoftQLearner:
         q = self.q(torch.as_tensor(np.asarray(obs))[None])[0]
         return sample_action(q, self.config.alpha, self.generator)
 
-    def observe(self, obs, action, reward, next_obs, terminal, updates: int = 1) -> None:
-        self.buffer.add(obs=obs, action=action, reward=np.float32(reward), next_obs=next_obs, terminal=terminal)
+    def observe(self, obs, action, reward, next_obs, terminal, updates: int = 1, discount: float | None = None) -> None:
+        """Stores a transition and learns. `discount` is gamma^k for a k-step SMDP transition (default gamma)."""
+        discount = self.config.gamma if discount is None else discount
+        self.buffer.add(obs=obs, action=action, reward=np.float32(reward), next_obs=next_obs, terminal=terminal,
+                        discount=np.float32(discount))
         if len(self.buffer) >= self.config.learning_starts:
             for _ in range(updates):
                 self.update()
@@ -91,7 +94,7 @@ class SoftQLearner:
         action = torch.as_tensor(batch["action"]).long()
         with torch.no_grad():
             target = td_target(torch.as_tensor(batch["reward"]), soft_value(self.target(next_obs), self.config.alpha),
-                               self.config.gamma, torch.as_tensor(batch["terminal"]))
+                               torch.as_tensor(batch["discount"]), torch.as_tensor(batch["terminal"]))
         q = self.q(obs).gather(1, action[:, None]).squeeze(1)
         loss = torch.mean((q - target) ** 2)
         self.optimizer.zero_grad(set_to_none=True)

@@ -19,11 +19,6 @@ SMALL = dict(n_updates=1500, batch_size=512)  # the paper's FourRooms model at a
 
 
 @pytest.fixture(scope="module")
-def uniform_data():
-    return collect("fourrooms_grid", "uniform", n_steps=50_000, seed=0)
-
-
-@pytest.fixture(scope="module")
 def grid_cells():
     env = suite.make("fourrooms_grid")
     cells = env.layout.free_cells
@@ -253,7 +248,7 @@ def test_reward_maximization_learns_to_reach_the_reward(uniform_data):
     agent.pretrain(uniform_data)
     env = suite.make("fourrooms_grid")
     task = {"start": (2, 2), "goal": (15, 15)}  # two rooms away
-    records = agent.run(env, n_episodes=15, seed=0, reset_options=task)
+    records = agent.solve(env, n_episodes=15, reset_options=task, seed=0)
     # The same budget of uniformly random actions, for reference.
     rng, random_successes = np.random.default_rng(0), 0
     for episode in range(15):

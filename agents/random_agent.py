@@ -1,0 +1,26 @@
+"""Random: uniform random primitive actions, nothing learned (the floor every method must beat)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from agents.base import EpisodeRecord, Method, run_episodes
+
+
+class RandomAgent(Method):
+    name = "random"
+
+    def pretrain(self, dataset) -> dict:
+        return {}
+
+    def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int) -> list[EpisodeRecord]:
+        rng = np.random.default_rng(seed)
+
+        def episode(obs, info) -> EpisodeRecord:
+            total, length, done = 0.0, 0, False
+            while not done:
+                _obs, reward, terminated, truncated, info = env.step(int(rng.integers(self.n_actions)))
+                total, length, done = total + float(reward), length + 1, terminated or truncated
+            return EpisodeRecord(bool(info["success"]), total, length)
+
+        return run_episodes(env, n_episodes, reset_options, seed, episode)
