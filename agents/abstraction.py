@@ -28,6 +28,7 @@ import torch
 from gymnasium import spaces
 from torch import nn
 
+import suite
 from agents.networks import make_encoder, mlp, seeded
 
 ENTROPY_MODES = ("marginal", "per_sample")
@@ -295,14 +296,35 @@ def _evaluation_points(env, task: str, dataset_name: str):
     return {"kind": "slice", "obs": np.array([base.observation_at(p) for p in poses]), "angles": angles}
 
 
+def picture_abstraction(model: AbstractionModel, graph, task: str, obs_type: str, dataset_name: str, label: str,
+                        out) -> dict:
+    """Writes abstraction.png (cells coloured by abstract state, or an arm slice) and graph.png into `out`;
+    returns the abstraction's metrics (adjusted Rand index against the rooms where there are rooms)."""
+    from agents.plots import plot_cells, plot_graph, plot_slice
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    n_states = model.config.n_states
+    env = suite.make(task, obs_type=obs_type)
+    points = _evaluation_points(env, task, dataset_name)
+    labels = model.assign(points["obs"])
+    if points["kind"] == "cells":
+        metrics = abstraction_metrics(labels, n_states, points["rooms"])
+        shown = dict(zip(points["cells"][: len(env.unwrapped.layout.free_cells)], labels.tolist()))
+        plot_cells(shown, env.unwrapped.layout.shape, n_states, label, out / "abstraction.png")
+    else:
+        metrics = abstraction_metrics(labels, n_states)
+        n = len(points["angles"])
+        plot_slice(labels.reshape(n, n), points["angles"], n_states, label, out / "abstraction.png")
+    plot_graph(graph, label, out / "graph.png")
+    return metrics
+
+
 def main(argv=None) -> int:
     import argparse
 
-    import suite
     from agents.explore import DATASETS, TransitionDataset, collect
     from agents.graph import AbstractGraph
-    from agents.plots import plot_cells, plot_graph, plot_slice
-
     parser = argparse.ArgumentParser(prog="python -m agents.abstraction",
                                      description="Train a DSAA abstraction and picture it.")
     parser.add_argument("--task", default="fourrooms_grid", help=f"one of: {', '.join(suite.TASKS)}")
@@ -348,19 +370,8 @@ def main(argv=None) -> int:
     states, next_states = model.assign(data.obs), model.assign(data.next_obs)
     graph = AbstractGraph.from_transitions(states, next_states, config.n_states)
 
-    env = suite.make(data.meta["task"], obs_type=data.meta["obs_type"])
-    points = _evaluation_points(env, data.meta["task"], dataset_name)
-    labels = model.assign(points["obs"])
     label = f"{data.meta['task']}, {dataset_name} data, N={config.n_states}, seed {args.seed}"
-    if points["kind"] == "cells":
-        metrics = abstraction_metrics(labels, config.n_states, points["rooms"])
-        shown = dict(zip(points["cells"][: len(env.unwrapped.layout.free_cells)], labels.tolist()))
-        plot_cells(shown, env.unwrapped.layout.shape, config.n_states, label, out / "abstraction.png")
-    else:
-        metrics = abstraction_metrics(labels, config.n_states)
-        n = len(points["angles"])
-        plot_slice(labels.reshape(n, n), points["angles"], config.n_states, label, out / "abstraction.png")
-    plot_graph(graph, label, out / "graph.png")
+    metrics = picture_abstraction(model, graph, data.meta["task"], data.meta["obs_type"], dataset_name, label, out)
     metrics.update({
         "dataset_balance": balance(states, config.n_states),
         "final_sr_loss" if config.decoder == "sr" else "final_reconstruction_loss": result.history[-1]["fit"],

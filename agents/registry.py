@@ -12,10 +12,10 @@ from dataclasses import replace
 from agents.base import Method
 from agents.contrastive import Contrastive, ContrastiveConfig
 from agents.dsaa import DSAAConfig, DSAAGoalAgent, DSAARewardAgent
-from agents.eigenoptions import Eigenoptions
+from agents.eigenoptions import Eigenoptions, EigenoptionsConfig
 from agents.random_agent import RandomAgent
 from agents.soft_q_agent import SoftQAgent, SoftQAgentConfig
-from agents.successor_options import SuccessorOptions
+from agents.successor_options import SuccessorOptions, SuccessorOptionsConfig
 
 #: every method name, in the order tables list them
 METHODS: tuple[str, ...] = ("random", "eigenoptions", "successor_options", "contrastive", "soft_q", "dsaa")
@@ -30,6 +30,10 @@ def default_config(name: str, task: str):
         return SoftQAgentConfig.for_task(task)
     if name == "contrastive":
         return replace(ContrastiveConfig(), agent=SoftQAgentConfig.for_task(task))
+    if name == "eigenoptions":
+        return EigenoptionsConfig()
+    if name == "successor_options":
+        return SuccessorOptionsConfig()
     return None
 
 

@@ -1,0 +1,206 @@
+"""Leaderboard exports from the results store: `python -m eval.leaderboard --runs runs/`.
+
+Writes, under the runs folder: leaderboard.md, leaderboard.csv, leaderboard.html (a static page with
+the plots), diffusion_time.png (IQM and 95% CI per method) for goal-reaching tasks and returns.png
+(return against environment steps, mean and 95% CI over seeds) for reward maximization. Every number
+comes from the store; rebuilding from the same store gives the same files.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import html
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+from eval.metrics import probability_of_improvement, summarize
+from eval.store import ResultsStore
+
+COLUMNS = ("task", "protocol", "preset", "method", "metric", "n", "mean", "std", "iqm", "ci_low", "ci_high",
+           "unsolved")
+
+
+def _groups(runs: list[dict]) -> dict:
+    groups = defaultdict(list)
+    for run in runs:
+        groups[(run["task"], run["protocol"], run["preset"], run["method"])].append(run)
+    return groups
+
+
+def _scores(runs: list[dict]) -> tuple[str, np.ndarray, int]:
+    """(metric, [seeds, tasks] scores, unsolved count) of one group's runs."""
+    if "diffusion_time" in runs[0]["metrics"]:
+        times = np.array([run["metrics"]["diffusion_time"] for run in runs], dtype=np.float64)
+        unsolved = int(sum(not ok for run in runs for ok in run["metrics"]["solved"]))
+        return "diffusion_time", times, unsolved
+    finals = np.array([[run["metrics"]["final_return"]] for run in runs], dtype=np.float64)
+    unsolved = int(sum(run["metrics"]["steps_to_first_success"] is None for run in runs))
+    return "final_return", finals, unsolved
+
+
+def table_rows(runs: list[dict]) -> list[dict]:
+    rows = []
+    for (task, protocol, preset, method), group in sorted(_groups(runs).items(), key=_order):
+        metric, scores, unsolved = _scores(group)
+        summary = summarize(scores)
+        rows.append({"task": task, "protocol": protocol, "preset": preset, "method": method, "metric": metric,
+                     "n": summary.n, "mean": summary.mean, "std": summary.std, "iqm": summary.iqm,
+                     "ci_low": summary.ci_low, "ci_high": summary.ci_high, "unsolved": unsolved})
+    return rows
+
+
+def _order(item):
+    from agents.registry import METHODS
+
+    (task, protocol, preset, method), _ = item
+    return (task, protocol, preset, METHODS.index(method) if method in METHODS else len(METHODS), method)
+
+
+def improvements(runs: list[dict]) -> list[dict]:
+    """P(DSAA has a lower diffusion time than the baseline) per (task, protocol, preset) with DSAA."""
+    groups = _groups(runs)
+    rows = []
+    for (task, protocol, preset, method), group in sorted(groups.items(), key=_order):
+        dsaa = groups.get((task, protocol, preset, "dsaa"))
+        if method == "dsaa" or dsaa is None or "diffusion_time" not in group[0]["metrics"]:
+            continue
+        _, ours, _ = _scores(dsaa)
+        _, theirs, _ = _scores(group)
+        rows.append({"task": task, "protocol": protocol, "preset": preset, "baseline": method,
+                     "p_dsaa_better": probability_of_improvement(ours, theirs)})
+    return rows
+
+
+def _fmt(value) -> str:
+    return f"{value:.2f}" if isinstance(value, float) else str(value)
+
+
+def write_markdown(rows, improvement_rows, path: Path) -> None:
+    lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
+    lines += ["| " + " | ".join(_fmt(row[c]) for c in COLUMNS) + " |" for row in rows]
+    if improvement_rows:
+        lines += ["", "Probability that DSAA reaches the goal in fewer episodes than the baseline (rliable):", "",
+                  "| task | protocol | preset | baseline | P(DSAA better) |", "|---|---|---|---|---|"]
+        lines += [f"| {r['task']} | {r['protocol']} | {r['preset']} | {r['baseline']} | {r['p_dsaa_better']:.2f} |"
+                  for r in improvement_rows]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def write_csv(rows, path: Path) -> None:
+    with path.open("w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=COLUMNS)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({c: (f"{row[c]:.6g}" if isinstance(row[c], float) else row[c]) for c in COLUMNS})
+
+
+def plot_diffusion(rows, path: Path) -> bool:
+    rows = [r for r in rows if r["metric"] == "diffusion_time"]
+    if not rows:
+        return False
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    labels = [f"{r['method']}\n{r['task']}/{r['protocol']}/{r['preset']}" for r in rows]
+    fig, ax = plt.subplots(figsize=(7, 0.5 * len(rows) + 1.2))
+    y = np.arange(len(rows))
+    iqm = np.array([r["iqm"] for r in rows])
+    ax.errorbar(iqm, y, xerr=[iqm - [r["ci_low"] for r in rows], np.array([r["ci_high"] for r in rows]) - iqm],
+                fmt="o", capsize=4)
+    ax.set_yticks(y, labels, fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xlabel("diffusion time: episodes to first reach the goal (IQM, 95% CI; lower is better)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return True
+
+
+def plot_returns(runs, path: Path) -> bool:
+    curves = defaultdict(list)
+    for run in runs:
+        if "return" in run["metrics"]:
+            episodes = run["episodes"][0]
+            curves[(run["task"], run["preset"], run["method"])].append(
+                ([e["env_steps"] for e in episodes], [e["episode_return"] for e in episodes]))
+    if not curves:
+        return False
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for (task, preset, method), seeds in sorted(curves.items()):
+        length = min(len(steps) for steps, _ in seeds)
+        steps = np.array(seeds[0][0][:length])
+        returns = np.array([r[:length] for _, r in seeds], dtype=np.float64)
+        mean = returns.mean(axis=0)
+        half = 1.96 * returns.std(axis=0) / np.sqrt(len(returns))  # normal 95% CI over seeds
+        ax.plot(steps, mean, marker="o", label=f"{method} ({task}, {preset}, {len(returns)} seeds)")
+        ax.fill_between(steps, mean - half, mean + half, alpha=0.2)
+    ax.set_xlabel("online environment steps")
+    ax.set_ylabel("episode return (steps with the ball below the line)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return True
+
+
+def write_html(rows, improvement_rows, pictures: list[str], abstractions: list[str], path: Path) -> None:
+    head = "".join(f"<th>{c}</th>" for c in COLUMNS)
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(_fmt(r[c]))}</td>" for c in COLUMNS) + "</tr>" for r in rows)
+    parts = ["<!doctype html><meta charset='utf-8'><title>dsaa-bench leaderboard</title>",
+             "<style>body{font-family:sans-serif}td,th{padding:2px 8px;border-bottom:1px solid #ddd}</style>",
+             "<h1>dsaa-bench leaderboard</h1>", f"<table><tr>{head}</tr>{body}</table>"]
+    if improvement_rows:
+        parts.append("<h2>P(DSAA reaches the goal sooner)</h2><table><tr><th>task</th><th>protocol</th>"
+                     "<th>preset</th><th>baseline</th><th>P</th></tr>" + "".join(
+                         f"<tr><td>{r['task']}</td><td>{r['protocol']}</td><td>{r['preset']}</td>"
+                         f"<td>{r['baseline']}</td><td>{r['p_dsaa_better']:.2f}</td></tr>" for r in improvement_rows)
+                     + "</table>")
+    parts += [f"<h2>{html.escape(p)}</h2><img src='{html.escape(p)}'>" for p in pictures]
+    parts += [f"<h3>{html.escape(a)}</h3><img src='{html.escape(a)}' width='400'>" for a in abstractions]
+    path.write_text("\n".join(parts) + "\n")
+
+
+def build(runs_dir) -> dict:
+    """Rebuilds every export from the store under `runs_dir`; returns the table rows and file paths."""
+    runs_dir = Path(runs_dir)
+    store = ResultsStore(runs_dir)
+    try:
+        runs = store.runs()
+    finally:
+        store.close()
+    rows = table_rows(runs) if runs else []
+    improvement_rows = improvements(runs) if runs else []
+    write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md")
+    write_csv(rows, runs_dir / "leaderboard.csv")
+    pictures = [name for name, made in (("diffusion_time.png", plot_diffusion(rows, runs_dir / "diffusion_time.png")),
+                                        ("returns.png", plot_returns(runs, runs_dir / "returns.png"))) if made]
+    abstractions = sorted(str(p.relative_to(runs_dir)) for p in runs_dir.glob("abstractions/*/abstraction.png"))
+    write_html(rows, improvement_rows, pictures, abstractions, runs_dir / "leaderboard.html")
+    return {"rows": rows, "improvements": improvement_rows, "pictures": pictures, "abstractions": abstractions}
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m eval.leaderboard",
+                                     description="Rebuild the leaderboard files from a results store.")
+    parser.add_argument("--runs", default="runs", help="the --out folder of eval.run (default: runs)")
+    args = parser.parse_args(argv)
+    if not (Path(args.runs) / "results.sqlite").exists():
+        parser.error(f"no results store in {args.runs} (expected {Path(args.runs) / 'results.sqlite'})")
+    result = build(args.runs)
+    print((Path(args.runs) / "leaderboard.md").read_text(), end="")
+    print(f"wrote leaderboard.md, leaderboard.csv, leaderboard.html, {', '.join(result['pictures']) or 'no plots'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,114 @@
+"""The numbers the leaderboard reports.
+
+- Diffusion time (the paper's Table 1): the 1-based index of the first episode of a task that reaches
+  the goal. A task never solved within its `cap` episodes is censored: it scores `cap + 1` and is
+  counted as unsolved, so that a mean over tasks never hides a failure.
+- Aggregates over runs: mean and population std (what the paper reports), and the interquartile mean
+  with a 95% stratified-bootstrap confidence interval (rliable; Agarwal et al. 2021). Diffusion time
+  is lower-is-better: the IQM and its interval are of the times themselves (an order statistic does
+  not care about direction), and the probability of improvement P(X better than Y) is computed by
+  rliable on the negated times, so that rliable's higher-is-better convention holds.
+- Machado's exact diffusion time (`exact_diffusion_time`): the expected number of steps between two
+  states under a random walk that picks uniformly among the primitive actions and the options
+  available, averaged over all ordered pairs of distinct states; solved in closed form.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from rliable import library as rly
+from rliable import metrics as rly_metrics
+
+BOOTSTRAP_REPS = 2000  # rliable's default is 50k; 2k keeps a leaderboard rebuild under a second
+
+
+def diffusion_time(successes, cap: int) -> tuple[int, bool]:
+    """(1-based index of the first success, solved?) over the first `cap` episodes; unsolved: (cap + 1, False)."""
+    if cap < 1:
+        raise ValueError(f"cap must be a positive integer, got {cap!r}")
+    for index, success in enumerate(list(successes)[:cap], start=1):
+        if success:
+            return index, True
+    return cap + 1, False
+
+
+@dataclass(frozen=True)
+class Summary:
+    n: int
+    mean: float
+    std: float
+    iqm: float
+    ci_low: float
+    ci_high: float
+
+
+def summarize(scores, seed: int = 0) -> Summary:
+    """Mean, population std, IQM and its 95% stratified-bootstrap CI of one method's scores.
+
+    `scores` is [runs, tasks] (or [runs] for one task): rliable resamples runs within each task.
+    """
+    scores = np.asarray(scores, dtype=np.float64)
+    if scores.ndim == 1:
+        scores = scores[:, None]
+    if scores.size == 0:
+        raise ValueError("no scores to summarize")
+    # rliable 1.2's StratifiedBootstrap draws its indices from numpy's global generator (np.random.choice)
+    # whatever random_state says (measured: two calls with the same RandomState gave different CIs). So the
+    # global state is seeded here and restored afterwards: the interval is a function of `seed` alone.
+    saved = np.random.get_state()
+    try:
+        np.random.seed(seed)
+        with warnings.catch_warnings():  # rliable hands arch a RandomState, which arch now calls deprecated
+            warnings.simplefilter("ignore", FutureWarning)
+            point, interval = rly.get_interval_estimates(
+                {"m": scores}, lambda x: np.array([rly_metrics.aggregate_iqm(x)]), reps=BOOTSTRAP_REPS,
+                random_state=np.random.RandomState(seed))
+    finally:
+        np.random.set_state(saved)
+    return Summary(n=int(scores.size), mean=float(scores.mean()), std=float(scores.std()),
+                   iqm=float(point["m"][0]), ci_low=float(interval["m"][0, 0]), ci_high=float(interval["m"][1, 0]))
+
+
+def probability_of_improvement(times_x, times_y) -> float:
+    """P(a run of X has a lower diffusion time than a run of Y), ties counting half, averaged over tasks.
+
+    Arrays are [runs, tasks]; rliable's estimator on the negated times (higher is better there).
+    """
+    x, y = (np.asarray(t, dtype=np.float64) for t in (times_x, times_y))
+    x, y = (a[:, None] if a.ndim == 1 else a for a in (x, y))
+    return float(rly_metrics.probability_of_improvement(-x, -y))
+
+
+def exact_diffusion_time(model: np.ndarray, option_paths: list[list[list[int]]] | None = None) -> float:
+    """Machado's diffusion time of a tabular MDP, in primitive steps.
+
+    model[s, a]: the successor of a in s (-1: not available). option_paths[s]: for each option
+    available in s, the states it visits until it terminates (excluding s). The walk picks uniformly
+    among the available primitives and options; an option costs its length, and reaching the goal
+    partway through an option counts there. For each goal g the expected hitting times h solve
+    h(s) = sum_c (cost_c(s) + h(next_c(s))) / |choices(s)|, h(g) = 0.
+    """
+    n = len(model)
+    option_paths = option_paths or [[] for _ in range(n)]
+    total = 0.0
+    for goal in range(n):
+        matrix = np.eye(n)
+        cost = np.zeros(n)
+        for s in range(n):
+            if s == goal:
+                continue
+            choices = [([int(t)], 1) for t in model[s] if t >= 0]
+            choices += [(path, len(path)) for path in option_paths[s] if path]
+            for path, length in choices:
+                weight = 1.0 / len(choices)
+                if goal in path:  # reached on the way: the walk stops there
+                    cost[s] += weight * (path.index(goal) + 1)
+                else:
+                    cost[s] += weight * length
+                    matrix[s, path[-1]] -= weight
+        hitting = np.linalg.solve(matrix, cost)
+        total += hitting.sum()  # h(goal) = 0
+    return total / (n * (n - 1))

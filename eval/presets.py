@@ -1,0 +1,99 @@
+"""Budgets (`--preset quick|paper`), protocols (`--protocol fair|paper`) and default methods per task.
+
+`paper` is the paper's budgets; `quick` shrinks data, training, seeds, tasks and episodes so that any task
+finishes within 10 minutes on 2 CPU cores (bench/eval_quick.py measures it). A quick result is a smoke
+test of the pipeline, not a result: `eval.run` says so in its output and the leaderboard records the preset.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, replace
+
+import numpy as np
+
+from agents.explore import collect
+from agents.registry import default_config
+
+PRESETS = ("quick", "paper")
+PROTOCOLS = ("fair", "paper")
+
+
+@dataclass(frozen=True)
+class Budget:
+    reward_free_steps: int  # the reward-free data every method gets (the same data)
+    n_seeds: int  # pretraining seeds
+    n_tasks: int  # goal-reaching tasks (start, goal) per seed; 1 for reward maximization
+    n_episodes: int  # online episodes per task (goal reaching: the diffusion-time cap)
+    episode_steps: int  # the time limit of an online episode
+    training_scale: float = 1.0  # quick: the fraction of every method's training updates
+
+
+def is_goal_task(task: str) -> bool:
+    return task.startswith("fourrooms")
+
+
+def default_methods(task: str) -> tuple[str, ...]:
+    if is_goal_task(task):
+        return ("random", "eigenoptions", "successor_options", "contrastive", "dsaa")
+    return ("soft_q", "dsaa")
+
+
+def budget(task: str, preset: str, protocol: str) -> Budget:
+    if is_goal_task(task):
+        if preset == "paper":
+            # 200k reward-free steps, 30 goals, up to 100 episodes of 200 steps (the paper's Table 1); the
+            # authors used one pretraining seed, the fair protocol uses 5
+            return Budget(200_000, 1 if protocol == "paper" else 5, 30, 100, 200)
+        return Budget(50_000 if task == "fourrooms_grid" else 20_000, 2, 4, 20, 200, training_scale=0.3)
+    if preset == "paper":
+        # 10 seeds and 5000-step episodes (the paper's Arm2D); 100k reward-free steps (one of the paper's
+        # 10 iterations: iterative exploration is not part of eval.run yet); 20 episodes (100k online steps)
+        return Budget(100_000, 10, 1, 20, 5000)
+    return Budget(30_000, 2, 1, 3, 2000, training_scale=0.15)
+
+
+def scaled_config(name: str, task: str, scale: float):
+    """The method's default config with every training-update count multiplied by `scale`."""
+    config = default_config(name, task)
+    if config is None or scale == 1.0:
+        return config
+
+    def shrink(obj):
+        changes = {}
+        for key, value in asdict(obj).items():
+            field_value = getattr(obj, key)
+            if key in ("n_updates", "sf_updates") and isinstance(value, int):
+                changes[key] = max(50, int(value * scale))
+            elif hasattr(field_value, "__dataclass_fields__"):
+                changes[key] = shrink(field_value)
+        return replace(obj, **changes)
+
+    return shrink(config)
+
+
+def goal_tasks(task: str, protocol: str, n_tasks: int) -> list[tuple[tuple[int, int], tuple[int, int]]]:
+    """(start, goal) cells, the same for every method and seed.
+
+    paper: start (2, 2), goals drawn from the cells of a 200k-step reward-free walk (seed 0, as the
+    authors: a goal is the cell of a uniformly drawn step of the walk, never the start).
+    fair: start and goal drawn uniformly from all free cells (distinct), from a fixed generator.
+    """
+    env_layout = _layout(task)
+    rng = np.random.default_rng(20_231_214)  # fixed: every method and seed sees the same tasks
+    if protocol == "paper":
+        walk = collect("fourrooms_grid", "uniform", n_steps=200_000, seed=0).next_cells
+        walk = walk[np.any(walk != (2, 2), axis=1)]
+        picks = walk[rng.integers(len(walk), size=n_tasks)]
+        return [((2, 2), (int(r), int(c))) for r, c in picks]
+    cells = env_layout.free_cells
+    pairs = []
+    for _ in range(n_tasks):
+        start, goal = rng.choice(len(cells), size=2, replace=False)
+        pairs.append((cells[int(start)], cells[int(goal)]))
+    return pairs
+
+
+def _layout(task: str):
+    import suite
+
+    return suite.make(task).unwrapped.layout

@@ -1,0 +1,127 @@
+"""`python -m eval.run --task arm2d_hard`: the benchmark's main job.
+
+Runs every (method, seed) of a task under a protocol and preset, stores each finished run in the
+results store under `--out` (a rerun skips finished runs; Ctrl-C stops cleanly and a rerun resumes),
+then rebuilds and prints the leaderboard (`eval.leaderboard`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+from tqdm import tqdm
+
+import suite
+from agents.registry import METHODS, check_method
+from eval import leaderboard, sweep
+from eval.presets import PRESETS, PROTOCOLS, budget, default_methods, is_goal_task
+from eval.runner import make_specs
+from eval.store import ResultsStore, RunKey, StoreError
+
+DEVICES = ("cpu", "cuda")
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text!r}")
+    return value
+
+
+def _choice(valid: tuple[str, ...], what: str):
+    def parse(text: str) -> str:
+        if text not in valid:
+            raise argparse.ArgumentTypeError(f"unknown {what} {text!r}; valid {what}s: {', '.join(valid)}")
+        return text
+
+    return parse
+
+
+def parse_args(argv=None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(prog="python -m eval.run", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--task", required=True, type=_choice(suite.TASKS, "task"),
+                        help=f"one of: {', '.join(suite.TASKS)}")
+    parser.add_argument("--methods", help=f"comma-separated, from: {', '.join(METHODS)} (default: per task)")
+    parser.add_argument("--seeds", type=_positive_int, help="pretraining seeds 0..N-1 (default: the preset's)")
+    parser.add_argument("--preset", default="quick", type=_choice(PRESETS, "preset"))
+    parser.add_argument("--protocol", default="fair", type=_choice(PROTOCOLS, "protocol"))
+    parser.add_argument("--out", default="runs", help="results folder (created; default runs/)")
+    parser.add_argument("--workers", type=_positive_int, default=os.cpu_count() or 1)
+    parser.add_argument("--backend", default="local", type=_choice(sweep.BACKENDS, "backend"))
+    parser.add_argument("--ray-address", default=None, help="a Ray cluster to join (default: a local Ray)")
+    parser.add_argument("--video", action=argparse.BooleanOptionalAction, default=True,
+                        help="film the first seed's last episode per method (default: on)")
+    parser.add_argument("--device", default="cpu", type=_choice(DEVICES, "device"))
+    args = parser.parse_args(argv)
+    try:
+        args.methods = tuple(check_method(m.strip()) for m in args.methods.split(",")) if args.methods else \
+            default_methods(args.task)
+    except ValueError as error:
+        parser.error(str(error))
+    if args.device == "cuda":
+        parser.error("--device cuda: the agents run on the CPU only in this release (their networks are small)")
+    if os.path.exists(args.out) and not os.path.isdir(args.out):
+        parser.error(f"--out {args.out} is a file; it must be a directory")
+    return args
+
+
+def main(argv=None) -> int:
+    args = parse_args(argv)
+    plan = budget(args.task, args.preset, args.protocol)
+    n_seeds = args.seeds or plan.n_seeds
+    specs = make_specs(args.task, args.methods, list(range(n_seeds)), args.protocol, args.preset, plan, args.out,
+                       args.video)
+    try:
+        store = ResultsStore(args.out)
+    except (StoreError, ValueError) as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    keys = {id(s): RunKey(s["task"], s["protocol"], s["preset"], s["method"], s["seed"], s["config_hash"])
+            for s in specs}
+    todo = [s for s in specs if not store.has(keys[id(s)])]
+    kind = "goals" if is_goal_task(args.task) else "episodes"
+    print(f"{args.task}: {len(specs)} runs ({', '.join(args.methods)} x {n_seeds} seeds), preset {args.preset}, "
+          f"protocol {args.protocol}; {len(specs) - len(todo)} already in {store.path}")
+    if args.preset == "quick":
+        print("quick preset: small budgets and few seeds, a check of the pipeline and not a result; "
+              "use --preset paper for the paper's budgets")
+    start = time.perf_counter()
+    bar = tqdm(total=len(todo), desc="runs", unit="run", disable=None)
+
+    def on_result(spec, record):
+        store.put(keys[id(spec)], record)
+        bar.update()
+        bar.set_postfix_str(f"{spec['method']} seed {spec['seed']} ({record['wall_seconds']:.0f} s)")
+
+    def run_bar(spec):
+        total = len(spec["tasks"]) if is_goal_task(args.task) else 1
+        return tqdm(total=total, desc=f"  {spec['method']} seed {spec['seed']}", unit=kind[:-1], leave=False,
+                    disable=None)
+
+    try:
+        sweep.run(todo, args.backend, min(args.workers, max(1, len(todo))), args.ray_address, on_result, run_bar)
+    except KeyboardInterrupt:
+        bar.close()
+        store.close()
+        print("\nstopped; finished runs are stored, rerun the same command to resume", file=sys.stderr)
+        return 130
+    bar.close()
+    store.close()
+    result = leaderboard.build(args.out)
+    print(f"\n{len(todo)} runs in {time.perf_counter() - start:.0f} s")
+    print((Path(args.out) / "leaderboard.md").read_text(), end="")
+    print(f"wrote {args.out}/leaderboard.md, .csv, .html, {', '.join(result['pictures'])}"
+          + (f", {len(result['abstractions'])} abstraction pictures" if result["abstractions"] else "")
+          + (f", videos in {args.out}/videos" if args.video else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

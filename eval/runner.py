@@ -1,0 +1,136 @@
+"""One run: (task, method, seed) under a protocol and preset -> one record for the results store.
+
+`execute(spec)` is a plain function of a JSON-friendly spec, so that a process pool and Ray run the
+same code and return the same record; only the driver writes the store. Per run: the seed's reward-free
+data (the same for every method), `pretrain`, then `solve` on every task of the protocol.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import platform
+import subprocess
+import time
+from dataclasses import asdict, is_dataclass
+from importlib import metadata
+from pathlib import Path
+
+import torch
+
+import suite
+from agents.abstraction import picture_abstraction
+from agents.base import Method
+from agents.registry import make_method
+from eval.metrics import diffusion_time
+from eval.presets import Budget, goal_tasks, is_goal_task, scaled_config
+from eval.video import LastEpisodeRecorder
+
+PACKAGES = ("dsaa-bench", "mujoco", "torch", "dm-control", "gymnasium", "numpy")
+
+
+def config_json(config) -> dict:
+    return json.loads(json.dumps(asdict(config) if is_dataclass(config) else {}, default=str))
+
+
+def config_hash(payload: dict) -> str:
+    return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()[:12]
+
+
+def make_specs(task: str, methods, seeds, protocol: str, preset: str, budget: Budget, out: str,
+               video: bool) -> list[dict]:
+    """One spec per (method, seed); the goal tasks are fixed by the protocol, not the seed."""
+    tasks = goal_tasks(task, protocol, budget.n_tasks) if is_goal_task(task) else [None]
+    specs = []
+    for method in methods:
+        config = config_json(scaled_config(method, task, budget.training_scale))
+        payload = {"budget": asdict(budget), "config": config, "tasks": tasks}
+        for seed in seeds:
+            specs.append({"task": task, "method": method, "seed": int(seed), "protocol": protocol, "preset": preset,
+                          "budget": asdict(budget), "tasks": tasks, "config": config,
+                          "config_hash": config_hash(payload), "out": out,
+                          "video": bool(video and seed == seeds[0])})
+    return specs
+
+
+def provenance(task: str) -> dict:
+    versions = {}
+    for package in PACKAGES:
+        try:
+            versions[package] = metadata.version(package)
+        except metadata.PackageNotFoundError:
+            versions[package] = None
+    try:
+        commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True,
+                                cwd=Path(__file__).resolve().parent).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        commit = None
+    env_id = suite.gym_id(task)
+    return {"versions": versions, "env_id": env_id, "env_version": env_id.rsplit("-v", 1)[-1],
+            "git_commit": commit, "python": platform.python_version(), "machine": platform.machine()}
+
+
+def execute(spec: dict, progress=None) -> dict:
+    """Runs one spec to its end; returns the record (metrics, per-episode logs, config, provenance)."""
+    torch.set_num_threads(1)  # one core per run: sweeps scale by workers, not by threads
+    start = time.perf_counter()
+    task, budget = spec["task"], Budget(**spec["budget"])
+    config = scaled_config(spec["method"], task, budget.training_scale)
+    data = Method.explore(task, budget.reward_free_steps, seed=spec["seed"])
+    # goal reaching ends at the goal; reward maximization runs whole episodes earning 1 per step below the
+    # line (the paper's Arm2D reward), so its return measures how soon and how stably the ball got there
+    env_kwargs = {"max_episode_steps": budget.episode_steps, "terminate_on_success": is_goal_task(task)}
+    env = suite.make(task, **env_kwargs)
+    method = make_method(spec["method"], task, data.obs_space, int(env.action_space.n), spec["seed"], config)
+    summary = method.pretrain(data)
+    episodes, metrics = [], {}
+    last_env = env
+    if spec["video"]:  # the first seed films its last episode: the final policy
+        last_env = LastEpisodeRecorder(suite.make(task, **env_kwargs, render_mode="rgb_array"), budget.n_episodes - 1)
+    if is_goal_task(task):
+        times, solved = [], []
+        for index, (start_cell, goal) in enumerate(spec["tasks"]):
+            options = {"start": tuple(start_cell), "goal": tuple(goal)}
+            run_env = last_env if index == len(spec["tasks"]) - 1 else env
+            records = method.solve(run_env, budget.n_episodes, options, seed=spec["seed"] * 1000 + index)
+            value, ok = diffusion_time([r.success for r in records], budget.n_episodes)
+            times.append(value)
+            solved.append(ok)
+            episodes.append([vars(r) for r in records])
+            if progress:
+                progress()
+        metrics = {"diffusion_time": times, "solved": solved}
+    else:
+        records = method.solve(last_env, budget.n_episodes, None, seed=spec["seed"])
+        episodes.append([vars(r) for r in records])
+        returns = [r.episode_return for r in records]
+        first = next((r.env_steps for r in records if r.success), None)
+        metrics = {"return": returns, "final_return": returns[-1], "steps_to_first_success": first}
+        if progress:
+            progress()
+    artifacts = _artifacts(spec, method, last_env) if spec["video"] else {}
+    return {"metrics": metrics, "episodes": episodes, "config": spec["config"],
+            "provenance": {**provenance(task), "artifacts": artifacts,
+                           "pretrain": {k: v for k, v in summary.items() if _jsonable(v)}},
+            "wall_seconds": time.perf_counter() - start}
+
+
+def _jsonable(value) -> bool:
+    try:
+        json.dumps(value)
+        return True
+    except TypeError:
+        return False
+
+
+def _artifacts(spec: dict, method, recorder) -> dict:
+    """The first seed's video of its last episode and, for DSAA, its abstraction picture."""
+    out = Path(spec["out"])
+    name = f"{spec['task']}_{spec['protocol']}_{spec['preset']}_{spec['method']}"
+    artifacts = {"video": str(recorder.write(out / "videos" / f"{name}.mp4"))}
+    if getattr(method, "abstraction", None) is not None:
+        folder = out / "abstractions" / name
+        picture_abstraction(method.abstraction, method.graph, spec["task"], "proprio", "uniform",
+                            f"{spec['task']}, {spec['method']}, seed {spec['seed']}", folder)
+        artifacts["abstraction"] = str(folder / "abstraction.png")
+    return artifacts

@@ -1,0 +1,271 @@
+"""eval: metrics against closed forms and rliable, the results store, and `python -m eval.run` end to end."""
+
+import csv
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import textwrap
+import time
+
+import numpy as np
+import pytest
+from rliable import metrics as rly_metrics
+from scipy import stats
+
+import eval.run as eval_run
+from eval import leaderboard
+from eval.metrics import diffusion_time, exact_diffusion_time, probability_of_improvement, summarize
+from eval.presets import Budget, goal_tasks, scaled_config
+from eval.store import ResultsStore, RunKey, StoreError
+
+TINY = Budget(reward_free_steps=3000, n_seeds=1, n_tasks=2, n_episodes=3, episode_steps=40, training_scale=0.01)
+
+
+# ---------------------------------------------------------------------------- metrics
+
+
+def test_diffusion_time_is_the_first_success_and_censors_at_the_cap():
+    assert diffusion_time([False, False, True, True], cap=10) == (3, True)
+    assert diffusion_time([True], cap=1) == (1, True)
+    assert diffusion_time([False] * 5, cap=5) == (6, False)
+    assert diffusion_time([False, False, True], cap=2) == (3, False)  # a success after the cap does not count
+    with pytest.raises(ValueError, match="cap"):
+        diffusion_time([True], cap=0)
+
+
+def test_summary_matches_rliable_and_scipy_on_fixed_scores():
+    scores = np.array([[1, 2, 3, 4], [5, 6, 7, 100], [2, 2, 2, 2]], dtype=float)
+    summary = summarize(scores)
+    assert summary.n == 12 and summary.mean == pytest.approx(scores.mean())
+    assert summary.std == pytest.approx(scores.std())  # population std, as the paper
+    assert summary.iqm == pytest.approx(rly_metrics.aggregate_iqm(scores))
+    assert summary.iqm == pytest.approx(stats.trim_mean(scores.ravel(), 0.25))
+    assert summary.ci_low <= summary.iqm <= summary.ci_high
+    assert summarize(scores) == summary  # the bootstrap is seeded
+
+
+def test_probability_of_improvement_counts_lower_times_as_better():
+    assert probability_of_improvement([1, 1, 1], [5, 5, 5]) == pytest.approx(1.0)
+    assert probability_of_improvement([5, 5], [1, 1]) == pytest.approx(0.0)
+    assert probability_of_improvement([2, 2], [2, 2]) == pytest.approx(0.5)
+
+
+def test_exact_diffusion_time_of_a_hand_solved_chain():
+    # states 0 - 1 - 2 on a path; a random walk over the moves available (two actions, -1 = not available)
+    model = np.array([[1, -1], [0, 2], [1, -1]])
+    # hitting times by hand: to 2 from 0 is 4 and from 1 is 3 (and symmetrically to 0); to 1 from 0 or 2 is 1
+    assert exact_diffusion_time(model) == pytest.approx((1 + 4 + 3 + 3 + 4 + 1) / 6)
+    # an option from 0 straight to 2 (through 1): from 0 the walk picks the move or the option, each half the time
+    with_option = [[[1, 2]], [], []]
+    # to 2: h0 = (1 + h1)/2 + 2/2, h1 = 1 + h0/2  ->  h0 = 8/3, h1 = 7/3; to 1 and to 0 the option is no faster
+    expected = (1 + 8 / 3 + 3 + 7 / 3 + 4 + 1) / 6
+    assert exact_diffusion_time(model, with_option) == pytest.approx(expected)
+
+
+# ---------------------------------------------------------------------------- the store
+
+KEY = RunKey("fourrooms_grid", "fair", "quick", "random", 0, "abc")
+RECORD = {"metrics": {"diffusion_time": [1]}, "episodes": [[]], "config": {}, "provenance": {}, "wall_seconds": 1.0}
+
+
+def test_store_round_trip_and_no_duplicates(tmp_path):
+    store = ResultsStore(tmp_path)
+    assert not store.has(KEY)
+    store.put(KEY, RECORD)
+    store.put(KEY, RECORD)
+    assert store.has(KEY) and len(store.runs()) == 1
+    assert store.runs()[0]["metrics"] == RECORD["metrics"]
+    assert store._db.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+    store.close()
+
+
+def test_store_refuses_another_schema_version_and_leaves_it_untouched(tmp_path):
+    store = ResultsStore(tmp_path)
+    store.put(KEY, RECORD)
+    with store._db:
+        store._db.execute("UPDATE meta SET value = '99' WHERE key = 'schema_version'")
+    store._db.execute("PRAGMA wal_checkpoint(TRUNCATE)")
+    store.close()
+    before = (tmp_path / "results.sqlite").read_bytes()
+    with pytest.raises(StoreError, match="schema version 99"):
+        ResultsStore(tmp_path)
+    assert (tmp_path / "results.sqlite").read_bytes() == before
+
+
+def test_store_refuses_a_corrupt_file_and_leaves_it_untouched(tmp_path):
+    (tmp_path / "results.sqlite").write_bytes(b"not a database, just bytes" * 100)
+    with pytest.raises(StoreError, match="left untouched"):
+        ResultsStore(tmp_path)
+    assert (tmp_path / "results.sqlite").read_bytes() == b"not a database, just bytes" * 100
+
+
+def test_store_out_that_is_a_file_is_an_error(tmp_path):
+    path = tmp_path / "file"
+    path.write_text("x")
+    with pytest.raises(ValueError, match="is a file"):
+        ResultsStore(path)
+
+
+# ---------------------------------------------------------------------------- presets and protocols
+
+
+def test_protocols_fix_the_tasks_for_every_method_and_seed():
+    paper = goal_tasks("fourrooms_grid", "paper", 30)
+    assert len(paper) == 30 and all(start == (2, 2) and goal != (2, 2) for start, goal in paper)
+    fair = goal_tasks("fourrooms_grid", "fair", 10)
+    assert fair == goal_tasks("fourrooms_grid", "fair", 10) and len({s for s, _ in fair}) > 1
+    assert all(start != goal for start, goal in fair)
+
+
+def test_quick_preset_scales_every_training_budget():
+    full, quick = scaled_config("dsaa", "fourrooms_grid", 1.0), scaled_config("dsaa", "fourrooms_grid", 0.3)
+    assert quick.abstraction.n_updates == int(full.abstraction.n_updates * 0.3)
+    assert quick.options.n_updates == int(full.options.n_updates * 0.3)
+    eigen = scaled_config("eigenoptions", "fourrooms", 0.5)
+    assert eigen.laplacian.n_updates == 1500 and eigen.agent.feature_options.n_updates == 1000
+
+
+# ---------------------------------------------------------------------------- eval.run
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--task", "nope"], "valid tasks: fourrooms_grid"),
+    (["--task", "fourrooms_grid", "--methods", "random,bogus"], "valid methods: random"),
+    (["--task", "fourrooms_grid", "--preset", "huge"], "valid presets: quick, paper"),
+    (["--task", "fourrooms_grid", "--protocol", "x"], "valid protocols: fair, paper"),
+    (["--task", "fourrooms_grid", "--seeds", "0"], "positive integer"),
+    (["--task", "fourrooms_grid", "--workers", "-1"], "positive integer"),
+])
+def test_bad_arguments_are_clear_errors(argv, message, capsys):
+    with pytest.raises(SystemExit):
+        eval_run.parse_args(argv)
+    assert message in capsys.readouterr().err
+
+
+def test_out_that_is_a_file_is_a_clear_error(tmp_path, capsys):
+    path = tmp_path / "file"
+    path.write_text("x")
+    with pytest.raises(SystemExit):
+        eval_run.parse_args(["--task", "fourrooms_grid", "--out", str(path)])
+    assert "is a file" in capsys.readouterr().err
+
+
+@pytest.fixture
+def tiny_budget(monkeypatch):
+    monkeypatch.setattr(eval_run, "budget", lambda task, preset, protocol: TINY)
+
+
+@pytest.mark.slow
+def test_quick_run_writes_every_file_and_a_rerun_skips_finished_runs(tmp_path, tiny_budget, capsys):
+    out = tmp_path / "runs"
+    argv = ["--task", "fourrooms_grid", "--out", str(out), "--workers", "1"]
+    assert eval_run.main(argv) == 0
+    printed = capsys.readouterr().out
+    assert "quick preset" in printed and "| fourrooms_grid | fair | quick | dsaa | diffusion_time |" in printed
+    for name in ("results.sqlite", "leaderboard.md", "leaderboard.csv", "leaderboard.html", "diffusion_time.png"):
+        assert (out / name).is_file(), name
+    methods = ("random", "eigenoptions", "successor_options", "contrastive", "dsaa")
+    for method in methods:
+        assert (out / "videos" / f"fourrooms_grid_fair_quick_{method}.mp4").stat().st_size > 0
+    assert (out / "abstractions" / "fourrooms_grid_fair_quick_dsaa" / "abstraction.png").is_file()
+    with (out / "leaderboard.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    assert [r["method"] for r in rows] == list(methods)
+    assert list(rows[0]) == list(leaderboard.COLUMNS)
+    runs = ResultsStore(out).runs()
+    assert len(runs) == 5
+    assert {"mujoco", "torch", "dm-control", "gymnasium"} <= set(runs[0]["provenance"]["versions"])
+    assert runs[0]["provenance"]["env_id"] == "dsaa/FourRoomsGrid-v0"
+    assert eval_run.main(argv) == 0  # again: everything is already there
+    assert "5 already in" in capsys.readouterr().out and len(ResultsStore(out).runs()) == 5
+
+
+_KILLABLE = """
+import sys
+import eval.run as r
+from eval.presets import Budget
+r.budget = lambda *a: Budget(**{budget!r})
+sys.exit(r.main({argv!r}))
+"""
+
+
+def _run_tiny(out, methods, wait_for_runs=None):
+    from dataclasses import asdict
+
+    argv = ["--task", "fourrooms_grid", "--methods", methods, "--seeds", "2", "--out", str(out), "--workers", "1",
+            "--no-video"]
+    code = textwrap.dedent(_KILLABLE.format(budget=asdict(TINY), argv=argv))
+    process = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    if wait_for_runs is None:
+        assert process.wait(timeout=600) == 0, process.stderr.read().decode()
+        return
+    deadline = time.time() + 600
+    while time.time() < deadline:  # kill -9 as soon as some but not all runs are stored
+        if (out / "results.sqlite").exists():
+            try:
+                with sqlite3.connect(out / "results.sqlite") as db:
+                    if db.execute("SELECT COUNT(*) FROM runs").fetchone()[0] >= wait_for_runs:
+                        break
+            except sqlite3.OperationalError:
+                pass
+        time.sleep(0.05)
+    os.kill(process.pid, signal.SIGKILL)
+    process.wait()
+
+
+@pytest.mark.slow
+def test_a_sweep_killed_midway_resumes_to_the_same_table(tmp_path):
+    methods = "random,eigenoptions,successor_options"
+    _run_tiny(tmp_path / "whole", methods)
+    _run_tiny(tmp_path / "killed", methods, wait_for_runs=2)
+    stored = len(ResultsStore(tmp_path / "killed").runs())
+    assert 2 <= stored < 6
+    _run_tiny(tmp_path / "killed", methods)
+    assert len(ResultsStore(tmp_path / "killed").runs()) == 6  # no duplicates
+    assert (tmp_path / "killed" / "leaderboard.csv").read_text() == (tmp_path / "whole" / "leaderboard.csv").read_text()
+
+
+def test_leaderboard_cli_rebuilds_from_the_store(tmp_path, capsys):
+    store = ResultsStore(tmp_path)
+    for seed, times in enumerate(([1, 3], [2, 21])):
+        store.put(RunKey("fourrooms_grid", "fair", "quick", "random", seed, "h"),
+                  {**RECORD, "metrics": {"diffusion_time": times, "solved": [t <= 20 for t in times]}})
+    store.close()
+    assert leaderboard.main(["--runs", str(tmp_path)]) == 0
+    text = (tmp_path / "leaderboard.md").read_text()
+    assert "| fourrooms_grid | fair | quick | random | diffusion_time | 4 | 6.75 |" in text
+    assert text.count("\n") >= 3 and "| 1 |" in text  # one unsolved task, counted
+    with pytest.raises(SystemExit):
+        leaderboard.main(["--runs", str(tmp_path / "empty")])
+    assert "no results store" in capsys.readouterr().err
+
+
+def test_the_bootstrap_depends_on_its_seed_alone_and_leaves_numpy_global_state_alone():
+    scores = np.arange(20, dtype=float).reshape(5, 4)
+    np.random.seed(123)
+    before = np.random.get_state()[1].copy()
+    first = summarize(scores, seed=1)
+    assert np.array_equal(np.random.get_state()[1], before)
+    np.random.seed(999)  # another global state: the same interval
+    assert summarize(scores, seed=1) == first
+
+
+@pytest.mark.slow
+def test_ray_backend_gives_the_same_records_as_the_local_pool(tmp_path):
+    pytest.importorskip("ray")
+    from eval import sweep
+    from eval.runner import make_specs
+
+    specs = make_specs("fourrooms_grid", ["random", "eigenoptions"], [0, 1], "fair", "quick", TINY, str(tmp_path),
+                       False)
+    results = {}
+    for backend in ("local", "ray"):
+        got = {}
+        sweep.run(specs, backend, 2, None, lambda s, r, got=got: got.__setitem__((s["method"], s["seed"]), r))
+        results[backend] = got
+    assert set(results["ray"]) == set(results["local"]) == {(m, s) for m in ("random", "eigenoptions") for s in (0, 1)}
+    for key, record in results["local"].items():
+        assert results["ray"][key]["metrics"] == record["metrics"]
+        assert results["ray"][key]["episodes"] == record["episodes"]
