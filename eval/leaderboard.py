@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from agents.registry import METHODS
 from eval.metrics import probability_of_improvement, summarize
 from eval.store import ResultsStore
 
@@ -53,8 +54,6 @@ def table_rows(runs: list[dict]) -> list[dict]:
 
 
 def _order(item):
-    from agents.registry import METHODS
-
     (task, protocol, preset, method), _ = item
     return (task, protocol, preset, METHODS.index(method) if method in METHODS else len(METHODS), method)
 

@@ -11,6 +11,7 @@ from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
+import suite
 from agents.explore import collect
 from agents.registry import default_config
 
@@ -78,7 +79,7 @@ def goal_tasks(task: str, protocol: str, n_tasks: int) -> list[tuple[tuple[int, 
     authors: a goal is the cell of a uniformly drawn step of the walk, never the start).
     fair: start and goal drawn uniformly from all free cells (distinct), from a fixed generator.
     """
-    env_layout = _layout(task)
+    env_layout = suite.make(task).unwrapped.layout
     rng = np.random.default_rng(20_231_214)  # fixed: every method and seed sees the same tasks
     if protocol == "paper":
         walk = collect("fourrooms_grid", "uniform", n_steps=200_000, seed=0).next_cells
@@ -91,9 +92,3 @@ def goal_tasks(task: str, protocol: str, n_tasks: int) -> list[tuple[tuple[int, 
         start, goal = rng.choice(len(cells), size=2, replace=False)
         pairs.append((cells[int(start)], cells[int(goal)]))
     return pairs
-
-
-def _layout(task: str):
-    import suite
-
-    return suite.make(task).unwrapped.layout

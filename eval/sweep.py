@@ -48,6 +48,7 @@ def run_ray(specs: list[dict], address: str | None, on_result: Callable[[dict, d
     started_here = not ray.is_initialized()
     if started_here:
         ray.init(address=address, include_dashboard=False, log_to_driver=False, configure_logging=False)
+    pending = {}
     try:
         remote = ray.remote(num_cpus=1)(execute)
         pending = {remote.remote(spec): spec for spec in specs}
@@ -55,8 +56,8 @@ def run_ray(specs: list[dict], address: str | None, on_result: Callable[[dict, d
             done, _ = ray.wait(list(pending), num_returns=1)
             for ref in done:
                 on_result(pending.pop(ref), ray.get(ref))
-    except BaseException:
-        for ref in list(locals().get("pending", {})):
+    except BaseException:  # Ctrl-C or a failed run: cancel what is still out, then re-raise
+        for ref in pending:
             ray.cancel(ref, force=True)
         raise
     finally:
