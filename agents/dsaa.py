@@ -180,7 +180,8 @@ class DSAAGoalAgent(DSAA):
         """
         self._require_pretrained()
         learner = SoftQLearner(self.obs_space, self.n_actions, self.config.goal_learner, seed=seed)
-        return run_episodes(env, n_episodes, reset_options, seed, lambda obs, info: self._episode(env, obs, info, learner))
+        return run_episodes(env, n_episodes, reset_options, seed,
+                            lambda obs, info: self._episode(env, obs, info, learner))
 
     def _episode(self, env, obs, info, learner: SoftQLearner) -> EpisodeRecord:
         goal_state = self.assign(info["goal_obs"])
@@ -314,7 +315,8 @@ def iterative_dsaa(task: str, n_iterations: int, steps_per_iteration: int, confi
                    obs_type: str = "proprio"):
     """Iterative DSAA: uniform data first, then each iteration's options explore for the next dataset.
 
-    Returns the last agent (a goal agent on FourRooms, a reward agent on the arms) and, per iteration, the dataset's coverage and the abstraction's shape.
+    Returns the last agent (a goal agent on FourRooms, a reward agent on the arms) and, per iteration,
+    the dataset's coverage and the abstraction's shape.
     """
     env = suite.make(task, obs_type=obs_type)
     data = collect(task, "uniform", n_steps=steps_per_iteration, seed=seed, obs_type=obs_type)

@@ -49,7 +49,7 @@ class FeatureOptions:
             self.net = make_encoder(obs_space, config.soft_q.hidden, n_options * n_actions)
         self.target = copy.deepcopy(self.net).requires_grad_(False)
         self.optimizer = torch.optim.Adam(self.net.parameters(), lr=config.soft_q.lr)
-        self.buffer = ReplayBuffer(max(1, config.soft_q.buffer_size))
+        self.buffer: ReplayBuffer | None = None  # fit() fills it with the whole dataset
         self.rng = np.random.default_rng(seed)
         self.generator = torch.Generator().manual_seed(seed)
         self.scale = np.ones(n_options, np.float32)

@@ -21,11 +21,12 @@ a choice of its own index, runs until it terminates, and `EpisodeRecord.options_
 from __future__ import annotations
 
 import abc
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from agents.base import EpisodeRecord, Method, run_episodes
+from agents.dsaa import DSAAConfig
 from agents.feature_options import FeatureOptionConfig, FeatureOptions
 from agents.smdp import run_option
 from agents.soft_q import SoftQConfig, SoftQLearner
@@ -43,10 +44,9 @@ class OptionAgentConfig:
     option_gamma: float = 0.99  # value iteration of the option policies (this project)
     max_option_steps: int = 100  # an option's step cap: the same as DSAA's options (authors' config)
     representation: str = "auto"  # auto: tabular when the data has few distinct observations
-    # the neural agent over primitives + options: DSAA's goal learner (agents.dsaa), so both learn alike
-    learner: SoftQConfig = field(default_factory=lambda: SoftQConfig(hidden=(128, 128), alpha=0.01, batch_size=64,
-                                                                     learning_starts=32, buffer_size=20_000,
-                                                                     gamma=0.99))
+    # the neural agent over primitives + options: DSAA's goal learner (agents.dsaa), so both learn alike,
+    # with this agent's discount of 0.99 (the tabular agent's) in place of the goal learner's 0.95
+    learner: SoftQConfig = field(default_factory=lambda: replace(DSAAConfig().goal_learner, gamma=0.99))
     feature_options: FeatureOptionConfig = field(default_factory=FeatureOptionConfig)
 
     def __post_init__(self):
