@@ -175,6 +175,7 @@ class PotentialOptionsMethod(Method):
         super().__init__(obs_space, n_actions, seed)
         self.config = config
         self.option_set: TabularOptionSet | FeatureOptions | None = None
+        self.model: np.ndarray | None = None
 
     @abc.abstractmethod
     def tabular_potentials(self, dataset, index: StateIndex, states, next_states) -> np.ndarray:
@@ -195,6 +196,7 @@ class PotentialOptionsMethod(Method):
             options = [option_by_value_iteration(model, potential_reward(model, p), self.config.option_gamma)
                        for p in potentials]
             self.option_set = TabularOptionSet(index, options)
+            self.model = model  # the empirical transition model, kept for exact diffusion times
             return {"representation": "tabular", "states": len(index), "options": len(options),
                     "option_states": [int(np.sum(~o.terminates)) for o in options]}
         potential = self.learned_potentials(dataset)

@@ -113,3 +113,19 @@ def potential_reward(model: np.ndarray, potential: np.ndarray) -> np.ndarray:
     """reward[s, a] = potential[s'] - potential[s] for the model's successor s' (0 where untried)."""
     successor = np.where(model >= 0, model, np.arange(len(model))[:, None])
     return potential[successor] - potential[:, None]
+
+
+def option_paths(model: np.ndarray, options: list[TabularOption], max_steps: int) -> list[list[list[int]]]:
+    """For each state, the states each option visits from there (the start excluded) until it terminates,
+    after `max_steps` steps, or where the model does not know its action's successor; options that
+    terminate in a state are not available there and give no path."""
+    paths: list[list[list[int]]] = [[] for _ in range(len(model))]
+    for option in options:
+        for start in range(len(model)):
+            state, path = start, []
+            while not option.stops(state) and len(path) < max_steps and model[state, option.act(state)] >= 0:
+                state = int(model[state, option.act(state)])
+                path.append(state)
+            if path:
+                paths[start].append(path)
+    return paths

@@ -3,7 +3,9 @@
 Writes, under the runs folder: leaderboard.md, leaderboard.csv, leaderboard.html (a static page with
 the plots), diffusion_time.png (IQM and 95% CI per method) for goal-reaching tasks and returns.png
 (return against environment steps, mean and 95% CI over seeds) for reward maximization. Every number
-comes from the store; rebuilding from the same store gives the same files.
+comes from the store; rebuilding from the same store gives the same files. The metric rows are
+diffusion_time (final_return on the arms) and, for methods whose options are tables (random's are
+none), Machado's exact_diffusion_time in primitive steps.
 """
 
 from __future__ import annotations
@@ -32,7 +34,7 @@ def _groups(runs: list[dict]) -> dict:
 
 
 def _scores(runs: list[dict]) -> tuple[str, np.ndarray, int]:
-    """(metric, [seeds, tasks] scores, unsolved count) of one group's runs."""
+    """(metric, [seeds, tasks] scores, unsolved count) of one group's headline metric."""
     if "diffusion_time" in runs[0]["metrics"]:
         times = np.array([run["metrics"]["diffusion_time"] for run in runs], dtype=np.float64)
         unsolved = int(sum(not ok for run in runs for ok in run["metrics"]["solved"]))
@@ -42,14 +44,22 @@ def _scores(runs: list[dict]) -> tuple[str, np.ndarray, int]:
     return "final_return", finals, unsolved
 
 
+def _all_scores(runs: list[dict]):
+    """The headline metric, then Machado's exact diffusion time where every run of the group has one."""
+    yield _scores(runs)
+    exact = [run["metrics"].get("exact_diffusion_time") for run in runs]
+    if all(value is not None for value in exact):
+        yield "exact_diffusion_time", np.array(exact, dtype=np.float64)[:, None], 0
+
+
 def table_rows(runs: list[dict]) -> list[dict]:
     rows = []
     for (task, protocol, preset, method), group in sorted(_groups(runs).items(), key=_order):
-        metric, scores, unsolved = _scores(group)
-        summary = summarize(scores)
-        rows.append({"task": task, "protocol": protocol, "preset": preset, "method": method, "metric": metric,
-                     "n": summary.n, "mean": summary.mean, "std": summary.std, "iqm": summary.iqm,
-                     "ci_low": summary.ci_low, "ci_high": summary.ci_high, "unsolved": unsolved})
+        for metric, scores, unsolved in _all_scores(group):
+            summary = summarize(scores)
+            rows.append({"task": task, "protocol": protocol, "preset": preset, "method": method, "metric": metric,
+                         "n": summary.n, "mean": summary.mean, "std": summary.std, "iqm": summary.iqm,
+                         "ci_low": summary.ci_low, "ci_high": summary.ci_high, "unsolved": unsolved})
     return rows
 
 

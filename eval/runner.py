@@ -17,12 +17,16 @@ from importlib import metadata
 from pathlib import Path
 
 import torch
+from threadpoolctl import threadpool_limits
 
 import suite
 from agents.abstraction import picture_abstraction
 from agents.base import Method
 from agents.registry import make_method
-from eval.metrics import diffusion_time
+from agents.option_agent import TabularOptionSet
+from agents.random_agent import RandomAgent
+from agents.tabular import StateIndex, fits_tabular, option_paths, transition_model
+from eval.metrics import diffusion_time, exact_diffusion_time
 from eval.presets import Budget, goal_tasks, is_goal_task, scaled_config
 from eval.video import LastEpisodeRecorder
 
@@ -71,8 +75,18 @@ def provenance(task: str) -> dict:
 
 
 def execute(spec: dict, progress=None) -> dict:
-    """Runs one spec to its end; returns the record (metrics, per-episode logs, config, provenance)."""
-    torch.set_num_threads(1)  # one core per run: sweeps scale by workers, not by threads
+    """Runs one spec to its end; returns the record (metrics, per-episode logs, config, provenance).
+
+    One thread per run, for torch and for numpy's BLAS alike: sweeps scale by workers, and a record must
+    not depend on where it ran (with Ray's one-thread workers beside a pool's many-thread BLAS, the exact
+    diffusion time's linear solves differed in the last bits; measured).
+    """
+    torch.set_num_threads(1)
+    with threadpool_limits(limits=1):
+        return _execute(spec, progress)
+
+
+def _execute(spec: dict, progress) -> dict:
     start = time.perf_counter()
     task, budget = spec["task"], Budget(**spec["budget"])
     config = scaled_config(spec["method"], task, budget.training_scale)
@@ -99,7 +113,7 @@ def execute(spec: dict, progress=None) -> dict:
             episodes.append([vars(r) for r in records])
             if progress:
                 progress()
-        metrics = {"diffusion_time": times, "solved": solved}
+        metrics = {"diffusion_time": times, "solved": solved, "exact_diffusion_time": exact_diffusion(method, data)}
     else:
         records = method.solve(last_env, budget.n_episodes, None, seed=spec["seed"])
         episodes.append([vars(r) for r in records])
@@ -113,6 +127,25 @@ def execute(spec: dict, progress=None) -> dict:
             "provenance": {**provenance(task), "artifacts": artifacts,
                            "pretrain": {k: v for k, v in summary.items() if _jsonable(v)}},
             "wall_seconds": time.perf_counter() - start}
+
+
+def exact_diffusion(method, dataset) -> float | None:
+    """Machado's exact diffusion time of a method's primitives plus options, where both are tables.
+
+    The random walk uses the empirical model of the reward-free data. `random` has primitives only;
+    methods with tabular options (eigenoptions, successor options on fourrooms_grid) add theirs. Methods
+    with learned, stochastic options (DSAA, the neural variants) or none (soft Q, contrastive) get None.
+    """
+    option_set = getattr(method, "option_set", None)
+    if isinstance(option_set, TabularOptionSet):
+        paths = option_paths(method.model, option_set.options, method.config.max_option_steps)
+        return float(exact_diffusion_time(method.model, paths))
+    if isinstance(method, RandomAgent) and fits_tabular(dataset):
+        index = StateIndex.from_dataset(dataset)
+        model = transition_model(index.many(dataset.obs), dataset.actions, index.many(dataset.next_obs), len(index),
+                                 method.n_actions)
+        return float(exact_diffusion_time(model))
+    return None
 
 
 def _jsonable(value) -> bool:

@@ -305,3 +305,14 @@ def test_learned_options_on_the_point_mass_run_and_stop(name):
     records = method.solve(suite.make("fourrooms"), 2, {"start": (2, 2), "goal": (15, 15)}, seed=0)
     assert sum(r.options_run for r in records) > 0
     assert sum(r.option_successes for r in records) > 0  # some options stopped on their own
+
+
+def test_option_paths_follow_the_policy_until_termination():
+    from agents.tabular import option_paths
+
+    model = np.array([[0, 1], [0, 2], [1, 3], [2, 4], [3, 4]])
+    potential = np.array([0.0, 1.0, 2.0, 3.0, 2.5])
+    option = option_by_value_iteration(model, potential_reward(model, potential), gamma=0.9)
+    paths = option_paths(model, [option], max_steps=10)
+    assert paths[0] == [[1, 2, 3]] and paths[4] == [[3]] and paths[3] == []  # it terminates in 3
+    assert option_paths(model, [option], max_steps=2)[0] == [[1, 2]]

@@ -52,6 +52,29 @@ def test_probability_of_improvement_counts_lower_times_as_better():
     assert probability_of_improvement([2, 2], [2, 2]) == pytest.approx(0.5)
 
 
+def test_exact_diffusion_of_a_run_uses_the_datas_model_and_the_methods_options(uniform_data):
+    import suite
+    from agents.eigenoptions import Eigenoptions
+    from agents.random_agent import RandomAgent
+    from agents.soft_q_agent import SoftQAgent
+    from agents.tabular import StateIndex
+    from eval.runner import exact_diffusion
+
+    layout = suite.make("fourrooms_grid").layout
+    index = StateIndex.from_dataset(uniform_data)
+    cells = [tuple(int(v) for v in obs) for obs in index.observations]
+    assert len(cells) == 260  # the walk saw every cell: its model is the grid's
+    position = {cell: i for i, cell in enumerate(cells)}
+    true_model = np.array([[position[layout.step(cell, a)] for a in range(4)] for cell in cells])
+    primitives = exact_diffusion(RandomAgent(uniform_data.obs_space, 4, seed=0), uniform_data)
+    assert primitives == pytest.approx(exact_diffusion_time(true_model))
+    eigen = Eigenoptions(uniform_data.obs_space, 4, seed=0)
+    eigen.pretrain(uniform_data)
+    with_options = exact_diffusion(eigen, uniform_data)
+    assert 0 < with_options and with_options != pytest.approx(primitives)
+    assert exact_diffusion(SoftQAgent(uniform_data.obs_space, 4, seed=0), uniform_data) is None
+
+
 def test_exact_diffusion_time_of_a_hand_solved_chain():
     # states 0 - 1 - 2 on a path; a random walk over the moves available (two actions, -1 = not available)
     model = np.array([[1, -1], [0, 2], [1, -1]])
@@ -172,7 +195,8 @@ def test_quick_run_writes_every_file_and_a_rerun_skips_finished_runs(tmp_path, t
     assert (out / "abstractions" / "fourrooms_grid_fair_quick_dsaa" / "abstraction.png").is_file()
     with (out / "leaderboard.csv").open() as handle:
         rows = list(csv.DictReader(handle))
-    assert [r["method"] for r in rows] == list(methods)
+    assert [r["method"] for r in rows if r["metric"] == "diffusion_time"] == list(methods)
+    assert [r["method"] for r in rows if r["metric"] == "exact_diffusion_time"] == list(methods[:3])  # tables
     assert list(rows[0]) == list(leaderboard.COLUMNS)
     runs = ResultsStore(out).runs()
     assert len(runs) == 5
