@@ -27,6 +27,9 @@ class Budget:
     n_episodes: int  # online episodes per task (goal reaching: the diffusion-time cap)
     episode_steps: int  # the time limit of an online episode
     training_scale: float = 1.0  # quick: the fraction of every method's training updates
+    # iterative DSAA (the paper's Arm2D): after the uniform data, each iteration's options explore for the
+    # next `reward_free_steps`; 1 = no iteration. Other methods get the uniform data of the first iteration.
+    exploration_iterations: int = 1
 
 
 def is_goal_task(task: str) -> bool:
@@ -47,9 +50,9 @@ def budget(task: str, preset: str, protocol: str) -> Budget:
             return Budget(200_000, 1 if protocol == "paper" else 5, 30, 100, 200)
         return Budget(50_000 if task == "fourrooms_grid" else 20_000, 2, 4, 20, 200, training_scale=0.3)
     if preset == "paper":
-        # 10 seeds and 5000-step episodes (the paper's Arm2D); 100k reward-free steps (one of the paper's
-        # 10 iterations: iterative exploration is not part of eval.run yet); 20 episodes (100k online steps)
-        return Budget(100_000, 10, 1, 20, 5000)
+        # 10 seeds, 10 iterations of 100k exploration steps, 5000-step episodes (the paper's Arm2D); 20
+        # online episodes (100k steps)
+        return Budget(100_000, 10, 1, 20, 5000, exploration_iterations=10)
     return Budget(30_000, 2, 1, 3, 2000, training_scale=0.15)
 
 

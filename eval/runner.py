@@ -22,6 +22,7 @@ from threadpoolctl import threadpool_limits
 import suite
 from agents.abstraction import picture_abstraction
 from agents.base import Method
+from agents.dsaa import iterative_dsaa
 from agents.registry import make_method
 from agents.option_agent import TabularOptionSet
 from agents.random_agent import RandomAgent
@@ -90,13 +91,20 @@ def _execute(spec: dict, progress) -> dict:
     start = time.perf_counter()
     task, budget = spec["task"], Budget(**spec["budget"])
     config = scaled_config(spec["method"], task, budget.training_scale)
-    data = Method.explore(task, budget.reward_free_steps, seed=spec["seed"])
     # goal reaching ends at the goal; reward maximization runs whole episodes earning 1 per step below the
     # line (the paper's Arm2D reward), so its return measures how soon and how stably the ball got there
     env_kwargs = {"max_episode_steps": budget.episode_steps, "terminate_on_success": is_goal_task(task)}
     env = suite.make(task, **env_kwargs)
-    method = make_method(spec["method"], task, data.obs_space, int(env.action_space.n), spec["seed"], config)
-    summary = method.pretrain(data)
+    if spec["method"] == "dsaa" and budget.exploration_iterations > 1:
+        # iterative DSAA: the same uniform data first (collect is seeded), then its options explore
+        data = None
+        method, history = iterative_dsaa(task, budget.exploration_iterations, budget.reward_free_steps, config,
+                                         seed=spec["seed"])
+        summary = {"iterations": history}
+    else:
+        data = Method.explore(task, budget.reward_free_steps, seed=spec["seed"])
+        method = make_method(spec["method"], task, data.obs_space, int(env.action_space.n), spec["seed"], config)
+        summary = method.pretrain(data)
     episodes, metrics = [], {}
     last_env = env
     if spec["video"]:  # the first seed films its last episode: the final policy

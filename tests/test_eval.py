@@ -293,3 +293,18 @@ def test_ray_backend_gives_the_same_records_as_the_local_pool(tmp_path):
     for key, record in results["local"].items():
         assert results["ray"][key]["metrics"] == record["metrics"]
         assert results["ray"][key]["episodes"] == record["episodes"]
+
+
+@pytest.mark.slow
+def test_iterative_exploration_budget_runs_dsaa_through_its_iterations(tmp_path):
+    from dataclasses import asdict, replace
+
+    from eval.runner import execute, make_specs
+
+    budget = replace(TINY, exploration_iterations=2)
+    spec, = make_specs("arm2d_easy", ["dsaa"], [0], "fair", "quick", budget, str(tmp_path), False)
+    record = execute(spec)
+    iterations = record["provenance"]["pretrain"]["iterations"]
+    assert [it["policy"] for it in iterations] == ["uniform", "dsaa_options"]
+    assert len(record["metrics"]["return"]) == TINY.n_episodes
+    assert asdict(budget)["exploration_iterations"] == 2 and spec["budget"] == asdict(budget)
