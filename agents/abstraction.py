@@ -236,7 +236,19 @@ def abstraction_metrics(labels: np.ndarray, n_states: int, rooms: np.ndarray | N
         rooms = np.asarray(rooms)
         inside = rooms >= 0
         metrics["adjusted_rand_index"] = float(adjusted_rand_score(rooms[inside], labels[inside]))
+        metrics["room_purity"] = room_purity(labels[inside], rooms[inside])
     return metrics
+
+
+def room_purity(labels: np.ndarray, rooms: np.ndarray) -> float:
+    """The fraction of cells whose abstract state's most common room is their own room.
+
+    1 when every abstract state lies inside one room, whatever N: with N > 4 an abstraction can refine
+    the rooms (purity 1) while its adjusted Rand index against the four rooms stays below 1.
+    """
+    labels, rooms = np.asarray(labels), np.asarray(rooms)
+    agree = sum(np.bincount(rooms[labels == s]).max() for s in np.unique(labels))
+    return float(agree / len(labels))
 
 
 # ----------------------------------------------------------------------------- checkpoints
@@ -297,10 +309,12 @@ def _evaluation_points(env, task: str, dataset_name: str):
 
 
 def picture_abstraction(model: AbstractionModel, graph, task: str, obs_type: str, dataset_name: str, label: str,
-                        out) -> dict:
-    """Writes abstraction.png (cells coloured by abstract state, or an arm slice) and graph.png into `out`;
-    returns the abstraction's metrics (adjusted Rand index against the rooms where there are rooms)."""
-    from agents.plots import plot_cells, plot_graph, plot_slice
+                        out, data=None) -> dict:
+    """Writes abstraction.png (cells coloured by abstract state, or an arm slice) and graph.png into `out`,
+    and on the arms, given the proprio `data` the model was trained on, poses.png (poses per abstract state
+    and at the crossings between them); returns the abstraction's metrics (adjusted Rand index against the
+    rooms where there are rooms)."""
+    from agents.plots import plot_cells, plot_graph, plot_poses, plot_slice
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -316,6 +330,9 @@ def picture_abstraction(model: AbstractionModel, graph, task: str, obs_type: str
         metrics = abstraction_metrics(labels, n_states)
         n = len(points["angles"])
         plot_slice(labels.reshape(n, n), points["angles"], n_states, label, out / "abstraction.png")
+        if data is not None and obs_type == "proprio":
+            plot_poses(env.unwrapped, data.obs, model.assign(data.obs), model.assign(data.next_obs), n_states, label,
+                       out / "poses.png")
     plot_graph(graph, label, out / "graph.png")
     return metrics
 
@@ -371,7 +388,8 @@ def main(argv=None) -> int:
     graph = AbstractGraph.from_transitions(states, next_states, config.n_states)
 
     label = f"{data.meta['task']}, {dataset_name} data, N={config.n_states}, seed {args.seed}"
-    metrics = picture_abstraction(model, graph, data.meta["task"], data.meta["obs_type"], dataset_name, label, out)
+    metrics = picture_abstraction(model, graph, data.meta["task"], data.meta["obs_type"], dataset_name, label, out,
+                                  data)
     metrics.update({
         "dataset_balance": balance(states, config.n_states),
         "final_sr_loss" if config.decoder == "sr" else "final_reconstruction_loss": result.history[-1]["fit"],

@@ -91,6 +91,7 @@ class DSAA(Method):
         self.abstraction: AbstractionModel | None = None
         self.graph: AbstractGraph | None = None
         self.options: Options | None = None
+        self.dataset = None
         self.rng = np.random.default_rng(seed)
 
     # -- reward-free pretraining ----------------------------------------------------
@@ -98,6 +99,7 @@ class DSAA(Method):
         result = train_abstraction(dataset.obs, dataset.next_obs, dataset.terminated, self.obs_space,
                                    self.config.abstraction, seed=self.seed)
         self.abstraction = result.model
+        self.dataset = dataset  # kept for pictures of what the abstraction was trained on (poses per state)
         states = self.abstraction.assign(dataset.obs)
         next_states = self.abstraction.assign(dataset.next_obs)
         n = self.config.abstraction.n_states

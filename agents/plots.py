@@ -68,3 +68,49 @@ def plot_graph(graph: AbstractGraph, title: str, path) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
+
+
+def plot_poses(env, obs: np.ndarray, labels: np.ndarray, next_labels: np.ndarray, n_states: int, title: str, path,
+               per_state: int = 5) -> None:
+    """One panel per abstract state: arm poses from the data in that state (thin), and the poses where the
+    data crossed from it into each neighbour (thick, in the neighbour's colour): the paper's Figure 7.
+
+    `obs` are proprio observations (joint angles, then the ball); `labels` / `next_labels` the abstract
+    states of a dataset's observations and next observations. Picks are evenly spaced through the data.
+    """
+    cmap = _cmap(n_states)
+    n_joints = env.n_joints
+    cols = min(n_states, 4)
+    rows = -(-n_states // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(2.6 * cols, 2.6 * rows), squeeze=False)
+    for s in range(n_states):
+        ax = axes[s // cols, s % cols]
+        inside = np.flatnonzero(labels == s)
+        picks = np.linspace(0, len(inside) - 1, min(per_state, len(inside))).astype(int) if len(inside) else []
+        for i in inside[picks]:
+            _draw_arm(ax, env.arm_points(obs[i, :n_joints]), obs[i, n_joints:], cmap(s), width=1.0, alpha=0.5)
+        for t in range(n_states):
+            crossings = np.flatnonzero((labels == s) & (next_labels == t)) if t != s else []
+            if len(crossings):
+                i = crossings[len(crossings) // 2]
+                _draw_arm(ax, env.arm_points(obs[i, :n_joints]), obs[i, n_joints:], cmap(t), width=2.5, alpha=1.0)
+        for height, style in ((11.0, "--"), (9.0, ":")):  # the easy and hard lines
+            ax.axhline(height, color="grey", lw=0.8, ls=style)
+        ax.set_xlim(-32, 32)
+        ax.set_ylim(-32, 32)
+        ax.set_aspect("equal")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        ax.set_title(f"state {s}: {len(inside)} samples", fontsize=8, color=cmap(s))
+    for k in range(n_states, rows * cols):
+        axes[k // cols, k % cols].axis("off")
+    fig.suptitle(title + "\nthin: poses in the state; thick: where the data crossed into a neighbour (its colour)",
+                 fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def _draw_arm(ax, points: np.ndarray, ball: np.ndarray, colour, width: float, alpha: float) -> None:
+    ax.plot(points[:, 0], points[:, 1], "-o", color=colour, lw=width, ms=width, alpha=alpha)
+    ax.add_patch(plt.Circle(tuple(ball), 2.0, fill=False, color=colour, lw=width * 0.6, alpha=alpha))

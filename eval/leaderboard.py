@@ -1,7 +1,8 @@
 """Leaderboard exports from the results store: `python -m eval.leaderboard --runs runs/`.
 
 Writes, under the runs folder: leaderboard.md, leaderboard.csv, leaderboard.html (a static page with
-the plots), diffusion_time.png (IQM and 95% CI per method) for goal-reaching tasks and returns.png
+the plots), diffusion_time.png (IQM and 95% CI per method), per_goal.csv and diffusion_per_goal.png
+(every goal's score) for goal-reaching tasks, and returns.png
 (return against environment steps, mean and 95% CI over seeds) for reward maximization. Every number
 comes from the store; rebuilding from the same store gives the same files. The metric rows are
 diffusion_time (final_return on the arms) and, for methods whose options are tables (random's are
@@ -106,15 +107,26 @@ def write_csv(rows, path: Path) -> None:
             writer.writerow({c: (f"{row[c]:.6g}" if isinstance(row[c], float) else row[c]) for c in COLUMNS})
 
 
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")  # headless: files only
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _save(fig, path: Path) -> None:
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    _pyplot().close(fig)
+
+
 def plot_diffusion(rows, path: Path) -> bool:
     rows = [r for r in rows if r["metric"] == "diffusion_time"]
     if not rows:
         return False
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     labels = [f"{r['method']}\n{r['task']}/{r['protocol']}/{r['preset']}" for r in rows]
     fig, ax = plt.subplots(figsize=(7, 0.5 * len(rows) + 1.2))
     y = np.arange(len(rows))
@@ -124,9 +136,7 @@ def plot_diffusion(rows, path: Path) -> bool:
     ax.set_yticks(y, labels, fontsize=7)
     ax.invert_yaxis()
     ax.set_xlabel("diffusion time: episodes to first reach the goal (IQM, 95% CI; lower is better)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    _save(fig, path)
     return True
 
 
@@ -139,11 +149,7 @@ def plot_returns(runs, path: Path) -> bool:
                 ([e["env_steps"] for e in episodes], [e["episode_return"] for e in episodes]))
     if not curves:
         return False
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     fig, ax = plt.subplots(figsize=(7, 4))
     for (task, preset, method), seeds in sorted(curves.items()):
         length = min(len(steps) for steps, _ in seeds)
@@ -156,9 +162,64 @@ def plot_returns(runs, path: Path) -> bool:
     ax.set_xlabel("online environment steps")
     ax.set_ylabel("episode return (steps with the ball below the line)")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    _save(fig, path)
+    return True
+
+
+PER_GOAL_COLUMNS = ("task", "protocol", "preset", "method", "seed", "goal_index", "start", "goal", "diffusion_time",
+                    "solved")
+
+
+def per_goal_rows(runs: list[dict]) -> list[dict]:
+    """One row per (run, goal task): the score behind every diffusion-time mean, with its start and goal."""
+    from eval.presets import goal_tasks
+
+    rows, tasks = [], {}
+    for run in runs:
+        if "diffusion_time" not in run["metrics"]:
+            continue
+        times = run["metrics"]["diffusion_time"]
+        key = (run["task"], run["protocol"], len(times))
+        if key not in tasks:  # the protocol fixes the tasks: rebuilt, not stored
+            tasks[key] = goal_tasks(*key)
+        for index, (time_, ok, (start, goal)) in enumerate(zip(times, run["metrics"]["solved"], tasks[key])):
+            rows.append({"task": run["task"], "protocol": run["protocol"], "preset": run["preset"],
+                         "method": run["method"], "seed": run["seed"], "goal_index": index, "start": tuple(start),
+                         "goal": tuple(goal), "diffusion_time": time_, "solved": ok})
+    return rows
+
+
+def write_per_goal(rows: list[dict], path: Path) -> None:
+    with path.open("w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=PER_GOAL_COLUMNS)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({**row, "start": "%d %d" % row["start"], "goal": "%d %d" % row["goal"]})
+
+
+def plot_per_goal(rows: list[dict], path: Path) -> bool:
+    """Every goal's diffusion time per method (log scale; a cross at the cap + 1 marks a goal never reached)."""
+    if not rows:
+        return False
+    plt = _pyplot()
+    groups = defaultdict(list)
+    for row in rows:
+        groups[(row["task"], row["protocol"], row["preset"], row["method"])].append(row)
+    keys = sorted(groups, key=lambda k: (k[:3], METHODS.index(k[3]) if k[3] in METHODS else len(METHODS)))
+    jitter = np.random.default_rng(0)  # fixed: the same store gives the same picture
+    fig, ax = plt.subplots(figsize=(7, 0.5 * len(keys) + 1.2))
+    for y, key in enumerate(keys):
+        times = np.array([r["diffusion_time"] for r in groups[key]], dtype=float)
+        solved = np.array([r["solved"] for r in groups[key]])
+        offsets = y + jitter.uniform(-0.2, 0.2, len(times))
+        ax.scatter(times[solved], offsets[solved], s=10, alpha=0.6, color="tab:blue")
+        ax.scatter(times[~solved], offsets[~solved], s=18, marker="x", color="tab:red")
+        ax.plot([times.mean()] * 2, [y - 0.3, y + 0.3], color="black", lw=2)
+    ax.set_xscale("log")
+    ax.set_yticks(range(len(keys)), [f"{k[3]}\n{k[0]}/{k[1]}/{k[2]}" for k in keys], fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xlabel("diffusion time per goal (log; bar: mean; red x: never reached, cap + 1)")
+    _save(fig, path)
     return True
 
 
@@ -191,7 +252,12 @@ def build(runs_dir) -> dict:
     improvement_rows = improvements(runs) if runs else []
     write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md")
     write_csv(rows, runs_dir / "leaderboard.csv")
+    goal_rows = per_goal_rows(runs)
+    if goal_rows:
+        write_per_goal(goal_rows, runs_dir / "per_goal.csv")
     pictures = [name for name, made in (("diffusion_time.png", plot_diffusion(rows, runs_dir / "diffusion_time.png")),
+                                        ("diffusion_per_goal.png", plot_per_goal(goal_rows, runs_dir /
+                                                                                 "diffusion_per_goal.png")),
                                         ("returns.png", plot_returns(runs, runs_dir / "returns.png"))) if made]
     abstractions = sorted(str(p.relative_to(runs_dir)) for p in runs_dir.glob("abstractions/*/abstraction.png"))
     write_html(rows, improvement_rows, pictures, abstractions, runs_dir / "leaderboard.html")

@@ -171,7 +171,9 @@ def _artifacts(spec: dict, method, recorder) -> dict:
     artifacts = {"video": str(recorder.write(out / "videos" / f"{name}.mp4"))}
     if getattr(method, "abstraction", None) is not None:
         folder = out / "abstractions" / name
-        picture_abstraction(method.abstraction, method.graph, spec["task"], "proprio", "uniform",
-                            f"{spec['task']}, {spec['method']}, seed {spec['seed']}", folder)
+        data = getattr(method, "dataset", None)  # iterative DSAA: its last iteration's data
+        picture_abstraction(method.abstraction, method.graph, spec["task"], "proprio",
+                            data.meta["policy"] if data is not None else "uniform",
+                            f"{spec['task']}, {spec['method']}, seed {spec['seed']}", folder, data)
         artifacts["abstraction"] = str(folder / "abstraction.png")
     return artifacts

@@ -17,18 +17,20 @@ from eval.runner import execute
 BACKENDS = ("local", "ray")
 
 
-def run_local(specs: list[dict], workers: int, on_result: Callable[[dict, dict], None], run_bar=None) -> None:
+def run_local(specs: list[dict], workers: int, on_result: Callable[[dict, dict], None], run_bar=None,
+              job: Callable[..., dict] = execute) -> None:
+    """Runs `job(spec)` for every spec (`eval.runner.execute` unless told otherwise; it must be picklable)."""
     if workers == 1:
         for spec in specs:
             bar = run_bar(spec) if run_bar else None
-            record = execute(spec, progress=bar.update if bar else None)
+            record = job(spec, progress=bar.update) if bar else job(spec)
             if bar:
                 bar.close()
             on_result(spec, record)
         return
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-        pending = {pool.submit(execute, spec): spec for spec in specs}
+        pending = {pool.submit(job, spec): spec for spec in specs}
         try:
             while pending:
                 done, _ = wait(pending, return_when=FIRST_COMPLETED)

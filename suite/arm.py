@@ -105,6 +105,22 @@ class _ArmEnv(MujocoTaskEnv):
         super().set_state(saved)  # the physics only: the servo targets were never touched
         return obs
 
+    def arm_points(self, angles) -> np.ndarray:
+        """The base, every joint and the fingertip (x, y) of the arm at `angles` (degrees): for drawing poses.
+
+        Kinematics only, on scratch data; the env's own state is left as it was.
+        """
+        angles = np.asarray(angles, dtype=np.float64)
+        if angles.shape != (self.n_joints,):
+            raise ValueError(f"angles must have shape ({self.n_joints},), got {angles.shape}")
+        probe = self._probe
+        probe.qpos[: self.n_joints] = np.deg2rad(angles)
+        mujoco.mj_kinematics(self.model, probe)
+        joints = np.array([probe.xpos[self.model.body(f"link{i + 1}").id][:2] for i in range(self.n_joints)])
+        # the last link's capsule runs from its joint to the fingertip: the tip is its centre mirrored
+        tip = 2 * probe.geom_xpos[self.model.geom(f"link{self.n_joints}").id][:2] - joints[-1]
+        return np.vstack([joints, tip])
+
     # -- dynamics -----------------------------------------------------------------
     def _reset_task(self, options):
         check_options(options, ())

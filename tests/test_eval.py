@@ -187,8 +187,13 @@ def test_quick_run_writes_every_file_and_a_rerun_skips_finished_runs(tmp_path, t
     assert eval_run.main(argv) == 0
     printed = capsys.readouterr().out
     assert "quick preset" in printed and "| fourrooms_grid | fair | quick | dsaa | diffusion_time |" in printed
-    for name in ("results.sqlite", "leaderboard.md", "leaderboard.csv", "leaderboard.html", "diffusion_time.png"):
+    for name in ("results.sqlite", "leaderboard.md", "leaderboard.csv", "leaderboard.html", "diffusion_time.png",
+                 "per_goal.csv", "diffusion_per_goal.png"):
         assert (out / name).is_file(), name
+    with (out / "per_goal.csv").open() as handle:
+        per_goal = list(csv.DictReader(handle))
+    tasks = goal_tasks("fourrooms_grid", "fair", TINY.n_tasks)
+    assert len(per_goal) == 5 * TINY.n_tasks and per_goal[1]["goal"] == "%d %d" % tasks[1][1]
     methods = ("random", "eigenoptions", "successor_options", "contrastive", "dsaa")
     for method in methods:
         assert (out / "videos" / f"fourrooms_grid_fair_quick_{method}.mp4").stat().st_size > 0

@@ -1,0 +1,189 @@
+"""Abstraction experiments over seeds: the paper's Figure 5 (exploration data) and its appendix ablations.
+
+Each configuration is one `python -m agents.abstraction` command; the sweep runs it for every seed on a
+process pool (one thread per run), skips runs whose `metrics.json` already holds the same command (so an
+interrupted sweep resumes), and summarizes the metrics over seeds:
+
+- adjusted Rand index against the four rooms (doors left out), and the share of seeds where it is 1;
+- room purity: the share of cells whose abstract state lies mostly in their own room (1 when the
+  abstraction refines the rooms, whatever N);
+- balance: entropy of the abstract-state sizes over the cells, over log N;
+- edges of the abstract graph, and training seconds.
+
+    python -m eval.abstraction_sweep --group figure5 --seeds 5 --workers 2 --out runs/abstractions
+    python -m eval.abstraction_sweep --group ablations --seeds 5 --workers 2 --out runs/abstractions
+
+writes `runs/abstractions/<group>.csv`, `<group>.md` and `<group>.png` (each configuration's pictures,
+one column per seed) beside one folder per run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+
+# name -> (task, the agents.abstraction arguments); every other setting is the paper's default
+CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
+    # Figure 5: the exploration data (paper Sec. 5.2)
+    "uniform_n4": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4")),
+    "expert_n8": ("fourrooms_grid", ("--dataset", "expert", "--n-states", "8")),
+    "options_n16": ("fourrooms_grid", ("--dataset", "options", "--n-states", "16")),
+    "noisy_n16": ("fourrooms_grid", ("--dataset", "noisy", "--n-states", "16")),
+    # appendix ablations, on the uniform data
+    "uniform_n8": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8")),
+    "uniform_n16": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "16")),
+    "softmax_beta1": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--relaxation", "softmax",
+                                         "--beta", "1")),
+    "softmax_beta10": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--relaxation", "softmax",
+                                          "--beta", "10")),
+    "softmax_beta100": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--relaxation", "softmax",
+                                           "--beta", "100")),
+    "reconstruction": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--decoder", "reconstruction")),
+    "per_sample_entropy": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--entropy", "per_sample")),
+    # scalability (appendix A.5): the CNN encoder on pixel observations
+    "pixels_grid": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
+}
+GROUPS = {
+    "figure5": ("uniform_n4", "expert_n8", "options_n16", "noisy_n16"),
+    "ablations": ("uniform_n4", "uniform_n8", "uniform_n16", "softmax_beta1", "softmax_beta10", "softmax_beta100",
+                  "reconstruction", "per_sample_entropy"),
+    "pixels": ("pixels_grid",),
+}
+SUMMARY_FIELDS = ("adjusted_rand_index", "room_purity", "balance", "edges", "train_seconds")
+
+
+def command(name: str, seed: int, out: Path, extra: tuple[str, ...] = ()) -> list[str]:
+    """The agents.abstraction arguments of one run."""
+    task, args = CONFIGS[name]
+    return ["--task", task, *args, *extra, "--seed", str(seed), "--out", str(out / name / f"seed{seed}")]
+
+
+def run_one(spec: dict) -> dict:
+    """One abstraction run in a fresh worker: one thread, like every eval run."""
+    import torch
+    from threadpoolctl import threadpool_limits
+
+    from agents.abstraction import main
+
+    torch.set_num_threads(1)
+    with threadpool_limits(limits=1):
+        main(spec["argv"])
+    return json.loads((Path(spec["folder"]) / "metrics.json").read_text())
+
+
+def finished(folder: Path, argv: list[str]) -> dict | None:
+    """The stored metrics of a run made by exactly this command, else None."""
+    path = folder / "metrics.json"
+    if not path.exists():
+        return None
+    metrics = json.loads(path.read_text())
+    return metrics if metrics.get("command") == "python -m agents.abstraction " + " ".join(argv) else None
+
+
+def summarize(name: str, runs: list[dict]) -> dict:
+    row = {"config": name, "task": CONFIGS[name][0], "args": " ".join(CONFIGS[name][1]), "n_seeds": len(runs)}
+    for field in SUMMARY_FIELDS:
+        values = np.array([run[field] for run in runs if field in run], dtype=float)
+        if len(values):
+            row[f"{field}_mean"], row[f"{field}_std"] = float(values.mean()), float(values.std())
+    if all("adjusted_rand_index" in run for run in runs):
+        row["rooms_recovered"] = sum(run["adjusted_rand_index"] > 0.999 for run in runs)
+    return row
+
+
+def write_tables(rows: list[dict], path_stem: Path) -> None:
+    fields = sorted({key for row in rows for key in row}, key=lambda k: list(rows[0]).index(k) if k in rows[0] else 99)
+    with open(path_stem.with_suffix(".csv"), "w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=fields)
+        writer.writeheader()
+        writer.writerows(rows)
+    lines = ["| config | N-seeds | ARI (rooms) | rooms recovered | room purity | balance | edges | train s |",
+             "|---|---|---|---|---|---|---|---|"]
+    for row in rows:
+        lines.append(f"| `{row['config']}` | {row['n_seeds']} | {_pm(row, 'adjusted_rand_index')} | "
+                     f"{row.get('rooms_recovered', '-')}/{row['n_seeds']} | {_pm(row, 'room_purity')} | "
+                     f"{_pm(row, 'balance')} | {_pm(row, 'edges', 1)} | {_pm(row, 'train_seconds', 0)} |")
+    path_stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
+
+
+def _pm(row: dict, field: str, digits: int = 2) -> str:
+    """'mean ± std' of a summarized field, '-' where the runs have none."""
+    if field + "_mean" not in row:
+        return "-"
+    return f"{row[field + '_mean']:.{digits}f} ± {row[field + '_std']:.{digits}f}"
+
+
+def montage(names: list[str], seeds: list[int], out: Path, path: Path) -> None:
+    """Every run's abstraction.png, one row per configuration and one column per seed."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(names), len(seeds), figsize=(1.9 * len(seeds), 1.9 * len(names)), squeeze=False)
+    for r, name in enumerate(names):
+        for c, seed in enumerate(seeds):
+            ax = axes[r, c]
+            ax.imshow(plt.imread(out / name / f"seed{seed}" / "abstraction.png"))
+            ax.set_xticks([])
+            ax.set_yticks([])
+            if c == 0:
+                ax.set_ylabel(name, fontsize=8)
+            if r == 0:
+                ax.set_title(f"seed {seed}", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def main(argv=None) -> int:
+    from eval.sweep import run_local
+
+    parser = argparse.ArgumentParser(prog="python -m eval.abstraction_sweep", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--group", required=True, help=f"one of: {', '.join(GROUPS)}")
+    parser.add_argument("--seeds", type=int, default=5, help="seeds 0..N-1")
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--out", default="runs/abstractions")
+    parser.add_argument("--extra", default="", help="more agents.abstraction arguments for every run, e.g. "
+                                                    "'--steps 20000 --updates 200' (a smoke test)")
+    args = parser.parse_args(argv)
+    if args.group not in GROUPS:
+        parser.error(f"unknown group {args.group!r}; valid groups: {', '.join(GROUPS)}")
+    if args.seeds < 1 or args.workers < 1:
+        parser.error(f"--seeds and --workers must be positive integers, got {args.seeds} and {args.workers}")
+    out, names, seeds = Path(args.out), list(GROUPS[args.group]), list(range(args.seeds))
+    extra = tuple(args.extra.split())
+
+    results: dict[tuple[str, int], dict] = {}
+    todo = []
+    for name in names:
+        for seed in seeds:
+            argv_run = command(name, seed, out, extra)
+            done = finished(out / name / f"seed{seed}", argv_run)
+            if done is not None:
+                results[(name, seed)] = done
+            else:
+                todo.append({"name": name, "seed": seed, "argv": argv_run, "folder": str(out / name / f"seed{seed}")})
+    print(f"{args.group}: {len(names)} configs x {len(seeds)} seeds, {len(results)} already done, {len(todo)} to run")
+
+    def on_result(spec, metrics):
+        results[(spec["name"], spec["seed"])] = metrics
+        print(f"  {spec['name']} seed {spec['seed']}: ARI {metrics.get('adjusted_rand_index', float('nan')):.3f}, "
+              f"balance {metrics['balance']:.3f}, {metrics['train_seconds']:.0f} s", flush=True)
+
+    run_local(todo, args.workers, on_result, job=run_one)
+    rows = [summarize(name, [results[(name, seed)] for seed in seeds]) for name in names]
+    write_tables(rows, out / args.group)
+    montage(names, seeds, out, out / f"{args.group}.png")
+    print((out / f"{args.group}.md").read_text())
+    print(f"wrote {out / args.group}.csv, .md and .png")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

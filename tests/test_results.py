@@ -1,0 +1,116 @@
+"""The results' own machinery: Figure 1's exact SR, the abstraction metrics and the abstraction sweep."""
+
+import json
+
+import numpy as np
+import pytest
+
+from agents.abstraction import abstraction_metrics, room_purity
+from eval import abstraction_sweep
+from eval.sr_distance import (
+    cell_successor_representation,
+    distances,
+    figure,
+    transition_matrix,
+    wall_hugging_moves,
+    wall_sides,
+)
+from suite.layout import MOVES, get_layout
+
+TWO_ROOMS = get_layout("tworooms")
+
+
+def test_wall_hugging_option_keeps_the_wall_on_its_right_and_ends_beside_the_door():
+    moves = wall_hugging_moves(TWO_ROOMS)
+    assert set(moves) == {cell for cell in TWO_ROOMS.free_cells if wall_sides(TWO_ROOMS, cell)}
+    assert moves[(3, 1)] == 2 and moves[(8, 3)] == 1 and moves[(5, 8)] == 0 and moves[(1, 5)] == 3  # W, S, E, N walls
+    assert moves[(8, 1)] == 1  # south-west corner: along the bottom wall
+    ends = set()
+    for start in moves:
+        cell = start
+        while cell in moves:
+            cell = TWO_ROOMS.step(cell, moves[cell])
+        ends.add(cell)
+    assert ends == {(4, 8), (4, 10)}  # beside the door (4, 9), the only border cells with no wall next to them
+
+
+def test_exact_sr_without_the_option_is_the_inverse_of_the_grid_random_walk():
+    gamma = 0.9
+    cells = TWO_ROOMS.free_cells
+    P = np.zeros((len(cells), len(cells)))
+    for i, cell in enumerate(cells):
+        for action in range(len(MOVES)):
+            P[i, TWO_ROOMS.cell_index[TWO_ROOMS.step(cell, action)]] += 0.25
+    expected = np.linalg.inv(np.eye(len(cells)) - gamma * P)
+    np.testing.assert_allclose(cell_successor_representation(TWO_ROOMS, False, gamma), expected, atol=1e-10)
+
+
+@pytest.mark.parametrize("with_option", [False, True])
+def test_exact_sr_is_a_discounted_occupancy(with_option):
+    P, states = transition_matrix(TWO_ROOMS, with_option)
+    np.testing.assert_allclose(P.sum(axis=1), 1.0)
+    psi = cell_successor_representation(TWO_ROOMS, with_option, 0.95)
+    np.testing.assert_allclose(psi.sum(axis=1), 1 / (1 - 0.95))  # every step is spent in some cell
+    assert (psi >= 0).all() and np.all(np.diag(psi) >= 1)
+
+
+def test_the_option_shrinks_sr_distances_as_in_figure_1(tmp_path):
+    """The paper's caption: distances are significantly smaller with the wall-hugging option."""
+    for reference in ((4, 4), (4, 13), (6, 6)):
+        plain = distances(TWO_ROOMS, cell_successor_representation(TWO_ROOMS, False), reference)
+        hugging = distances(TWO_ROOMS, cell_successor_representation(TWO_ROOMS, True), reference)
+        assert hugging.max() < 0.9 * plain.max() and hugging.mean() < 0.9 * plain.mean()
+    summary = figure(tmp_path / "figure1.png")
+    assert (tmp_path / "figure1.png").stat().st_size > 10_000
+    assert set(summary["rows"]) == {"uniform random", "uniform random + wall-hugging option"}
+
+
+def test_room_purity_is_one_for_a_refinement_of_the_rooms_and_less_otherwise():
+    rooms = np.array([0, 0, 0, 0, 1, 1, 1, 1])
+    assert room_purity(np.array([0, 0, 1, 1, 2, 2, 3, 3]), rooms) == 1.0  # N=4 splitting each room in two
+    assert room_purity(np.array([0, 0, 0, 1, 1, 1, 1, 1]), rooms) == 7 / 8  # one cell on the wrong side
+    metrics = abstraction_metrics(np.array([0, 0, 1, 1, 2, 2, 3, 3, 0]), 4, np.append(rooms, -1))  # a door
+    assert metrics["room_purity"] == 1.0 and metrics["adjusted_rand_index"] < 1
+
+
+def test_abstraction_sweep_summarizes_seeds_and_resumes(tmp_path, capsys):
+    argv = ["--group", "figure5", "--seeds", "1", "--workers", "1", "--out", str(tmp_path),
+            "--extra", "--steps 2000 --updates 20 --batch-size 64"]
+    assert abstraction_sweep.main(argv) == 0
+    rows = (tmp_path / "figure5.csv").read_text().splitlines()
+    assert len(rows) == 1 + len(abstraction_sweep.GROUPS["figure5"])
+    assert (tmp_path / "figure5.png").exists() and "room purity" in (tmp_path / "figure5.md").read_text()
+    metrics = json.loads((tmp_path / "expert_n8" / "seed0" / "metrics.json").read_text())
+    assert metrics["config"]["n_states"] == 8 and metrics["dataset"]["policy"] == "expert"
+    capsys.readouterr()
+    assert abstraction_sweep.main(argv) == 0  # the same sweep again: nothing to run
+    assert "4 already done, 0 to run" in capsys.readouterr().out
+
+
+def test_abstraction_sweep_rejects_an_unknown_group():
+    with pytest.raises(SystemExit):
+        abstraction_sweep.main(["--group", "figure9"])
+
+
+@pytest.mark.parametrize("task", ["arm2d_easy", "arm10_easy"])
+def test_arm_points_follow_the_links_from_the_base_to_the_fingertip(task):
+    import suite
+
+    env = suite.make(task).unwrapped
+    zero = env.arm_points(np.zeros(env.n_joints))
+    assert zero.shape == (env.n_joints + 1, 2)
+    np.testing.assert_allclose(zero[0], [0, 0], atol=1e-9)
+    np.testing.assert_allclose(zero[-1], [30, 0], atol=1e-9)  # both arms reach 30 along +x
+    up = env.arm_points(np.r_[90.0, np.zeros(env.n_joints - 1)])
+    np.testing.assert_allclose(up[-1], [0, 30], atol=1e-9)
+    links = np.linalg.norm(np.diff(env.arm_points(np.linspace(-40, 40, env.n_joints)), axis=0), axis=1)
+    np.testing.assert_allclose(links, 30 / env.n_joints)
+    with pytest.raises(ValueError, match="shape"):
+        env.arm_points([0.0])
+
+
+def test_arm_abstraction_cli_draws_poses_per_abstract_state(tmp_path):
+    from agents.abstraction import main
+
+    assert main(["--task", "arm2d_hard", "--steps", "2000", "--updates", "20", "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "poses.png").stat().st_size > 10_000
