@@ -324,6 +324,9 @@ def picture_abstraction(model: AbstractionModel, graph, task: str, obs_type: str
     labels = model.assign(points["obs"])
     if points["kind"] == "cells":
         metrics = abstraction_metrics(labels, n_states, points["rooms"])
+        if dataset_name == "noisy":  # each cell twice, noise bit 0 then 1: does the abstraction ignore the bit?
+            half = len(labels) // 2
+            metrics["noise_invariance"] = float(np.mean(labels[:half] == labels[half:]))
         shown = dict(zip(points["cells"][: len(env.unwrapped.layout.free_cells)], labels.tolist()))
         plot_cells(shown, env.unwrapped.layout.shape, n_states, label, out / "abstraction.png")
     else:

@@ -8,6 +8,8 @@ interrupted sweep resumes), and summarizes the metrics over seeds:
 - room purity: the share of cells whose abstract state lies mostly in their own room (1 when the
   abstraction refines the rooms, whatever N);
 - balance: entropy of the abstract-state sizes over the cells, over log N;
+- noise invariance (noisy data only): the share of cells given the same abstract state with either value
+  of the noise bit;
 - edges of the abstract graph, and training seconds.
 
     python -m eval.abstraction_sweep --group figure5 --seeds 5 --workers 2 --out runs/abstractions
@@ -45,16 +47,22 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
                                            "--beta", "100")),
     "reconstruction": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--decoder", "reconstruction")),
     "per_sample_entropy": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--entropy", "per_sample")),
-    # scalability (appendix A.5): the CNN encoder on pixel observations
-    "pixels_grid": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
+    # scalability (appendix A.5): the CNN encoder on pixels (the paper's N: 4 and 8 on FourRooms, 16 on
+    # Arm2D), and the 10-joint arm with its poses per abstract state
+    "pixels_grid_n4": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
+    "pixels_grid_n8": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8", "--obs-type", "pixels")),
+    "pixels_fourrooms_n4": ("fourrooms", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
+    "pixels_arm2d_n16": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "16", "--obs-type", "pixels")),
+    "arm10_n8": ("arm10_easy", ("--dataset", "uniform", "--n-states", "8")),
 }
 GROUPS = {
     "figure5": ("uniform_n4", "expert_n8", "options_n16", "noisy_n16"),
     "ablations": ("uniform_n4", "uniform_n8", "uniform_n16", "softmax_beta1", "softmax_beta10", "softmax_beta100",
                   "reconstruction", "per_sample_entropy"),
-    "pixels": ("pixels_grid",),
+    "pixels_grid": ("pixels_grid_n4", "pixels_grid_n8"),
+    "scalability": ("pixels_fourrooms_n4", "pixels_arm2d_n16", "arm10_n8"),
 }
-SUMMARY_FIELDS = ("adjusted_rand_index", "room_purity", "balance", "edges", "train_seconds")
+SUMMARY_FIELDS = ("adjusted_rand_index", "room_purity", "balance", "noise_invariance", "edges", "train_seconds")
 
 
 def command(name: str, seed: int, out: Path, extra: tuple[str, ...] = ()) -> list[str]:
@@ -102,12 +110,13 @@ def write_tables(rows: list[dict], path_stem: Path) -> None:
         writer = csv.DictWriter(handle, fieldnames=fields)
         writer.writeheader()
         writer.writerows(rows)
-    lines = ["| config | N-seeds | ARI (rooms) | rooms recovered | room purity | balance | edges | train s |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| config | seeds | ARI (rooms) | rooms recovered | room purity | balance | noise invariance | edges | "
+             "train s |", "|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
         lines.append(f"| `{row['config']}` | {row['n_seeds']} | {_pm(row, 'adjusted_rand_index')} | "
                      f"{row.get('rooms_recovered', '-')}/{row['n_seeds']} | {_pm(row, 'room_purity')} | "
-                     f"{_pm(row, 'balance')} | {_pm(row, 'edges', 1)} | {_pm(row, 'train_seconds', 0)} |")
+                     f"{_pm(row, 'balance')} | {_pm(row, 'noise_invariance')} | {_pm(row, 'edges', 1)} | "
+                     f"{_pm(row, 'train_seconds', 0)} |")
     path_stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
 
 

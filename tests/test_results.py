@@ -82,6 +82,8 @@ def test_abstraction_sweep_summarizes_seeds_and_resumes(tmp_path, capsys):
     assert (tmp_path / "figure5.png").exists() and "room purity" in (tmp_path / "figure5.md").read_text()
     metrics = json.loads((tmp_path / "expert_n8" / "seed0" / "metrics.json").read_text())
     assert metrics["config"]["n_states"] == 8 and metrics["dataset"]["policy"] == "expert"
+    noisy = json.loads((tmp_path / "noisy_n16" / "seed0" / "metrics.json").read_text())
+    assert 0 <= noisy["noise_invariance"] <= 1 and "noise_invariance" not in metrics
     capsys.readouterr()
     assert abstraction_sweep.main(argv) == 0  # the same sweep again: nothing to run
     assert "4 already done, 0 to run" in capsys.readouterr().out

@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# Regenerates the numbers and pictures of docs/results.md, one step at a time:
+#
+#   bash docs/reproduce.sh STEP [STEP ...]     # e.g. bash docs/reproduce.sh table1_grid_paper figure1
+#   bash docs/reproduce.sh all
+#
+# Each step runs this project's own command into runs/results/STEP (the results store resumes an
+# interrupted step: run it again), then copies the exported tables into docs/results/STEP/ and the
+# pictures into docs/img/results/. The results databases themselves stay under runs/ (not committed).
+# Wall times on the 2-core dev VM are in docs/results.md next to each result.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+RUNS=runs/results
+WORKERS=${WORKERS:-2}
+
+export_leaderboard() {  # STEP: the eval.run exports of runs/results/STEP
+  local step=$1 out=docs/results/$1
+  mkdir -p "$out" docs/img/results
+  cp "$RUNS/$step"/leaderboard.md "$RUNS/$step"/leaderboard.csv "$out"/
+  [ -f "$RUNS/$step/per_goal.csv" ] && cp "$RUNS/$step/per_goal.csv" "$out"/
+  for picture in diffusion_time diffusion_per_goal returns; do
+    [ -f "$RUNS/$step/$picture.png" ] && cp "$RUNS/$step/$picture.png" "docs/img/results/${step}_$picture.png"
+  done
+  for folder in "$RUNS/$step"/abstractions/*/; do
+    [ -d "$folder" ] || continue
+    for picture in abstraction graph poses; do
+      [ -f "$folder/$picture.png" ] && cp "$folder/$picture.png" "docs/img/results/${step}_dsaa_$picture.png"
+    done
+  done
+  return 0
+}
+
+export_sweep() {  # GROUP: the eval.abstraction_sweep exports of runs/results/abstractions
+  local group=$1 out=docs/results/$1
+  mkdir -p "$out" docs/img/results
+  cp "$RUNS/abstractions/$group.md" "$RUNS/abstractions/$group.csv" "$out"/
+  cp "$RUNS/abstractions/$group.png" "docs/img/results/$group.png"
+}
+
+# Table 1 on fourrooms_grid, the authors' protocol: start (2, 2), 30 goals from a 200k-step walk, 1 seed
+table1_grid_paper() {
+  python -m eval.run --task fourrooms_grid --preset paper --protocol paper --out $RUNS/table1_grid_paper \
+    --workers "$WORKERS" --no-video
+  export_leaderboard table1_grid_paper
+}
+
+# Table 1 on fourrooms_grid, the fair protocol: 30 start-goal pairs from all free cells, 5 seeds
+table1_grid_fair() {
+  python -m eval.run --task fourrooms_grid --preset paper --protocol fair --out $RUNS/table1_grid_fair \
+    --workers "$WORKERS" --no-video
+  export_leaderboard table1_grid_fair
+}
+
+# Table 1 on the MuJoCo point mass, the authors' protocol
+table1_fourrooms_paper() {
+  python -m eval.run --task fourrooms --preset paper --protocol paper --out $RUNS/table1_fourrooms_paper \
+    --workers "$WORKERS" --no-video
+  export_leaderboard table1_fourrooms_paper
+}
+
+# Figure 1: exact SR distances on the two-room grid, with and without the wall-hugging option
+figure1() {
+  mkdir -p docs/results/figure1 docs/img/results
+  python -m eval.sr_distance --out docs/img/results/figure1_sr_distance.png > /dev/null
+  mv docs/img/results/figure1_sr_distance.json docs/results/figure1/sr_distance.json
+}
+
+# Figure 5 (exploration data) and the appendix ablations, 5 seeds each
+figure5() {
+  python -m eval.abstraction_sweep --group figure5 --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep figure5
+}
+ablations() {
+  python -m eval.abstraction_sweep --group ablations --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep ablations
+}
+
+# Arm2D return curves: DSAA (iterative, 10 x 100k exploration steps) against soft Q, the paper's budgets.
+# The paper used 10 seeds; SEEDS=10 resumes from the seeds already run.
+arm2d_easy() {
+  python -m eval.run --task arm2d_easy --preset paper --seeds "${SEEDS:-1}" --out $RUNS/arm2d_easy --workers "$WORKERS"
+  export_leaderboard arm2d_easy
+}
+arm2d_hard() {
+  python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-1}" --out $RUNS/arm2d_hard --workers "$WORKERS"
+  export_leaderboard arm2d_hard
+}
+
+# Scalability (appendix A.5): pixel abstractions (5 seeds on the grid, 1 elsewhere), the 10-joint arm's
+# poses per abstract state, and DSAA against soft Q on arm10_easy
+scalability() {
+  python -m eval.abstraction_sweep --group pixels_grid --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep pixels_grid
+  python -m eval.abstraction_sweep --group scalability --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep scalability
+  cp $RUNS/abstractions/arm10_n8/seed0/poses.png docs/img/results/arm10_n8_poses.png
+}
+arm10_easy() {
+  python -m eval.run --task arm10_easy --preset paper --seeds "${SEEDS:-1}" --out $RUNS/arm10_easy --workers "$WORKERS"
+  export_leaderboard arm10_easy
+}
+
+STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper figure1 figure5 ablations arm2d_easy arm2d_hard
+       scalability arm10_easy)
+if [ "$#" -eq 0 ]; then
+  echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
+  exit 2
+fi
+[ "$1" = all ] && set -- "${STEPS[@]}"
+for step in "$@"; do
+  if [[ " ${STEPS[*]} " != *" $step "* ]]; then
+    echo "unknown step '$step'; valid steps: ${STEPS[*]} (or all)" >&2
+    exit 2
+  fi
+done
+for step in "$@"; do
+  echo "== $step ($(date -u +%H:%M:%S))"
+  start=$SECONDS
+  "$step"
+  echo "== $step done in $((SECONDS - start)) s"
+done
