@@ -91,9 +91,11 @@ arm2d_hard() {
 scalability() {
   python -m eval.abstraction_sweep --group pixels_grid --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep pixels_grid
-  python -m eval.abstraction_sweep --group scalability --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
-  export_sweep scalability
+  python -m eval.abstraction_sweep --group arm10 --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep arm10
   cp $RUNS/abstractions/arm10_n8/seed0/poses.png docs/img/results/arm10_n8_poses.png
+  python -m eval.abstraction_sweep --group pixels_mujoco --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep pixels_mujoco
 }
 arm10_easy() {
   python -m eval.run --task arm10_easy --preset paper --seeds "${SEEDS:-1}" --out $RUNS/arm10_easy --workers "$WORKERS"

@@ -51,8 +51,12 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     # Arm2D), and the 10-joint arm with its poses per abstract state
     "pixels_grid_n4": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
     "pixels_grid_n8": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8", "--obs-type", "pixels")),
-    "pixels_fourrooms_n4": ("fourrooms", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
-    "pixels_arm2d_n16": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "16", "--obs-type", "pixels")),
+    # 64x64 renders: at a reduced budget (50k steps, 2k updates of 256), which a 2-core machine trains in
+    # minutes; the paper's (200k or 100k steps, 5k updates of 1024 or 20k of 512) take hours there
+    "pixels_fourrooms_n4": ("fourrooms", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels",
+                                          "--steps", "50000", "--updates", "2000", "--batch-size", "256")),
+    "pixels_arm2d_n16": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "16", "--obs-type", "pixels",
+                                        "--steps", "50000", "--updates", "2000", "--batch-size", "256")),
     "arm10_n8": ("arm10_easy", ("--dataset", "uniform", "--n-states", "8")),
 }
 GROUPS = {
@@ -60,7 +64,8 @@ GROUPS = {
     "ablations": ("uniform_n4", "uniform_n8", "uniform_n16", "softmax_beta1", "softmax_beta10", "softmax_beta100",
                   "reconstruction", "per_sample_entropy"),
     "pixels_grid": ("pixels_grid_n4", "pixels_grid_n8"),
-    "scalability": ("pixels_fourrooms_n4", "pixels_arm2d_n16", "arm10_n8"),
+    "arm10": ("arm10_n8",),
+    "pixels_mujoco": ("pixels_fourrooms_n4", "pixels_arm2d_n16"),
 }
 SUMMARY_FIELDS = ("adjusted_rand_index", "room_purity", "balance", "noise_invariance", "edges", "train_seconds")
 
@@ -146,7 +151,7 @@ def montage(names: list[str], seeds: list[int], out: Path, path: Path) -> None:
             if r == 0:
                 ax.set_title(f"seed {seed}", fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    fig.savefig(path, dpi=65)  # small enough to commit: about 25 KB per picture
     plt.close(fig)
 
 
