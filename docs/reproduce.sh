@@ -86,10 +86,10 @@ arm2d_hard() {
   export_leaderboard arm2d_hard
 }
 
-# Scalability (appendix A.5): pixel abstractions (5 seeds on the grid, 1 elsewhere), the 10-joint arm's
+# Scalability (appendix A.5): pixel abstractions (one seed: a CNN run takes 15 min here), the 10-joint arm's
 # poses per abstract state, and DSAA against soft Q on arm10_easy
 scalability() {
-  python -m eval.abstraction_sweep --group pixels_grid --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
+  python -m eval.abstraction_sweep --group pixels_grid --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep pixels_grid
   python -m eval.abstraction_sweep --group arm10 --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep arm10

@@ -49,10 +49,13 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     "per_sample_entropy": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--entropy", "per_sample")),
     # scalability (appendix A.5): the CNN encoder on pixels (the paper's N: 4 and 8 on FourRooms, 16 on
     # Arm2D), and the 10-joint arm with its poses per abstract state
-    "pixels_grid_n4": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
-    "pixels_grid_n8": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8", "--obs-type", "pixels")),
-    # 64x64 renders: at a reduced budget (50k steps, 2k updates of 256), which a 2-core machine trains in
-    # minutes; the paper's (200k or 100k steps, 5k updates of 1024 or 20k of 512) take hours there
+    # The CNN at a reduced budget: 2k updates of 256 (and 50k steps of 64x64 renders), which one CPU core
+    # trains in minutes; the paper's 5k updates of 1024 (20k of 512 on Arm2D) took over 17 min per run
+    # on the 19x19 grid alone on the dev VM (measured, then stopped), about 40 min by that rate
+    "pixels_grid_n4": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels",
+                                          "--updates", "2000", "--batch-size", "256")),
+    "pixels_grid_n8": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8", "--obs-type", "pixels",
+                                          "--updates", "2000", "--batch-size", "256")),
     "pixels_fourrooms_n4": ("fourrooms", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels",
                                           "--steps", "50000", "--updates", "2000", "--batch-size", "256")),
     "pixels_arm2d_n16": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "16", "--obs-type", "pixels",
