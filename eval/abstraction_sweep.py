@@ -81,13 +81,10 @@ def command(name: str, seed: int, out: Path, extra: tuple[str, ...] = ()) -> lis
 
 def run_one(spec: dict) -> dict:
     """One abstraction run in a fresh worker: one thread, like every eval run."""
-    import torch
-    from threadpoolctl import threadpool_limits
-
     from agents.abstraction import main
+    from eval.runner import one_thread
 
-    torch.set_num_threads(1)
-    with threadpool_limits(limits=1):
+    with one_thread():
         main(spec["argv"])
     return json.loads((Path(spec["folder"]) / "metrics.json").read_text())
 

@@ -12,6 +12,7 @@ import json
 import platform
 import subprocess
 import time
+from contextlib import contextmanager
 from dataclasses import asdict, is_dataclass
 from importlib import metadata
 from pathlib import Path
@@ -82,9 +83,16 @@ def execute(spec: dict, progress=None) -> dict:
     not depend on where it ran (with Ray's one-thread workers beside a pool's many-thread BLAS, the exact
     diffusion time's linear solves differed in the last bits; measured).
     """
+    with one_thread():
+        return _execute(spec, progress)
+
+
+@contextmanager
+def one_thread():
+    """One thread for torch and for numpy's BLAS: every sweep job runs under it (see `execute`)."""
     torch.set_num_threads(1)
     with threadpool_limits(limits=1):
-        return _execute(spec, progress)
+        yield
 
 
 def _execute(spec: dict, progress) -> dict:
