@@ -30,11 +30,11 @@ export_leaderboard() {  # STEP: the eval.run exports of runs/results/STEP
   return 0
 }
 
-export_sweep() {  # GROUP: the eval.abstraction_sweep exports of runs/results/abstractions
+export_sweep() {  # GROUP [montage]: the eval.abstraction_sweep exports of runs/results/abstractions
   local group=$1 out=docs/results/$1
   mkdir -p "$out" docs/img/results
   cp "$RUNS/abstractions/$group.md" "$RUNS/abstractions/$group.csv" "$out"/
-  cp "$RUNS/abstractions/$group.png" "docs/img/results/$group.png"
+  if [ "${2:-}" = montage ]; then cp "$RUNS/abstractions/$group.png" "docs/img/results/$group.png"; fi
 }
 
 # Table 1 on fourrooms_grid, the authors' protocol: start (2, 2), 30 goals from a 200k-step walk, 1 seed
@@ -68,11 +68,11 @@ figure1() {
 # Figure 5 (exploration data) and the appendix ablations, 5 seeds each
 figure5() {
   python -m eval.abstraction_sweep --group figure5 --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
-  export_sweep figure5
+  export_sweep figure5 montage
 }
 ablations() {
   python -m eval.abstraction_sweep --group ablations --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
-  export_sweep ablations
+  export_sweep ablations montage
 }
 
 # Arm2D return curves: DSAA (iterative, 10 x 100k exploration steps) against soft Q, the paper's budgets.
@@ -91,6 +91,9 @@ arm2d_hard() {
 scalability() {
   python -m eval.abstraction_sweep --group pixels_grid --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep pixels_grid
+  for name in pixels_grid_n4 pixels_grid_n8; do
+    cp $RUNS/abstractions/$name/seed0/abstraction.png docs/img/results/${name}_abstraction.png
+  done
   python -m eval.abstraction_sweep --group arm10 --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep arm10
   cp $RUNS/abstractions/arm10_n8/seed0/poses.png docs/img/results/arm10_n8_poses.png

@@ -50,8 +50,8 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     # scalability (appendix A.5): the CNN encoder on pixels (the paper's N: 4 and 8 on FourRooms, 16 on
     # Arm2D), and the 10-joint arm with its poses per abstract state
     # The CNN at a reduced budget: 2k updates of 256 (and 50k steps of 64x64 renders), which one CPU core
-    # trains in minutes; the paper's 5k updates of 1024 (20k of 512 on Arm2D) took over 17 min per run
-    # on the 19x19 grid alone on the dev VM (measured, then stopped), about 40 min by that rate
+    # trains in minutes; with the paper's 5k updates of 1024, one run on the 19x19 grid was still going
+    # after 19 min on the dev VM (then stopped), and 64x64 inputs cost more
     "pixels_grid_n4": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels",
                                           "--updates", "2000", "--batch-size", "256")),
     "pixels_grid_n8": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8", "--obs-type", "pixels",

@@ -116,3 +116,30 @@ def test_arm_abstraction_cli_draws_poses_per_abstract_state(tmp_path):
 
     assert main(["--task", "arm2d_hard", "--steps", "2000", "--updates", "20", "--out", str(tmp_path)]) == 0
     assert (tmp_path / "poses.png").stat().st_size > 10_000
+
+
+def test_readme_headline_table_matches_the_committed_exports():
+    """The README's Table 1 is copied from docs/results/*/leaderboard.csv: the two must not drift apart."""
+    import csv
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+
+    def load(step):
+        with open(root / "docs" / "results" / step / "leaderboard.csv") as handle:
+            return {r["method"]: r for r in csv.DictReader(handle) if r["metric"] == "diffusion_time"}
+
+    paper, fair = load("table1_grid_paper"), load("table1_grid_fair")
+    readme = (root / "README.md").read_text()
+    names = {"random": "random", "eigenoptions": "eigenoptions", "successor_options": "successor options",
+             "contrastive": "contrastive", "dsaa": "DSAA"}
+    for method, shown in names.items():
+        row = re.search(rf"^\| {shown} \| [^|]+ \| (.+) \| (.+) \|$", readme, re.M)
+        assert row, f"no README row for {shown}"
+        p, f = paper[method], fair[method]
+        expected_paper = f"{float(p['mean']):.2f} ± {float(p['std']):.2f}, {p['unsolved']}/30"
+        expected_fair = (f"{float(f['iqm']):.2f} [{float(f['ci_low']):.2f}, {float(f['ci_high']):.2f}], "
+                         f"{f['unsolved']}/150")
+        assert row.group(1).replace("**", "") == expected_paper
+        assert row.group(2).replace("**", "") == expected_fair
