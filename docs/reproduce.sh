@@ -76,7 +76,7 @@ ablations() {
 }
 
 # Arm2D return curves: DSAA (iterative, 10 x 100k exploration steps) against soft Q, the paper's budgets.
-# The paper used 10 seeds; SEEDS=10 resumes from the seeds already run.
+# The paper used 10 seeds; SEEDS=10 adds seeds 1-9 (and skips those already in the store).
 arm2d_easy() {
   python -m eval.run --task arm2d_easy --preset paper --seeds "${SEEDS:-1}" --out $RUNS/arm2d_easy --workers "$WORKERS"
   export_leaderboard arm2d_easy
