@@ -11,6 +11,12 @@ import numpy as np  # noqa: E402
 
 from agents.graph import AbstractGraph  # noqa: E402
 
+
+def headless_pyplot():
+    """matplotlib.pyplot on the Agg backend (files only, no display), for every module that draws."""
+    return plt
+
+
 def _cmap(n_states: int):
     """The first N colours of tab10 (tab20 beyond 10 states): resampling would pick look-alike shades."""
     from matplotlib.colors import ListedColormap

@@ -134,11 +134,9 @@ def _pm(row: dict, field: str, digits: int = 2) -> str:
 
 def montage(names: list[str], seeds: list[int], out: Path, path: Path) -> None:
     """Every run's abstraction.png, one row per configuration and one column per seed."""
-    import matplotlib
+    from agents.plots import headless_pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = headless_pyplot()
     fig, axes = plt.subplots(len(names), len(seeds), figsize=(1.9 * len(seeds), 1.9 * len(names)), squeeze=False)
     for r, name in enumerate(names):
         for c, seed in enumerate(seeds):
@@ -151,7 +149,7 @@ def montage(names: list[str], seeds: list[int], out: Path, path: Path) -> None:
             if r == 0:
                 ax.set_title(f"seed {seed}", fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=65)  # small enough to commit: about 25 KB per picture
+    fig.savefig(path, dpi=65)  # small enough to commit: figure5.png (20 pictures) is about 110 KB
     plt.close(fig)
 
 

@@ -108,12 +108,9 @@ def write_csv(rows, path: Path) -> None:
 
 
 def _pyplot():
-    import matplotlib
+    from agents.plots import headless_pyplot
 
-    matplotlib.use("Agg")  # headless: files only
-    import matplotlib.pyplot as plt
-
-    return plt
+    return headless_pyplot()
 
 
 def _save(fig, path: Path) -> None:

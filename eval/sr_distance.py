@@ -15,7 +15,7 @@ south, to the south east, to the east north, to the north west. In both rooms th
 passes the cell beside the door, the only border cell with no wall next to it, so the option always ends
 there (checked by `wall_hugging_moves`).
 
-    python -m eval.sr_distance --out docs/img/figure1_sr_distance.png
+    python -m eval.sr_distance --out docs/img/results/figure1_sr_distance.png
 """
 
 from __future__ import annotations
@@ -107,11 +107,9 @@ def room_contrast(layout: Layout, distance: np.ndarray, reference) -> float:
 
 
 def figure(out: Path, gamma: float = GAMMA, references=REFERENCE_CELLS) -> dict:
-    import matplotlib
+    from agents.plots import headless_pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = headless_pyplot()
     layout = get_layout("tworooms")
     rows = {"uniform random": False, "uniform random + wall-hugging option": True}
     fig, axes = plt.subplots(len(rows), len(references), figsize=(3.3 * len(references), 4.2), squeeze=False)
