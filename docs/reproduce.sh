@@ -58,6 +58,13 @@ table1_fourrooms_paper() {
   export_leaderboard table1_fourrooms_paper
 }
 
+# Table 1 on the MuJoCo point mass, the fair protocol: 30 start-goal pairs from all free cells, 5 seeds
+table1_fourrooms_fair() {
+  python -m eval.run --task fourrooms --preset paper --protocol fair --out $RUNS/table1_fourrooms_fair \
+    --workers "$WORKERS" --no-video
+  export_leaderboard table1_fourrooms_fair
+}
+
 # Figure 1: exact SR distances on the two-room grid, with and without the wall-hugging option
 figure1() {
   mkdir -p docs/results/figure1 docs/img/results
@@ -105,7 +112,7 @@ arm10_easy() {
   export_leaderboard arm10_easy
 }
 
-STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper figure1 figure5 ablations arm2d_easy arm2d_hard
+STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations arm2d_easy arm2d_hard
        scalability arm10_easy)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2

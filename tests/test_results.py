@@ -143,3 +143,20 @@ def test_readme_headline_table_matches_the_committed_exports():
                          f"{f['unsolved']}/150")
         assert row.group(1).replace("**", "") == expected_paper
         assert row.group(2).replace("**", "") == expected_fair
+
+
+def test_readme_point_mass_sentence_matches_the_committed_fair_export():
+    """The README quotes contrastive's and DSAA's point-mass IQMs from docs/results/table1_fourrooms_fair."""
+    import csv
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    with open(root / "docs" / "results" / "table1_fourrooms_fair" / "leaderboard.csv") as handle:
+        rows = {r["method"]: r for r in csv.DictReader(handle) if r["metric"] == "diffusion_time"}
+
+    def iqm(method):
+        r = rows[method]
+        return f"{float(r['iqm']):.2f} [{float(r['ci_low']):.2f}, {float(r['ci_high']):.2f}]"
+
+    readme = " ".join((root / "README.md").read_text().split())  # the sentence wraps across lines
+    assert f"contrastive beats DSAA (IQM {iqm('contrastive')} against {iqm('dsaa')}" in readme
