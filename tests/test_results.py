@@ -1,6 +1,9 @@
 """The results' own machinery: Figure 1's exact SR, the abstraction metrics and the abstraction sweep."""
 
+import csv
 import json
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,6 +21,7 @@ from eval.sr_distance import (
 from suite.layout import MOVES, get_layout
 
 TWO_ROOMS = get_layout("tworooms")
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_wall_hugging_option_keeps_the_wall_on_its_right_and_ends_beside_the_door():
@@ -118,20 +122,16 @@ def test_arm_abstraction_cli_draws_poses_per_abstract_state(tmp_path):
     assert (tmp_path / "poses.png").stat().st_size > 10_000
 
 
+def committed_diffusion_times(step: str) -> dict[str, dict[str, str]]:
+    """The diffusion-time rows, by method, of the leaderboard that docs/reproduce.sh STEP committed."""
+    with open(ROOT / "docs" / "results" / step / "leaderboard.csv") as handle:
+        return {r["method"]: r for r in csv.DictReader(handle) if r["metric"] == "diffusion_time"}
+
+
 def test_readme_headline_table_matches_the_committed_exports():
     """The README's Table 1 is copied from docs/results/*/leaderboard.csv: the two must not drift apart."""
-    import csv
-    import re
-    from pathlib import Path
-
-    root = Path(__file__).resolve().parents[1]
-
-    def load(step):
-        with open(root / "docs" / "results" / step / "leaderboard.csv") as handle:
-            return {r["method"]: r for r in csv.DictReader(handle) if r["metric"] == "diffusion_time"}
-
-    paper, fair = load("table1_grid_paper"), load("table1_grid_fair")
-    readme = (root / "README.md").read_text()
+    paper, fair = committed_diffusion_times("table1_grid_paper"), committed_diffusion_times("table1_grid_fair")
+    readme = (ROOT / "README.md").read_text()
     names = {"random": "random", "eigenoptions": "eigenoptions", "successor_options": "successor options",
              "contrastive": "contrastive", "dsaa": "DSAA"}
     for method, shown in names.items():
@@ -147,16 +147,11 @@ def test_readme_headline_table_matches_the_committed_exports():
 
 def test_readme_point_mass_sentence_matches_the_committed_fair_export():
     """The README quotes contrastive's and DSAA's point-mass IQMs from docs/results/table1_fourrooms_fair."""
-    import csv
-    from pathlib import Path
-
-    root = Path(__file__).resolve().parents[1]
-    with open(root / "docs" / "results" / "table1_fourrooms_fair" / "leaderboard.csv") as handle:
-        rows = {r["method"]: r for r in csv.DictReader(handle) if r["metric"] == "diffusion_time"}
+    rows = committed_diffusion_times("table1_fourrooms_fair")
 
     def iqm(method):
         r = rows[method]
         return f"{float(r['iqm']):.2f} [{float(r['ci_low']):.2f}, {float(r['ci_high']):.2f}]"
 
-    readme = " ".join((root / "README.md").read_text().split())  # the sentence wraps across lines
+    readme = " ".join((ROOT / "README.md").read_text().split())  # the sentence wraps across lines
     assert f"contrastive beats DSAA (IQM {iqm('contrastive')} against {iqm('dsaa')}" in readme
