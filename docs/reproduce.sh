@@ -113,8 +113,8 @@ arm10_easy() {
   export_leaderboard arm10_easy
 }
 
-STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations arm2d_easy arm2d_hard
-       scalability arm10_easy)
+STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
+       arm2d_easy arm2d_hard scalability arm10_easy)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

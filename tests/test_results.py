@@ -128,6 +128,11 @@ def committed_diffusion_times(step: str) -> dict[str, dict[str, str]]:
         return {r["method"]: r for r in csv.DictReader(handle) if r["metric"] == "diffusion_time"}
 
 
+def iqm_with_ci(row: dict[str, str]) -> str:
+    """A leaderboard row's IQM and 95% CI as the README prints them: '1.38 [1.22, 1.62]'."""
+    return f"{float(row['iqm']):.2f} [{float(row['ci_low']):.2f}, {float(row['ci_high']):.2f}]"
+
+
 def test_readme_headline_table_matches_the_committed_exports():
     """The README's Table 1 is copied from docs/results/*/leaderboard.csv: the two must not drift apart."""
     paper, fair = committed_diffusion_times("table1_grid_paper"), committed_diffusion_times("table1_grid_fair")
@@ -139,8 +144,7 @@ def test_readme_headline_table_matches_the_committed_exports():
         assert row, f"no README row for {shown}"
         p, f = paper[method], fair[method]
         expected_paper = f"{float(p['mean']):.2f} ± {float(p['std']):.2f}, {p['unsolved']}/30"
-        expected_fair = (f"{float(f['iqm']):.2f} [{float(f['ci_low']):.2f}, {float(f['ci_high']):.2f}], "
-                         f"{f['unsolved']}/150")
+        expected_fair = f"{iqm_with_ci(f)}, {f['unsolved']}/150"
         assert row.group(1).replace("**", "") == expected_paper
         assert row.group(2).replace("**", "") == expected_fair
 
@@ -148,10 +152,6 @@ def test_readme_headline_table_matches_the_committed_exports():
 def test_readme_point_mass_sentence_matches_the_committed_fair_export():
     """The README quotes contrastive's and DSAA's point-mass IQMs from docs/results/table1_fourrooms_fair."""
     rows = committed_diffusion_times("table1_fourrooms_fair")
-
-    def iqm(method):
-        r = rows[method]
-        return f"{float(r['iqm']):.2f} [{float(r['ci_low']):.2f}, {float(r['ci_high']):.2f}]"
-
     readme = " ".join((ROOT / "README.md").read_text().split())  # the sentence wraps across lines
-    assert f"contrastive beats DSAA (IQM {iqm('contrastive')} against {iqm('dsaa')}" in readme
+    quote = f"contrastive beats DSAA (IQM {iqm_with_ci(rows['contrastive'])} against {iqm_with_ci(rows['dsaa'])}"
+    assert quote in readme
