@@ -17,7 +17,9 @@ export_leaderboard() {  # STEP: the eval.run exports of runs/results/STEP
   local step=$1 out=docs/results/$1
   mkdir -p "$out" docs/img/results
   cp "$RUNS/$step"/leaderboard.md "$RUNS/$step"/leaderboard.csv "$out"/
-  [ -f "$RUNS/$step/per_goal.csv" ] && cp "$RUNS/$step/per_goal.csv" "$out"/
+  for table in per_goal per_episode; do
+    [ -f "$RUNS/$step/$table.csv" ] && cp "$RUNS/$step/$table.csv" "$out"/
+  done
   for picture in diffusion_time diffusion_per_goal returns; do
     [ -f "$RUNS/$step/$picture.png" ] && cp "$RUNS/$step/$picture.png" "docs/img/results/${step}_$picture.png"
   done

@@ -2,11 +2,13 @@
 
 Writes, under the runs folder: leaderboard.md, leaderboard.csv, leaderboard.html (a static page with
 the plots), diffusion_time.png (IQM and 95% CI per method), per_goal.csv and diffusion_per_goal.png
-(every goal's score) for goal-reaching tasks, and returns.png
-(return against environment steps, mean and 95% CI over seeds) for reward maximization. Every number
-comes from the store; rebuilding from the same store gives the same files. The metric rows are
-diffusion_time (final_return on the arms) and, for methods whose options are tables (random's are
-none), Machado's exact_diffusion_time in primitive steps.
+(every goal's score) for goal-reaching tasks, and per_episode.csv (every online episode) and returns.png
+(return against environment steps, mean and 95% bootstrap CI over seeds) for reward maximization.
+Every number comes from the store; rebuilding from the same store gives the same files. The metric rows
+are diffusion_time and, for methods whose options are tables (random's are none), Machado's
+exact_diffusion_time in primitive steps; on the arms, final_return (the last episode's) and mean_return
+(the mean over all of a run's online episodes: its area under the return curve per episode, which
+counts a success in any episode, not only the last).
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from agents.registry import METHODS
-from eval.metrics import probability_of_improvement, summarize
+from eval.metrics import bootstrap_mean_interval, probability_of_improvement, summarize
 from eval.store import ResultsStore
 
 COLUMNS = ("task", "protocol", "preset", "method", "metric", "n", "mean", "std", "iqm", "ci_low", "ci_high",
@@ -41,16 +43,23 @@ def _scores(runs: list[dict]) -> tuple[str, np.ndarray, int]:
         unsolved = int(sum(not ok for run in runs for ok in run["metrics"]["solved"]))
         return "diffusion_time", times, unsolved
     finals = np.array([[run["metrics"]["final_return"]] for run in runs], dtype=np.float64)
-    unsolved = int(sum(run["metrics"]["steps_to_first_success"] is None for run in runs))
-    return "final_return", finals, unsolved
+    return "final_return", finals, _never_rewarded(runs)
+
+
+def _never_rewarded(runs: list[dict]) -> int:
+    return int(sum(run["metrics"]["steps_to_first_success"] is None for run in runs))
 
 
 def _all_scores(runs: list[dict]):
-    """The headline metric, then Machado's exact diffusion time where every run of the group has one."""
+    """The headline metric, then Machado's exact diffusion time where every run of the group has one, then
+    the mean return over the episodes on reward tasks."""
     yield _scores(runs)
     exact = [run["metrics"].get("exact_diffusion_time") for run in runs]
     if all(value is not None for value in exact):
         yield "exact_diffusion_time", np.array(exact, dtype=np.float64)[:, None], 0
+    if "return" in runs[0]["metrics"]:
+        means = np.array([[np.mean(run["metrics"]["return"])] for run in runs], dtype=np.float64)
+        yield "mean_return", means, _never_rewarded(runs)
 
 
 def table_rows(runs: list[dict]) -> list[dict]:
@@ -64,9 +73,13 @@ def table_rows(runs: list[dict]) -> list[dict]:
     return rows
 
 
+def _method_rank(method: str) -> int:
+    return METHODS.index(method) if method in METHODS else len(METHODS)
+
+
 def _order(item):
     (task, protocol, preset, method), _ = item
-    return (task, protocol, preset, METHODS.index(method) if method in METHODS else len(METHODS), method)
+    return (task, protocol, preset, _method_rank(method), method)
 
 
 def improvements(runs: list[dict]) -> list[dict]:
@@ -152,12 +165,12 @@ def plot_returns(runs, path: Path) -> bool:
         length = min(len(steps) for steps, _ in seeds)
         steps = np.array(seeds[0][0][:length])
         returns = np.array([r[:length] for _, r in seeds], dtype=np.float64)
-        mean = returns.mean(axis=0)
-        half = 1.96 * returns.std(axis=0) / np.sqrt(len(returns))  # normal 95% CI over seeds
-        ax.plot(steps, mean, marker="o", label=f"{method} ({task}, {preset}, {len(returns)} seeds)")
-        ax.fill_between(steps, mean - half, mean + half, alpha=0.2)
+        low, high = bootstrap_mean_interval(returns)
+        ax.plot(steps, returns.mean(axis=0), marker="o", label=f"{method} ({task}, {preset}, {len(returns)} seeds)")
+        ax.fill_between(steps, low, high, alpha=0.2)
     ax.set_xlabel("online environment steps")
     ax.set_ylabel("episode return (steps with the ball below the line)")
+    ax.set_title("mean over seeds, 95% bootstrap CI", fontsize=8)
     ax.legend(fontsize=7)
     _save(fig, path)
     return True
@@ -194,6 +207,32 @@ def write_per_goal(rows: list[dict], path: Path) -> None:
             writer.writerow({**row, "start": "%d %d" % row["start"], "goal": "%d %d" % row["goal"]})
 
 
+PER_EPISODE_COLUMNS = ("task", "protocol", "preset", "method", "seed", "episode", "env_steps", "episode_return",
+                       "success")
+
+
+def per_episode_rows(runs: list[dict]) -> list[dict]:
+    """One row per online episode of a reward task: the points behind returns.png and the return rows."""
+    rows = []
+    for run in runs:
+        if "return" not in run["metrics"]:
+            continue
+        for index, episode in enumerate(run["episodes"][0], start=1):
+            rows.append({"task": run["task"], "protocol": run["protocol"], "preset": run["preset"],
+                         "method": run["method"], "seed": run["seed"], "episode": index,
+                         "env_steps": episode["env_steps"], "episode_return": episode["episode_return"],
+                         "success": episode["success"]})
+    return sorted(rows, key=lambda r: (r["task"], r["protocol"], r["preset"], _method_rank(r["method"]), r["method"],
+                                       r["seed"], r["episode"]))
+
+
+def write_per_episode(rows: list[dict], path: Path) -> None:
+    with path.open("w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=PER_EPISODE_COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+
+
 def plot_per_goal(rows: list[dict], path: Path) -> bool:
     """Every goal's diffusion time per method (log scale; a cross at the cap + 1 marks a goal never reached)."""
     if not rows:
@@ -202,7 +241,7 @@ def plot_per_goal(rows: list[dict], path: Path) -> bool:
     groups = defaultdict(list)
     for row in rows:
         groups[(row["task"], row["protocol"], row["preset"], row["method"])].append(row)
-    keys = sorted(groups, key=lambda k: (k[:3], METHODS.index(k[3]) if k[3] in METHODS else len(METHODS)))
+    keys = sorted(groups, key=lambda k: (k[:3], _method_rank(k[3])))
     jitter = np.random.default_rng(0)  # fixed: the same store gives the same picture
     fig, ax = plt.subplots(figsize=(7, 0.5 * len(keys) + 1.2))
     for y, key in enumerate(keys):
@@ -252,6 +291,9 @@ def build(runs_dir) -> dict:
     goal_rows = per_goal_rows(runs)
     if goal_rows:
         write_per_goal(goal_rows, runs_dir / "per_goal.csv")
+    episode_rows = per_episode_rows(runs)
+    if episode_rows:
+        write_per_episode(episode_rows, runs_dir / "per_episode.csv")
     pictures = [name for name, made in (("diffusion_time.png", plot_diffusion(rows, runs_dir / "diffusion_time.png")),
                                         ("diffusion_per_goal.png", plot_per_goal(goal_rows, runs_dir /
                                                                                  "diffusion_per_goal.png")),

@@ -7,7 +7,8 @@
   with a 95% stratified-bootstrap confidence interval (rliable; Agarwal et al. 2021). Diffusion time
   is lower-is-better: the IQM and its interval are of the times themselves (an order statistic does
   not care about direction), and the probability of improvement P(X better than Y) is computed by
-  rliable on the negated times, so that rliable's higher-is-better convention holds.
+  rliable on the negated times, so that rliable's higher-is-better convention holds. Return curves get
+  a percentile-bootstrap interval of the mean over seeds, episode by episode.
 - Machado's exact diffusion time (`exact_diffusion_time`): the expected number of steps between two
   states under a random walk that picks uniformly among the primitive actions and the options
   available, averaged over all ordered pairs of distinct states; solved in closed form.
@@ -70,6 +71,22 @@ def summarize(scores, seed: int = 0) -> Summary:
         np.random.set_state(saved)
     return Summary(n=int(scores.size), mean=float(scores.mean()), std=float(scores.std()),
                    iqm=float(point["m"][0]), ci_low=float(interval["m"][0, 0]), ci_high=float(interval["m"][1, 0]))
+
+
+def bootstrap_mean_interval(values, seed: int = 0, reps: int = BOOTSTRAP_REPS) -> tuple[np.ndarray, np.ndarray]:
+    """95% percentile-bootstrap interval of the mean over runs, per column of a [runs, points] array.
+
+    For return curves: unlike mean +- 1.96 std / sqrt(n), the interval stays inside the values observed
+    (a curve of non-negative returns never gets a band below 0), and it is a function of `seed` alone.
+    """
+    values = np.asarray(values, dtype=np.float64)
+    if values.ndim == 1:
+        values = values[:, None]
+    if values.shape[0] == 0:
+        raise ValueError("no runs to bootstrap")
+    rows = np.random.default_rng(seed).integers(0, values.shape[0], size=(reps, values.shape[0]))
+    means = values[rows].mean(axis=1)  # [reps, points]
+    return np.percentile(means, 2.5, axis=0), np.percentile(means, 97.5, axis=0)
 
 
 def probability_of_improvement(times_x, times_y) -> float:

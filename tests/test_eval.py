@@ -16,7 +16,8 @@ from scipy import stats
 
 import eval.run as eval_run
 from eval import leaderboard
-from eval.metrics import diffusion_time, exact_diffusion_time, probability_of_improvement, summarize
+from eval.metrics import (bootstrap_mean_interval, diffusion_time, exact_diffusion_time, probability_of_improvement,
+                          summarize)
 from eval.presets import Budget, goal_tasks, scaled_config
 from eval.store import ResultsStore, RunKey, StoreError
 
@@ -269,6 +270,43 @@ def test_leaderboard_cli_rebuilds_from_the_store(tmp_path, capsys):
     with pytest.raises(SystemExit):
         leaderboard.main(["--runs", str(tmp_path / "empty")])
     assert "no results store" in capsys.readouterr().err
+
+
+def test_arm_leaderboard_reports_the_last_and_the_mean_episode_return(tmp_path):
+    store = ResultsStore(tmp_path)
+    for seed, returns in enumerate(([0.0, 300.0, 0.0], [0.0, 0.0, 0.0])):  # seed 0 succeeds once, not at the end
+        first = 2000 if any(returns) else None
+        store.put(RunKey("arm2d_hard", "fair", "quick", "dsaa", seed, "h"),
+                  {**RECORD, "metrics": {"return": returns, "final_return": returns[-1],
+                                         "steps_to_first_success": first},
+                   "episodes": [[{"env_steps": 1000 * (i + 1), "episode_return": r, "success": r > 0}
+                                 for i, r in enumerate(returns)]]})
+    store.close()
+    result = leaderboard.build(tmp_path)
+    with (tmp_path / "per_episode.csv").open() as handle:
+        episodes = list(csv.DictReader(handle))
+    assert [(e["seed"], e["episode"], e["episode_return"], e["success"]) for e in episodes[:3]] == [
+        ("0", "1", "0.0", "False"), ("0", "2", "300.0", "True"), ("0", "3", "0.0", "False")]
+    assert len(episodes) == 6 and list(episodes[0]) == list(leaderboard.PER_EPISODE_COLUMNS)
+    rows = {row["metric"]: row for row in result["rows"]}
+    assert set(rows) == {"final_return", "mean_return"}
+    assert rows["final_return"]["mean"] == 0.0  # the last episode misses seed 0's success ...
+    assert rows["mean_return"]["mean"] == pytest.approx(50.0)  # ... the mean over episodes counts it: (100 + 0) / 2
+    assert rows["final_return"]["unsolved"] == rows["mean_return"]["unsolved"] == 1  # seed 1 never got a reward
+    assert "returns.png" in result["pictures"]
+
+
+def test_return_curve_interval_stays_inside_the_observed_returns_and_is_seeded():
+    returns = np.array([[0.0, 0.0, 5.0], [0.0, 4.0, 5.0], [0.0, 0.0, 5.0], [3.0, 0.0, 5.0]])
+    low, high = bootstrap_mean_interval(returns, seed=3)
+    assert np.all(low >= returns.min(axis=0)) and np.all(high <= returns.max(axis=0))  # normal CI: below 0
+    assert np.all(low <= returns.mean(axis=0)) and np.all(returns.mean(axis=0) <= high)
+    assert low[2] == high[2] == 5.0  # no spread, no band
+    assert low[0] == 0.0 and 0.0 < high[0] < 3.0  # one seed of four scored: the band reaches above 0, not to it
+    again = bootstrap_mean_interval(returns, seed=3)
+    assert np.array_equal(low, again[0]) and np.array_equal(high, again[1])
+    with pytest.raises(ValueError, match="no runs"):
+        bootstrap_mean_interval(np.zeros((0, 3)))
 
 
 def test_the_bootstrap_depends_on_its_seed_alone_and_leaves_numpy_global_state_alone():
