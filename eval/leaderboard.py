@@ -2,8 +2,9 @@
 
 Writes, under the runs folder: leaderboard.md, leaderboard.csv, leaderboard.html (a static page with
 the plots), diffusion_time.png (IQM and 95% CI per method), per_goal.csv and diffusion_per_goal.png
-(every goal's score) for goal-reaching tasks, and per_episode.csv (every online episode) and returns.png
-(return against environment steps, mean and 95% bootstrap CI over seeds) for reward maximization.
+(every goal's score) for goal-reaching tasks, per_episode.csv (every online episode) and returns.png
+(return against environment steps, mean and 95% bootstrap CI over seeds) for reward maximization, and
+per_iteration.csv (iterative DSAA's exploration iterations, from the runs' provenance).
 Every number comes from the store; rebuilding from the same store gives the same files. The metric rows
 are diffusion_time and, for methods whose options are tables (random's are none), Machado's
 exact_diffusion_time in primitive steps; on the arms, final_return (the last episode's) and mean_return
@@ -176,10 +177,6 @@ def plot_returns(runs, path: Path) -> bool:
     return True
 
 
-PER_GOAL_COLUMNS = ("task", "protocol", "preset", "method", "seed", "goal_index", "start", "goal", "diffusion_time",
-                    "solved")
-
-
 def per_goal_rows(runs: list[dict]) -> list[dict]:
     """One row per (run, goal task): the score behind every diffusion-time mean, with its start and goal."""
     from eval.presets import goal_tasks
@@ -199,18 +196,6 @@ def per_goal_rows(runs: list[dict]) -> list[dict]:
     return rows
 
 
-def write_per_goal(rows: list[dict], path: Path) -> None:
-    with path.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=PER_GOAL_COLUMNS)
-        writer.writeheader()
-        for row in rows:
-            writer.writerow({**row, "start": "%d %d" % row["start"], "goal": "%d %d" % row["goal"]})
-
-
-PER_EPISODE_COLUMNS = ("task", "protocol", "preset", "method", "seed", "episode", "env_steps", "episode_return",
-                       "success")
-
-
 def per_episode_rows(runs: list[dict]) -> list[dict]:
     """One row per online episode of a reward task: the points behind returns.png and the return rows."""
     rows = []
@@ -226,9 +211,22 @@ def per_episode_rows(runs: list[dict]) -> list[dict]:
                                        r["seed"], r["episode"]))
 
 
-def write_per_episode(rows: list[dict], path: Path) -> None:
+def per_iteration_rows(runs: list[dict]) -> list[dict]:
+    """One row per exploration iteration of iterative DSAA (from each run's provenance): the data's
+    coverage, the balance of its abstract states and the abstract graph's edges, iteration by iteration."""
+    rows = []
+    for run in runs:
+        for record in run["provenance"].get("pretrain", {}).get("iterations", []):
+            rows.append({"task": run["task"], "protocol": run["protocol"], "preset": run["preset"],
+                         "method": run["method"], "seed": run["seed"], **record})
+    return sorted(rows, key=lambda r: (r["task"], r["protocol"], r["preset"], r["method"], r["seed"], r["iteration"]))
+
+
+def write_rows(rows: list[dict], path: Path) -> None:
+    """A CSV of dict rows whose columns are every key, in the order first seen."""
+    columns = list(dict.fromkeys(key for row in rows for key in row))
     with path.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=PER_EPISODE_COLUMNS)
+        writer = csv.DictWriter(handle, fieldnames=columns)
         writer.writeheader()
         writer.writerows(rows)
 
@@ -290,10 +288,11 @@ def build(runs_dir) -> dict:
     write_csv(rows, runs_dir / "leaderboard.csv")
     goal_rows = per_goal_rows(runs)
     if goal_rows:
-        write_per_goal(goal_rows, runs_dir / "per_goal.csv")
-    episode_rows = per_episode_rows(runs)
-    if episode_rows:
-        write_per_episode(episode_rows, runs_dir / "per_episode.csv")
+        write_rows([{**row, "start": "%d %d" % row["start"], "goal": "%d %d" % row["goal"]} for row in goal_rows],
+                   runs_dir / "per_goal.csv")
+    for name, table in (("per_episode.csv", per_episode_rows(runs)), ("per_iteration.csv", per_iteration_rows(runs))):
+        if table:
+            write_rows(table, runs_dir / name)
     pictures = [name for name, made in (("diffusion_time.png", plot_diffusion(rows, runs_dir / "diffusion_time.png")),
                                         ("diffusion_per_goal.png", plot_per_goal(goal_rows, runs_dir /
                                                                                  "diffusion_per_goal.png")),

@@ -280,14 +280,21 @@ def test_arm_leaderboard_reports_the_last_and_the_mean_episode_return(tmp_path):
                   {**RECORD, "metrics": {"return": returns, "final_return": returns[-1],
                                          "steps_to_first_success": first},
                    "episodes": [[{"env_steps": 1000 * (i + 1), "episode_return": r, "success": r > 0}
-                                 for i, r in enumerate(returns)]]})
+                                 for i, r in enumerate(returns)]],
+                   "provenance": {"pretrain": {"iterations": [{"iteration": 1, "balance": 0.25},
+                                                              {"iteration": 0, "balance": 0.5}]}}})
     store.close()
     result = leaderboard.build(tmp_path)
     with (tmp_path / "per_episode.csv").open() as handle:
         episodes = list(csv.DictReader(handle))
     assert [(e["seed"], e["episode"], e["episode_return"], e["success"]) for e in episodes[:3]] == [
         ("0", "1", "0.0", "False"), ("0", "2", "300.0", "True"), ("0", "3", "0.0", "False")]
-    assert len(episodes) == 6 and list(episodes[0]) == list(leaderboard.PER_EPISODE_COLUMNS)
+    assert len(episodes) == 6 and list(episodes[0]) == ["task", "protocol", "preset", "method", "seed", "episode",
+                                                        "env_steps", "episode_return", "success"]
+    with (tmp_path / "per_iteration.csv").open() as handle:
+        iterations = list(csv.DictReader(handle))
+    assert [(i["seed"], i["iteration"], i["balance"]) for i in iterations] == [
+        ("0", "0", "0.5"), ("0", "1", "0.25"), ("1", "0", "0.5"), ("1", "1", "0.25")]
     rows = {row["metric"]: row for row in result["rows"]}
     assert set(rows) == {"final_return", "mean_return"}
     assert rows["final_return"]["mean"] == 0.0  # the last episode misses seed 0's success ...
