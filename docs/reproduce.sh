@@ -88,11 +88,11 @@ ablations() {
 # The paper used 10 seeds; the defaults are the seeds docs/results.md reports (easy 1, hard 2). SEEDS=10
 # adds the rest (and skips those already in the store).
 arm2d_easy() {
-  python -m eval.run --task arm2d_easy --preset paper --seeds "${SEEDS:-1}" --out $RUNS/arm2d_easy --workers "$WORKERS"
+  python -m eval.run --task arm2d_easy --preset paper --seeds "${SEEDS:-5}" --out $RUNS/arm2d_easy --workers "$WORKERS"
   export_leaderboard arm2d_easy
 }
 arm2d_hard() {
-  python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-2}" --out $RUNS/arm2d_hard --workers "$WORKERS"
+  python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-5}" --out $RUNS/arm2d_hard --workers "$WORKERS"
   export_leaderboard arm2d_hard
 }
 

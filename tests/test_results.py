@@ -155,3 +155,20 @@ def test_readme_point_mass_sentence_matches_the_committed_fair_export():
     readme = " ".join((ROOT / "README.md").read_text().split())  # the sentence wraps across lines
     quote = f"contrastive beats DSAA (IQM {iqm_with_ci(rows['contrastive'])} against {iqm_with_ci(rows['dsaa'])}"
     assert quote in readme
+
+
+def test_arm2d_per_seed_table_matches_the_committed_episodes():
+    """docs/results.md's per-seed Arm2D table is read off docs/results/arm2d_*/per_episode.csv."""
+    successes = {}
+    for task in ("arm2d_easy", "arm2d_hard"):
+        with (ROOT / "docs" / "results" / task / "per_episode.csv").open() as handle:
+            for row in csv.DictReader(handle):
+                cell = successes.setdefault((task, row["method"], int(row["seed"])), [])
+                if row["success"] == "True":
+                    cell.append(f"{row['episode']} ({int(float(row['episode_return'])):,})")
+    seeds = sorted({seed for _, _, seed in successes})
+    report = (ROOT / "docs" / "results.md").read_text()
+    for seed in seeds:
+        cells = [", ".join(successes[(task, method, seed)]) or "-"
+                 for task in ("arm2d_easy", "arm2d_hard") for method in ("soft_q", "dsaa")]
+        assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
