@@ -85,7 +85,7 @@ ablations() {
 }
 
 # Arm2D return curves: DSAA (iterative, 10 x 100k exploration steps) against soft Q, the paper's budgets.
-# The paper used 10 seeds; the defaults are the seeds docs/results.md reports (easy 1, hard 2). SEEDS=10
+# The paper used 10 seeds; the defaults are the 5 seeds docs/results.md reports on each task. SEEDS=10
 # adds the rest (and skips those already in the store).
 arm2d_easy() {
   python -m eval.run --task arm2d_easy --preset paper --seeds "${SEEDS:-5}" --out $RUNS/arm2d_easy --workers "$WORKERS"

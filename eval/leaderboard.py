@@ -190,36 +190,37 @@ def per_goal_rows(runs: list[dict]) -> list[dict]:
         if key not in tasks:  # the protocol fixes the tasks: rebuilt, not stored
             tasks[key] = goal_tasks(*key)
         for index, (time_, ok, (start, goal)) in enumerate(zip(times, run["metrics"]["solved"], tasks[key])):
-            rows.append({"task": run["task"], "protocol": run["protocol"], "preset": run["preset"],
-                         "method": run["method"], "seed": run["seed"], "goal_index": index, "start": tuple(start),
-                         "goal": tuple(goal), "diffusion_time": time_, "solved": ok})
+            rows.append({**_run_fields(run), "goal_index": index, "start": tuple(start), "goal": tuple(goal),
+                         "diffusion_time": time_, "solved": ok})
     return rows
+
+
+def _run_fields(run: dict) -> dict:
+    """The columns that name a run in the per-goal, per-episode and per-iteration tables."""
+    return {name: run[name] for name in ("task", "protocol", "preset", "method", "seed")}
+
+
+def _in_method_order(runs: list[dict]) -> list[dict]:
+    """Runs ordered as the leaderboard orders methods (METHODS), then by seed."""
+    return sorted(runs, key=lambda run: (run["task"], run["protocol"], run["preset"], _method_rank(run["method"]),
+                                         run["method"], run["seed"]))
 
 
 def per_episode_rows(runs: list[dict]) -> list[dict]:
     """One row per online episode of a reward task: the points behind returns.png and the return rows."""
-    rows = []
-    for run in runs:
-        if "return" not in run["metrics"]:
-            continue
-        for index, episode in enumerate(run["episodes"][0], start=1):
-            rows.append({"task": run["task"], "protocol": run["protocol"], "preset": run["preset"],
-                         "method": run["method"], "seed": run["seed"], "episode": index,
-                         "env_steps": episode["env_steps"], "episode_return": episode["episode_return"],
-                         "success": episode["success"]})
-    return sorted(rows, key=lambda r: (r["task"], r["protocol"], r["preset"], _method_rank(r["method"]), r["method"],
-                                       r["seed"], r["episode"]))
+    return [{**_run_fields(run), "episode": index, "env_steps": episode["env_steps"],
+             "episode_return": episode["episode_return"], "success": episode["success"]}
+            for run in _in_method_order(runs) if "return" in run["metrics"]
+            for index, episode in enumerate(run["episodes"][0], start=1)]
 
 
 def per_iteration_rows(runs: list[dict]) -> list[dict]:
     """One row per exploration iteration of iterative DSAA (from each run's provenance): the data's
     coverage, the balance of its abstract states and the abstract graph's edges, iteration by iteration."""
-    rows = []
-    for run in runs:
-        for record in run["provenance"].get("pretrain", {}).get("iterations", []):
-            rows.append({"task": run["task"], "protocol": run["protocol"], "preset": run["preset"],
-                         "method": run["method"], "seed": run["seed"], **record})
-    return sorted(rows, key=lambda r: (r["task"], r["protocol"], r["preset"], r["method"], r["seed"], r["iteration"]))
+    return [{**_run_fields(run), **record}
+            for run in _in_method_order(runs)
+            for record in sorted(run["provenance"].get("pretrain", {}).get("iterations", []),
+                                 key=lambda record: record["iteration"])]
 
 
 def write_rows(rows: list[dict], path: Path) -> None:
