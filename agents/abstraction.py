@@ -217,7 +217,8 @@ def balance(labels: np.ndarray, n_states: int) -> float:
     """Entropy of the abstract-state sizes over log N: 1 when all are equal, 0 when one takes all."""
     counts = np.bincount(np.asarray(labels), minlength=n_states).astype(np.float64)
     p = counts[counts > 0] / counts.sum()
-    return float(-(p * np.log(p)).sum() / math.log(n_states))
+    # + 0.0 turns the -0.0 of a single occupied state (-(1 * log 1)) into 0.0, so tables print "0.0".
+    return float(-(p * np.log(p)).sum() / math.log(n_states)) + 0.0
 
 
 def abstraction_metrics(labels: np.ndarray, n_states: int, rooms: np.ndarray | None = None) -> dict:

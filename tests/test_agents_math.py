@@ -99,6 +99,7 @@ def test_paper_presets():
 def test_balance():
     assert balance(np.array([0, 1, 2, 3]), 4) == pytest.approx(1.0)
     assert balance(np.array([2, 2, 2]), 4) == pytest.approx(0.0)
+    assert str(balance(np.array([2, 2, 2]), 4)) == "0.0"  # not "-0.0" in the exported tables
 
 
 def test_soft_value_is_alpha_logsumexp():
