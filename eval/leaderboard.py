@@ -9,7 +9,8 @@ Every number comes from the store; rebuilding from the same store gives the same
 are diffusion_time and, for methods whose options are tables (random's are none), Machado's
 exact_diffusion_time in primitive steps; on the arms, final_return (the last episode's) and mean_return
 (the mean over all of a run's online episodes: its area under the return curve per episode, which
-counts a success in any episode, not only the last).
+counts a success in any episode, not only the last). Below the table, rliable's probability that a DSAA
+run beats each baseline's: on the diffusion time for goal tasks, on mean_return for reward tasks.
 """
 
 from __future__ import annotations
@@ -26,6 +27,8 @@ from agents.registry import METHODS
 from eval.metrics import bootstrap_mean_interval, probability_of_improvement, summarize
 from eval.store import ResultsStore
 
+IMPROVEMENT_CAPTION = ("Probability that a DSAA run does better than a baseline run, ties counting half (rliable): "
+                       "diffusion_time, in fewer episodes; mean_return, with a higher mean return per episode.")
 COLUMNS = ("task", "protocol", "preset", "method", "metric", "n", "mean", "std", "iqm", "ci_low", "ci_high",
            "unsolved")
 
@@ -51,6 +54,11 @@ def _never_rewarded(runs: list[dict]) -> int:
     return int(sum(run["metrics"]["steps_to_first_success"] is None for run in runs))
 
 
+def _mean_returns(runs: list[dict]) -> np.ndarray:
+    """[seeds, 1]: each run's return averaged over its online episodes."""
+    return np.array([[np.mean(run["metrics"]["return"])] for run in runs], dtype=np.float64)
+
+
 def _all_scores(runs: list[dict]):
     """The headline metric, then Machado's exact diffusion time where every run of the group has one, then
     the mean return over the episodes on reward tasks."""
@@ -59,8 +67,7 @@ def _all_scores(runs: list[dict]):
     if all(value is not None for value in exact):
         yield "exact_diffusion_time", np.array(exact, dtype=np.float64)[:, None], 0
     if "return" in runs[0]["metrics"]:
-        means = np.array([[np.mean(run["metrics"]["return"])] for run in runs], dtype=np.float64)
-        yield "mean_return", means, _never_rewarded(runs)
+        yield "mean_return", _mean_returns(runs), _never_rewarded(runs)
 
 
 def table_rows(runs: list[dict]) -> list[dict]:
@@ -83,18 +90,30 @@ def _order(item):
     return (task, protocol, preset, _method_rank(method), method)
 
 
+def _compared_scores(runs: list[dict]) -> tuple[str, np.ndarray, bool] | None:
+    """(metric, [seeds, tasks] scores, lower is better) that DSAA is compared on: the diffusion time on
+    goal tasks; on reward tasks the mean return over the episodes, which, unlike the last episode's,
+    counts a success in any episode."""
+    metrics = runs[0]["metrics"]
+    if "diffusion_time" in metrics:
+        return "diffusion_time", _scores(runs)[1], True
+    if "return" in metrics:
+        return "mean_return", _mean_returns(runs), False
+    return None
+
+
 def improvements(runs: list[dict]) -> list[dict]:
-    """P(DSAA has a lower diffusion time than the baseline) per (task, protocol, preset) with DSAA."""
+    """P(DSAA scores better than the baseline) per (task, protocol, preset) with DSAA, on _compared_scores."""
     groups = _groups(runs)
     rows = []
     for (task, protocol, preset, method), group in sorted(groups.items(), key=_order):
-        dsaa = groups.get((task, protocol, preset, "dsaa"))
-        if method == "dsaa" or dsaa is None or "diffusion_time" not in group[0]["metrics"]:
+        dsaa, compared = groups.get((task, protocol, preset, "dsaa")), _compared_scores(group)
+        if method == "dsaa" or dsaa is None or compared is None:
             continue
-        _, ours, _ = _scores(dsaa)
-        _, theirs, _ = _scores(group)
-        rows.append({"task": task, "protocol": protocol, "preset": preset, "baseline": method,
-                     "p_dsaa_better": probability_of_improvement(ours, theirs)})
+        metric, theirs, lower_is_better = compared
+        _, ours, _ = _compared_scores(dsaa)
+        rows.append({"task": task, "protocol": protocol, "preset": preset, "metric": metric, "baseline": method,
+                     "p_dsaa_better": probability_of_improvement(ours, theirs, lower_is_better=lower_is_better)})
     return rows
 
 
@@ -106,10 +125,10 @@ def write_markdown(rows, improvement_rows, path: Path) -> None:
     lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     lines += ["| " + " | ".join(_fmt(row[c]) for c in COLUMNS) + " |" for row in rows]
     if improvement_rows:
-        lines += ["", "Probability that DSAA reaches the goal in fewer episodes than the baseline (rliable):", "",
-                  "| task | protocol | preset | baseline | P(DSAA better) |", "|---|---|---|---|---|"]
-        lines += [f"| {r['task']} | {r['protocol']} | {r['preset']} | {r['baseline']} | {r['p_dsaa_better']:.2f} |"
-                  for r in improvement_rows]
+        lines += ["", IMPROVEMENT_CAPTION, "",
+                  "| task | protocol | preset | metric | baseline | P(DSAA better) |", "|---|---|---|---|---|---|"]
+        lines += [f"| {r['task']} | {r['protocol']} | {r['preset']} | {r['metric']} | {r['baseline']} | "
+                  f"{r['p_dsaa_better']:.2f} |" for r in improvement_rows]
     path.write_text("\n".join(lines) + "\n")
 
 
@@ -265,9 +284,9 @@ def write_html(rows, improvement_rows, pictures: list[str], abstractions: list[s
              "<style>body{font-family:sans-serif}td,th{padding:2px 8px;border-bottom:1px solid #ddd}</style>",
              "<h1>dsaa-bench leaderboard</h1>", f"<table><tr>{head}</tr>{body}</table>"]
     if improvement_rows:
-        parts.append("<h2>P(DSAA reaches the goal sooner)</h2><table><tr><th>task</th><th>protocol</th>"
-                     "<th>preset</th><th>baseline</th><th>P</th></tr>" + "".join(
-                         f"<tr><td>{r['task']}</td><td>{r['protocol']}</td><td>{r['preset']}</td>"
+        parts.append(f"<h2>P(DSAA better)</h2><p>{html.escape(IMPROVEMENT_CAPTION)}</p><table><tr><th>task</th>"
+                     "<th>protocol</th><th>preset</th><th>metric</th><th>baseline</th><th>P</th></tr>" + "".join(
+                         f"<tr><td>{r['task']}</td><td>{r['protocol']}</td><td>{r['preset']}</td><td>{r['metric']}</td>"
                          f"<td>{r['baseline']}</td><td>{r['p_dsaa_better']:.2f}</td></tr>" for r in improvement_rows)
                      + "</table>")
     parts += [f"<h2>{html.escape(p)}</h2><img src='{html.escape(p)}'>" for p in pictures]

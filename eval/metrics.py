@@ -7,8 +7,9 @@
   with a 95% stratified-bootstrap confidence interval (rliable; Agarwal et al. 2021). Diffusion time
   is lower-is-better: the IQM and its interval are of the times themselves (an order statistic does
   not care about direction), and the probability of improvement P(X better than Y) is computed by
-  rliable on the negated times, so that rliable's higher-is-better convention holds. Return curves get
-  a percentile-bootstrap interval of the mean over seeds, episode by episode.
+  rliable on the negated times, so that rliable's higher-is-better convention holds; on returns it is
+  computed as it is. Return curves get a percentile-bootstrap interval of the mean over seeds, episode
+  by episode.
 - Machado's exact diffusion time (`exact_diffusion_time`): the expected number of steps between two
   states under a random walk that picks uniformly among the primitive actions and the options
   available, averaged over all ordered pairs of distinct states; solved in closed form.
@@ -89,14 +90,17 @@ def bootstrap_mean_interval(values, seed: int = 0, reps: int = BOOTSTRAP_REPS) -
     return np.percentile(means, 2.5, axis=0), np.percentile(means, 97.5, axis=0)
 
 
-def probability_of_improvement(times_x, times_y) -> float:
-    """P(a run of X has a lower diffusion time than a run of Y), ties counting half, averaged over tasks.
+def probability_of_improvement(scores_x, scores_y, *, lower_is_better: bool) -> float:
+    """P(a run of X scores better than a run of Y), ties counting half, averaged over tasks.
 
-    Arrays are [runs, tasks]; rliable's estimator on the negated times (higher is better there).
+    Arrays are [runs, tasks]. rliable's estimator counts higher as better, so lower-is-better scores
+    (diffusion times) are negated first; returns are passed as they are. The direction is a required
+    argument because getting it wrong silently reports 1 - P.
     """
-    x, y = (np.asarray(t, dtype=np.float64) for t in (times_x, times_y))
+    x, y = (np.asarray(s, dtype=np.float64) for s in (scores_x, scores_y))
     x, y = (a[:, None] if a.ndim == 1 else a for a in (x, y))
-    return float(rly_metrics.probability_of_improvement(-x, -y))
+    sign = -1.0 if lower_is_better else 1.0
+    return float(rly_metrics.probability_of_improvement(sign * x, sign * y))
 
 
 def exact_diffusion_time(model: np.ndarray, option_paths: list[list[list[int]]] | None = None) -> float:

@@ -47,10 +47,13 @@ def test_summary_matches_rliable_and_scipy_on_fixed_scores():
     assert summarize(scores) == summary  # the bootstrap is seeded
 
 
-def test_probability_of_improvement_counts_lower_times_as_better():
-    assert probability_of_improvement([1, 1, 1], [5, 5, 5]) == pytest.approx(1.0)
-    assert probability_of_improvement([5, 5], [1, 1]) == pytest.approx(0.0)
-    assert probability_of_improvement([2, 2], [2, 2]) == pytest.approx(0.5)
+def test_probability_of_improvement_counts_lower_times_and_higher_returns_as_better():
+    assert probability_of_improvement([1, 1, 1], [5, 5, 5], lower_is_better=True) == pytest.approx(1.0)
+    assert probability_of_improvement([5, 5], [1, 1], lower_is_better=True) == pytest.approx(0.0)
+    assert probability_of_improvement([2, 2], [2, 2], lower_is_better=True) == pytest.approx(0.5)
+    assert probability_of_improvement([5, 5], [1, 1], lower_is_better=False) == pytest.approx(1.0)
+    # two of four runs beat every run of a baseline that never scores; the other two tie: (2 + 2 * 0.5) / 4
+    assert probability_of_improvement([0, 0, 3, 7], [0, 0, 0], lower_is_better=False) == pytest.approx(0.75)
 
 
 def test_exact_diffusion_of_a_run_uses_the_datas_model_and_the_methods_options(uniform_data):
@@ -272,17 +275,20 @@ def test_leaderboard_cli_rebuilds_from_the_store(tmp_path, capsys):
     assert "no results store" in capsys.readouterr().err
 
 
+def _put_arm_run(store, method: str, seed: int, returns: list[float]) -> None:
+    first = 2000 if any(returns) else None
+    store.put(RunKey("arm2d_hard", "fair", "quick", method, seed, "h"),
+              {**RECORD, "metrics": {"return": returns, "final_return": returns[-1], "steps_to_first_success": first},
+               "episodes": [[{"env_steps": 1000 * (i + 1), "episode_return": r, "success": r > 0}
+                             for i, r in enumerate(returns)]],
+               "provenance": {"pretrain": {"iterations": [{"iteration": 1, "balance": 0.25},
+                                                          {"iteration": 0, "balance": 0.5}]}}})
+
+
 def test_arm_leaderboard_reports_the_last_and_the_mean_episode_return(tmp_path):
     store = ResultsStore(tmp_path)
     for seed, returns in enumerate(([0.0, 300.0, 0.0], [0.0, 0.0, 0.0])):  # seed 0 succeeds once, not at the end
-        first = 2000 if any(returns) else None
-        store.put(RunKey("arm2d_hard", "fair", "quick", "dsaa", seed, "h"),
-                  {**RECORD, "metrics": {"return": returns, "final_return": returns[-1],
-                                         "steps_to_first_success": first},
-                   "episodes": [[{"env_steps": 1000 * (i + 1), "episode_return": r, "success": r > 0}
-                                 for i, r in enumerate(returns)]],
-                   "provenance": {"pretrain": {"iterations": [{"iteration": 1, "balance": 0.25},
-                                                              {"iteration": 0, "balance": 0.5}]}}})
+        _put_arm_run(store, "dsaa", seed, returns)
     store.close()
     result = leaderboard.build(tmp_path)
     with (tmp_path / "per_episode.csv").open() as handle:
@@ -301,6 +307,21 @@ def test_arm_leaderboard_reports_the_last_and_the_mean_episode_return(tmp_path):
     assert rows["mean_return"]["mean"] == pytest.approx(50.0)  # ... the mean over episodes counts it: (100 + 0) / 2
     assert rows["final_return"]["unsolved"] == rows["mean_return"]["unsolved"] == 1  # seed 1 never got a reward
     assert "returns.png" in result["pictures"]
+
+
+def test_arm_leaderboard_gives_the_probability_that_dsaa_earns_a_higher_mean_return(tmp_path):
+    store = ResultsStore(tmp_path)
+    for seed, returns in enumerate(([0.0, 300.0, 0.0], [0.0, 0.0, 0.0])):  # DSAA: one rewarded seed of two
+        _put_arm_run(store, "dsaa", seed, returns)
+    for seed in range(2):
+        _put_arm_run(store, "soft_q", seed, [0.0, 0.0, 0.0])  # soft Q: never rewarded
+    store.close()
+    result = leaderboard.build(tmp_path)
+    [row] = result["improvements"]
+    assert (row["metric"], row["baseline"]) == ("mean_return", "soft_q")
+    assert row["p_dsaa_better"] == pytest.approx(0.75)  # higher is better: (1 win + 1 tie * 0.5 per pair) / 2
+    markdown = (tmp_path / "leaderboard.md").read_text()
+    assert "| arm2d_hard | fair | quick | mean_return | soft_q | 0.75 |" in markdown
 
 
 def test_return_curve_interval_stays_inside_the_observed_returns_and_is_seeded():
