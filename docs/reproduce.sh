@@ -85,14 +85,14 @@ ablations() {
 }
 
 # Arm2D return curves: DSAA (iterative, 10 x 100k exploration steps) against soft Q, the paper's budgets.
-# The paper used 10 seeds; the defaults are the 5 seeds docs/results.md reports on each task. SEEDS=10
-# adds the rest (and skips those already in the store).
+# The paper used 10 seeds; the defaults are what docs/results.md reports: 10 seeds on hard, 5 on easy
+# (SEEDS=10 adds easy's missing 5, skipping the seeds already in the store).
 arm2d_easy() {
   python -m eval.run --task arm2d_easy --preset paper --seeds "${SEEDS:-5}" --out $RUNS/arm2d_easy --workers "$WORKERS"
   export_leaderboard arm2d_easy
 }
 arm2d_hard() {
-  python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-5}" --out $RUNS/arm2d_hard --workers "$WORKERS"
+  python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-10}" --out $RUNS/arm2d_hard --workers "$WORKERS"
   export_leaderboard arm2d_hard
 }
 

@@ -157,10 +157,14 @@ def test_readme_point_mass_sentence_matches_the_committed_fair_export():
     assert quote in readme
 
 
+ARM2D_TASKS = ("arm2d_easy", "arm2d_hard")
+SHOWN = {"soft_q": "soft Q", "dsaa": "DSAA"}
+
+
 def test_arm2d_per_seed_table_matches_the_committed_episodes():
     """docs/results.md's per-seed Arm2D table is read off docs/results/arm2d_*/per_episode.csv."""
     successes = {}
-    for task in ("arm2d_easy", "arm2d_hard"):
+    for task in ARM2D_TASKS:
         with (ROOT / "docs" / "results" / task / "per_episode.csv").open() as handle:
             for row in csv.DictReader(handle):
                 cell = successes.setdefault((task, row["method"], int(row["seed"])), [])
@@ -169,6 +173,40 @@ def test_arm2d_per_seed_table_matches_the_committed_episodes():
     seeds = sorted({seed for _, _, seed in successes})
     report = (ROOT / "docs" / "results.md").read_text()
     for seed in seeds:
-        cells = [", ".join(successes[(task, method, seed)]) or "-"
-                 for task in ("arm2d_easy", "arm2d_hard") for method in ("soft_q", "dsaa")]
+        cells = [("-" if successes[key] == [] else ", ".join(successes[key])) if key in successes else "not run"
+                 for key in ((task, method, seed) for task in ARM2D_TASKS for method in SHOWN)]
         assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
+
+
+def _committed_improvements(step: str) -> dict[str, str]:
+    """P(DSAA better) by baseline, from the leaderboard.md that docs/reproduce.sh STEP committed."""
+    text = (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
+    return dict(re.findall(r"^\| [^|]+ \| [^|]+ \| [^|]+ \| [^|]+ \| (\w+) \| ([0-9.]+) \|$", text, re.M))
+
+
+def test_arm2d_summary_table_matches_the_committed_leaderboards():
+    """Section 5's summary rows (seeds rewarded, mean_return IQM [CI], P(DSAA better)) are the exports' numbers."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    for task in ARM2D_TASKS:
+        with (ROOT / "docs" / "results" / task / "leaderboard.csv").open() as handle:
+            rows = {r["method"]: r for r in csv.DictReader(handle) if r["metric"] == "mean_return"}
+        p_better = _committed_improvements(task)["soft_q"]
+        for method, shown in SHOWN.items():
+            row = rows[method]
+            line = next((line for line in report.splitlines() if line.startswith(f"| `{task}` ")
+                         and f" | {shown} | " in line), None)
+            assert line, f"no summary row for {task}, {shown}"
+            n, rewarded = int(row["n"]), int(row["n"]) - int(row["unsolved"])
+            iqm = f"{round(float(row['iqm'])):,} [{round(float(row['ci_low'])):,}, {round(float(row['ci_high'])):,}]"
+            assert f"| {rewarded} of {n}" in line, (task, method, rewarded, n)
+            assert f"| {iqm} |" in line, (task, method, iqm)
+            assert f"| {p_better if method == 'dsaa' else '-'} |" in line, (task, method, p_better)
+
+
+def test_readme_arm2d_hard_sentence_matches_the_committed_leaderboard():
+    """The README quotes arm2d_hard's P(DSAA better) and seed count from docs/results/arm2d_hard."""
+    with (ROOT / "docs" / "results" / "arm2d_hard" / "leaderboard.csv").open() as handle:
+        [dsaa] = [r for r in csv.DictReader(handle) if r["method"] == "dsaa" and r["metric"] == "mean_return"]
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert f"its {dsaa['n']} seeds" in readme
+    assert f"P(DSAA better) = {_committed_improvements('arm2d_hard')['soft_q']} on the mean return" in readme
