@@ -104,14 +104,14 @@ def _compared_scores(runs: list[dict]) -> tuple[str, np.ndarray, bool] | None:
 
 def improvements(runs: list[dict]) -> list[dict]:
     """P(DSAA scores better than the baseline) per (task, protocol, preset) with DSAA, on _compared_scores."""
-    groups = _groups(runs)
+    compared = {key: _compared_scores(group) for key, group in _groups(runs).items()}  # each group's once
     rows = []
-    for (task, protocol, preset, method), group in sorted(groups.items(), key=_order):
-        dsaa, compared = groups.get((task, protocol, preset, "dsaa")), _compared_scores(group)
-        if method == "dsaa" or dsaa is None or compared is None:
+    for (task, protocol, preset, method), scores in sorted(compared.items(), key=_order):
+        dsaa = compared.get((task, protocol, preset, "dsaa"))
+        if method == "dsaa" or dsaa is None or scores is None:
             continue
-        metric, theirs, lower_is_better = compared
-        _, ours, _ = _compared_scores(dsaa)
+        metric, theirs, lower_is_better = scores
+        _, ours, _ = dsaa
         rows.append({"task": task, "protocol": protocol, "preset": preset, "metric": metric, "baseline": method,
                      "p_dsaa_better": probability_of_improvement(ours, theirs, lower_is_better=lower_is_better)})
     return rows

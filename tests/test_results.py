@@ -122,10 +122,14 @@ def test_arm_abstraction_cli_draws_poses_per_abstract_state(tmp_path):
     assert (tmp_path / "poses.png").stat().st_size > 10_000
 
 
-def committed_diffusion_times(step: str) -> dict[str, dict[str, str]]:
-    """The diffusion-time rows, by method, of the leaderboard that docs/reproduce.sh STEP committed."""
+def committed_rows(step: str, metric: str) -> dict[str, dict[str, str]]:
+    """The rows of one metric, by method, of the leaderboard that docs/reproduce.sh STEP committed."""
     with open(ROOT / "docs" / "results" / step / "leaderboard.csv") as handle:
-        return {r["method"]: r for r in csv.DictReader(handle) if r["metric"] == "diffusion_time"}
+        return {r["method"]: r for r in csv.DictReader(handle) if r["metric"] == metric}
+
+
+def committed_diffusion_times(step: str) -> dict[str, dict[str, str]]:
+    return committed_rows(step, "diffusion_time")
 
 
 def iqm_with_ci(row: dict[str, str]) -> str:
@@ -188,8 +192,7 @@ def test_arm2d_summary_table_matches_the_committed_leaderboards():
     """Section 5's summary rows (seeds rewarded, mean_return IQM [CI], P(DSAA better)) are the exports' numbers."""
     report = (ROOT / "docs" / "results.md").read_text()
     for task in ARM2D_TASKS:
-        with (ROOT / "docs" / "results" / task / "leaderboard.csv").open() as handle:
-            rows = {r["method"]: r for r in csv.DictReader(handle) if r["metric"] == "mean_return"}
+        rows = committed_rows(task, "mean_return")
         p_better = _committed_improvements(task)["soft_q"]
         for method, shown in SHOWN.items():
             row = rows[method]
@@ -205,8 +208,7 @@ def test_arm2d_summary_table_matches_the_committed_leaderboards():
 
 def test_readme_arm2d_hard_sentence_matches_the_committed_leaderboard():
     """The README quotes arm2d_hard's P(DSAA better) and seed count from docs/results/arm2d_hard."""
-    with (ROOT / "docs" / "results" / "arm2d_hard" / "leaderboard.csv").open() as handle:
-        [dsaa] = [r for r in csv.DictReader(handle) if r["method"] == "dsaa" and r["metric"] == "mean_return"]
+    dsaa = committed_rows("arm2d_hard", "mean_return")["dsaa"]
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert f"its {dsaa['n']} seeds" in readme
     assert f"P(DSAA better) = {_committed_improvements('arm2d_hard')['soft_q']} on the mean return" in readme
