@@ -17,7 +17,7 @@ export_leaderboard() {  # STEP: the eval.run exports of runs/results/STEP
   local step=$1 out=docs/results/$1
   mkdir -p "$out" docs/img/results
   cp "$RUNS/$step"/leaderboard.md "$RUNS/$step"/leaderboard.csv "$out"/
-  for table in per_goal per_episode per_iteration; do
+  for table in improvements per_goal per_episode per_iteration; do
     [ -f "$RUNS/$step/$table.csv" ] && cp "$RUNS/$step/$table.csv" "$out"/
   done
   for picture in diffusion_time diffusion_per_goal returns; do

@@ -10,7 +10,8 @@ are diffusion_time and, for methods whose options are tables (random's are none)
 exact_diffusion_time in primitive steps; on the arms, final_return (the last episode's) and mean_return
 (the mean over all of a run's online episodes: its area under the return curve per episode, which
 counts a success in any episode, not only the last). Below the table, rliable's probability that a DSAA
-run beats each baseline's: on the diffusion time for goal tasks, on mean_return for reward tasks.
+run beats each baseline's: on the diffusion time for goal tasks, on mean_return for reward tasks; the
+same probabilities in improvements.csv, full precision, for scripts.
 """
 
 from __future__ import annotations
@@ -306,6 +307,8 @@ def build(runs_dir) -> dict:
     improvement_rows = improvements(runs) if runs else []
     write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md")
     write_csv(rows, runs_dir / "leaderboard.csv")
+    if improvement_rows:
+        write_rows(improvement_rows, runs_dir / "improvements.csv")
     goal_rows = per_goal_rows(runs)
     if goal_rows:
         write_rows([{**row, "start": "%d %d" % row["start"], "goal": "%d %d" % row["goal"]} for row in goal_rows],

@@ -322,6 +322,10 @@ def test_arm_leaderboard_gives_the_probability_that_dsaa_earns_a_higher_mean_ret
     assert row["p_dsaa_better"] == pytest.approx(0.75)  # higher is better: (1 win + 1 tie * 0.5 per pair) / 2
     markdown = (tmp_path / "leaderboard.md").read_text()
     assert "| arm2d_hard | fair | quick | mean_return | soft_q | 0.75 |" in markdown
+    with (tmp_path / "improvements.csv").open() as handle:
+        assert list(csv.DictReader(handle)) == [{"task": "arm2d_hard", "protocol": "fair", "preset": "quick",
+                                                 "metric": "mean_return", "baseline": "soft_q",
+                                                 "p_dsaa_better": "0.75"}]
 
 
 def test_return_curve_interval_stays_inside_the_observed_returns_and_is_seeded():

@@ -183,9 +183,10 @@ def test_arm2d_per_seed_table_matches_the_committed_episodes():
 
 
 def _committed_improvements(step: str) -> dict[str, str]:
-    """P(DSAA better) by baseline, from the leaderboard.md that docs/reproduce.sh STEP committed."""
-    text = (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
-    return dict(re.findall(r"^\| [^|]+ \| [^|]+ \| [^|]+ \| [^|]+ \| (\w+) \| ([0-9.]+) \|$", text, re.M))
+    """P(DSAA better) by baseline, two decimals as the report shows it, from the improvements.csv that
+    docs/reproduce.sh STEP committed."""
+    with open(ROOT / "docs" / "results" / step / "improvements.csv") as handle:
+        return {row["baseline"]: f"{float(row['p_dsaa_better']):.2f}" for row in csv.DictReader(handle)}
 
 
 def test_arm2d_summary_table_matches_the_committed_leaderboards():
