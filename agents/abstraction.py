@@ -16,6 +16,7 @@ The squared norm is summed over the N components and averaged over the batch.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import sys
@@ -29,7 +30,7 @@ from gymnasium import spaces
 from torch import nn
 
 import suite
-from agents.networks import make_encoder, mlp, seeded
+from agents.networks import flush_denormals, is_image_space, make_encoder, mlp, seeded
 
 ENTROPY_MODES = ("marginal", "per_sample")
 RELAXATIONS = ("gumbel", "softmax")
@@ -74,9 +75,11 @@ class AbstractionConfig:
         else:
             base = cls()  # Arm2D values; the paper reuses them for Arm10 (appendix A.5)
         if obs_type == "pixels":
-            # This project's choice, not the paper's: with the CNN, beta 10 sends phi to the constant
-            # solution (Gumbel noise alone makes the marginal uniform; its SR error, about 0.24, is lower
-            # than the rooms' partition's, about 1), seen on fourrooms_grid; beta 2 leaves the SR term room.
+            # This project's choice, not the paper's: with the CNN at a short budget (2k updates of 256),
+            # beta 10 sends phi to the constant solution (Gumbel noise alone makes the marginal uniform; its
+            # SR error, about 0.24, is lower than the rooms' partition's, about 1), seen on fourrooms_grid;
+            # beta 2 leaves the SR term room. At the paper's 5k updates of 1024, beta 10 found the rooms
+            # too (seed 0; docs/results.md, section 6).
             base = replace(base, beta=2.0)
         return replace(base, **overrides)
 
@@ -196,16 +199,19 @@ def train_abstraction(
     term_t = torch.as_tensor(terminated, dtype=torch.float32)
     result = TrainResult(model)
     start = time.perf_counter()
-    for update in range(config.n_updates):
-        index = torch.randint(len(obs_t), (config.batch_size,), generator=generator)
-        loss, parts = model.loss(obs_t[index], next_t[index], term_t[index], generator)
-        optimizer.zero_grad(set_to_none=True)
-        loss.backward()
-        optimizer.step()
-        if update % log_every == 0 or update == config.n_updates - 1:
-            result.history.append({"update": update, **parts})
-        if progress is not None:
-            progress(update)
+    # pixels: flush denormals, or the CNN's updates slow down as its small gradients drift below 1e-38
+    # (see flush_denormals); the MLP runs keep the default, which the committed results were made with
+    with flush_denormals() if is_image_space(obs_space) else contextlib.nullcontext():
+        for update in range(config.n_updates):
+            index = torch.randint(len(obs_t), (config.batch_size,), generator=generator)
+            loss, parts = model.loss(obs_t[index], next_t[index], term_t[index], generator)
+            optimizer.zero_grad(set_to_none=True)
+            loss.backward()
+            optimizer.step()
+            if update % log_every == 0 or update == config.n_updates - 1:
+                result.history.append({"update": update, **parts})
+            if progress is not None:
+                progress(update)
     result.seconds = time.perf_counter() - start
     return result
 

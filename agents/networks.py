@@ -6,6 +6,8 @@ a Box of rank 1 gets an MLP, an image Box (H, W, C) of uint8 gets the CNN.
 
 from __future__ import annotations
 
+import contextlib
+
 import numpy as np
 import torch
 from gymnasium import spaces
@@ -105,7 +107,6 @@ def seeded(seed: int):
     building them inside `with seeded(seed):` makes the weights a function of `seed` alone without
     leaving global state changed.
     """
-    import contextlib
 
     @contextlib.contextmanager
     def _ctx():
@@ -114,6 +115,22 @@ def seeded(seed: int):
             yield
 
     return _ctx()
+
+
+@contextlib.contextmanager
+def flush_denormals():
+    """A context in which torch flushes denormal floats (below about 1.2e-38) to zero; off again after.
+
+    Why: training the CNN on the grid's sparse images (one lit pixel), gradients and Adam's second moments
+    drift into the denormal range, which x86 CPUs compute many times slower. At the paper's 1024 per batch,
+    updates 200 to 300 took 4.3 times as long as flushed, and the gap kept growing (bench/cnn_denormals.py,
+    docs/performance.md); flushed, every update costs the same. Normal floats are unaffected.
+    """
+    torch.set_flush_denormal(True)
+    try:
+        yield
+    finally:
+        torch.set_flush_denormal(False)  # torch's default; it has no getter to restore another value from
 
 
 @torch.no_grad()

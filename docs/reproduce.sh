@@ -82,13 +82,16 @@ figure5() {
 ablations() {
   python -m eval.abstraction_sweep --group ablations --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep ablations montage
+  # the same N = 4, 8, 16 with beta 2 instead of the paper's 10
+  python -m eval.abstraction_sweep --group entropy_weight --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep entropy_weight montage
 }
 
 # Arm2D return curves: DSAA (iterative, 10 x 100k exploration steps) against soft Q, the paper's budgets.
-# The paper used 10 seeds; the defaults are what docs/results.md reports: 10 seeds on hard, 5 on easy
-# (SEEDS=10 adds easy's missing 5, skipping the seeds already in the store).
+# The paper's 10 seeds on each task, what docs/results.md reports (SEEDS=N for another count; the store
+# skips the seeds it already holds).
 arm2d_easy() {
-  python -m eval.run --task arm2d_easy --preset paper --seeds "${SEEDS:-5}" --out $RUNS/arm2d_easy --workers "$WORKERS"
+  python -m eval.run --task arm2d_easy --preset paper --seeds "${SEEDS:-10}" --out $RUNS/arm2d_easy --workers "$WORKERS"
   export_leaderboard arm2d_easy
 }
 arm2d_hard() {
@@ -96,12 +99,16 @@ arm2d_hard() {
   export_leaderboard arm2d_hard
 }
 
-# Scalability (appendix A.5): pixel abstractions (one seed: a CNN run takes 15 min here), the 10-joint arm's
-# poses per abstract state, and DSAA against soft Q on arm10_easy
+# Scalability (appendix A.5): pixel abstractions (one seed each: on the 19x19 grid 1 min at the reduced
+# budget and about 8 at the paper's), the 10-joint arm's poses per abstract state, and DSAA against soft Q
+# on arm10_easy
 scalability() {
-  python -m eval.abstraction_sweep --group pixels_grid --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
-  export_sweep pixels_grid
-  for name in pixels_grid_n4 pixels_grid_n8; do
+  for group in pixels_grid pixels_grid_paper; do
+    python -m eval.abstraction_sweep --group $group --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
+    export_sweep $group
+  done
+  for name in pixels_grid_n4 pixels_grid_n8 pixels_grid_n4_beta10 pixels_grid_n4_paper pixels_grid_n8_paper \
+              pixels_grid_n4_paper_beta10 pixels_grid_n8_paper_beta10; do
     cp $RUNS/abstractions/$name/seed0/abstraction.png docs/img/results/${name}_abstraction.png
   done
   python -m eval.abstraction_sweep --group arm10 --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions

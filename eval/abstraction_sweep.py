@@ -47,26 +47,45 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
                                            "--beta", "100")),
     "reconstruction": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--decoder", "reconstruction")),
     "per_sample_entropy": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--entropy", "per_sample")),
+    # the entropy weight: the ablations' N = 4, 8, 16 again with beta 2 instead of the paper's 10 (the
+    # CNN with beta 2 did not collapse at N=8; section 6 of docs/results.md)
+    "uniform_n4_beta2": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--beta", "2")),
+    "uniform_n8_beta2": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
+    "uniform_n16_beta2": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "16", "--beta", "2")),
     # scalability (appendix A.5): the CNN encoder on pixels (the paper's N: 4 and 8 on FourRooms, 16 on
     # Arm2D), and the 10-joint arm with its poses per abstract state
     # The CNN at a reduced budget: 2k updates of 256 (and 50k steps of 64x64 renders), which one CPU core
-    # trains in minutes; with the paper's 5k updates of 1024, one run on the 19x19 grid was still going
-    # after 19 min on the dev VM (then stopped), and 64x64 inputs cost more
+    # trains in minutes. At the paper's 5k updates of 1024, a 64x64 update takes about 0.85 s on one core
+    # of the dev VM (70 min a run), so the MuJoCo tasks keep the reduced budget
     "pixels_grid_n4": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels",
                                           "--updates", "2000", "--batch-size", "256")),
     "pixels_grid_n8": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8", "--obs-type", "pixels",
                                           "--updates", "2000", "--batch-size", "256")),
+    "pixels_grid_n4_beta10": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels",
+                                                 "--updates", "2000", "--batch-size", "256", "--beta", "10")),
     "pixels_fourrooms_n4": ("fourrooms", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels",
                                           "--steps", "50000", "--updates", "2000", "--batch-size", "256")),
     "pixels_arm2d_n16": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "16", "--obs-type", "pixels",
                                         "--steps", "50000", "--updates", "2000", "--batch-size", "256")),
+    # The 19x19 grid at the paper's budget (5k updates of 1024): about 80 ms an update on one core of the
+    # dev VM once denormals are flushed (agents.networks.flush_denormals), so 7 min a run. With the
+    # project's pixel beta (2), and with the paper's FourRooms beta (10)
+    "pixels_grid_n4_paper": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
+    "pixels_grid_n8_paper": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8", "--obs-type", "pixels")),
+    "pixels_grid_n4_paper_beta10": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type",
+                                                       "pixels", "--beta", "10")),
+    "pixels_grid_n8_paper_beta10": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8", "--obs-type",
+                                                       "pixels", "--beta", "10")),
     "arm10_n8": ("arm10_easy", ("--dataset", "uniform", "--n-states", "8")),
 }
 GROUPS = {
     "figure5": ("uniform_n4", "expert_n8", "options_n16", "noisy_n16"),
     "ablations": ("uniform_n4", "uniform_n8", "uniform_n16", "softmax_beta1", "softmax_beta10", "softmax_beta100",
                   "reconstruction", "per_sample_entropy"),
-    "pixels_grid": ("pixels_grid_n4", "pixels_grid_n8"),
+    "entropy_weight": ("uniform_n4_beta2", "uniform_n8_beta2", "uniform_n16_beta2"),
+    "pixels_grid": ("pixels_grid_n4", "pixels_grid_n8", "pixels_grid_n4_beta10"),
+    "pixels_grid_paper": ("pixels_grid_n4_paper", "pixels_grid_n8_paper", "pixels_grid_n4_paper_beta10",
+                          "pixels_grid_n8_paper_beta10"),
     "arm10": ("arm10_n8",),
     "pixels_mujoco": ("pixels_fourrooms_n4", "pixels_arm2d_n16"),
 }

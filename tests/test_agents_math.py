@@ -11,6 +11,7 @@ import torch
 from agents.abstraction import (AbstractionConfig, AbstractionModel, balance, gumbel_softmax, marginal_negentropy,
                                 per_sample_negentropy, sr_target, sr_td_loss)
 from agents.graph import AbstractGraph
+from agents.networks import flush_denormals
 from agents.options import OptionConfig, option_loss
 from agents.replay import ReplayBuffer
 from agents.smdp import OptionRun
@@ -217,3 +218,33 @@ def test_reward_agent_acts_greedily_once_it_has_values():
     agent.config = replace(agent.config, walk=replace(agent.config.walk, epsilon=0.0))
     agent.q[0, 3] = 1.0
     assert {agent.choose(0) for _ in range(50)} == {3}
+
+
+def test_flush_denormals_zeroes_denormal_results_inside_and_leaves_the_default_after():
+    tiny = torch.tensor([1e-39])  # below float32's smallest normal, 1.18e-38
+    assert (tiny * 1.0).item() != 0.0
+    with flush_denormals():
+        assert (tiny * 1.0).item() == 0.0
+        assert (torch.tensor([1e-37]) * 1.0).item() == pytest.approx(1e-37)  # normal floats are untouched
+    assert (tiny * 1.0).item() != 0.0  # torch's default is back, also for code that runs after
+
+
+def test_train_abstraction_flushes_denormals_for_images_only_and_restores_the_default():
+    from gymnasium import spaces
+
+    from agents.abstraction import train_abstraction
+
+    seen = []
+
+    def progress(update):
+        seen.append((torch.tensor([1e-39]) * 1.0).item() == 0.0)
+
+    config = AbstractionConfig(n_states=2, batch_size=4, n_updates=1)
+    images = np.zeros((8, 5, 5, 1), np.uint8)
+    image_space = spaces.Box(0, 255, (5, 5, 1), np.uint8)
+    train_abstraction(images, images, np.zeros(8), image_space, config, seed=0, progress=progress)
+    vectors = np.zeros((8, 2), np.float32)
+    vector_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
+    train_abstraction(vectors, vectors, np.zeros(8), vector_space, config, seed=0, progress=progress)
+    assert seen == [True, False]  # flushed while the CNN trains; the MLP keeps torch's default
+    assert (torch.tensor([1e-39]) * 1.0).item() != 0.0
