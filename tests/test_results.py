@@ -229,3 +229,15 @@ def test_pixel_table_matches_the_committed_sweep(group):
                  for f in ("adjusted_rand_index", "room_purity", "balance")]
         cells += [f"{float(row['edges_mean']):.0f}", f"{float(row['train_seconds_mean']):.0f}"]
         assert line.endswith("| " + " | ".join(cells) + " |"), (line, cells)
+
+
+def test_entropy_weight_table_matches_the_committed_sweep():
+    """Section 4's beta-2 rows (ARI, rooms recovered, purity, balance, edges) are the sweep's exported cells."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    exported = (ROOT / "docs" / "results" / "entropy_weight" / "entropy_weight.md").read_text().splitlines()[2:]
+    assert len(exported) == len(abstraction_sweep.GROUPS["entropy_weight"])
+    for line in exported:
+        config, _, ari, recovered, purity, balance, _, edges, _ = (c.strip() for c in line.strip("|").split("|"))
+        row = next((row for row in report.splitlines() if row.startswith(f"| {config} |")), None)
+        assert row, f"no section 4 row for {config}"
+        assert row.endswith(f"| {ari} | {recovered} | {purity} | {balance} | {edges} |"), (row, line)
