@@ -123,7 +123,7 @@ def flush_denormals():
 
     Why: training the CNN on the grid's sparse images (one lit pixel), gradients and Adam's second moments
     drift into the denormal range, which x86 CPUs compute many times slower. At the paper's 1024 per batch,
-    updates 200 to 300 took 4.3 times as long as flushed, and the gap kept growing (bench/cnn_denormals.py,
+    updates 200 to 300 took 4.6 times as long as flushed, and the gap kept growing (bench/cnn_denormals.py,
     docs/performance.md); flushed, every update costs the same. Normal floats are unaffected.
     """
     torch.set_flush_denormal(True)

@@ -3,10 +3,10 @@
     python bench/cnn_denormals.py                   # about two minutes on one core
     python bench/cnn_denormals.py --updates 1000 --block 200
 
-Trains M(phi, psi) with the CNN encoder, the paper's FourRooms settings (N=4, batch 1024) and the
-project's pixel beta, on 19x19 one-channel images with one lit pixel each (what `fourrooms_grid`
-renders), twice from the same seed: once with torch's default (denormal floats computed as they are)
-and once inside `agents.networks.flush_denormals`, which `train_abstraction` uses for images. It prints
+Runs `agents.abstraction.train_abstraction` with the CNN encoder, the paper's FourRooms settings (N=4,
+batch 1024) and the project's pixel beta, on 19x19 one-channel images with one lit pixel each (what
+`fourrooms_grid` renders), twice from the same seed: as it is, flushing denormals for images
+(`agents.networks.flush_denormals`), and with that flush swapped for a no-op, torch's default. It prints
 the seconds of every block of updates side by side. With the default, the blocks grow as the small
 gradients and Adam's second moments drift below 1.2e-38; flushed, they stay flat. One thread, as in
 every sweep job. Figures go to docs/performance.md by hand, with the date and the machine.
@@ -18,36 +18,33 @@ import argparse
 import contextlib
 import platform
 import time
+from unittest import mock
 
 import numpy as np
 import torch
 from gymnasium import spaces
 
-from agents.abstraction import AbstractionConfig, AbstractionModel
-from agents.networks import flush_denormals, seeded
+from agents.abstraction import AbstractionConfig, train_abstraction
 
 
-def block_seconds(images: torch.Tensor, updates: int, block: int, flush: bool, seed: int = 0) -> list[float]:
-    """Seconds of each block of `block` updates, from a model initialised from `seed`."""
+def block_seconds(images: np.ndarray, updates: int, block: int, flush: bool, seed: int = 0) -> list[float]:
+    """Seconds of each block of `block` updates of `train_abstraction`, from `seed`.
+
+    With flush=False, train_abstraction's flush_denormals is swapped for a no-op: the same code path,
+    torch's default for denormals."""
     space = spaces.Box(0, 255, tuple(images.shape[1:]), np.uint8)
-    config = AbstractionConfig.for_task("fourrooms_grid", obs_type="pixels")
-    with seeded(seed):
-        model = AbstractionModel(space, config)
-    optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
-    generator = torch.Generator().manual_seed(seed)
-    terminated = torch.zeros(config.batch_size)
-    times = []
-    with flush_denormals() if flush else contextlib.nullcontext():
-        for start in range(0, updates, block):
-            tic = time.perf_counter()
-            for _ in range(min(block, updates - start)):
-                index = torch.randint(len(images), (config.batch_size,), generator=generator)
-                batch = images[index]
-                loss, _ = model.loss(batch, batch, terminated, generator)  # next = same: the cost, not the SR
-                optimizer.zero_grad(set_to_none=True)
-                loss.backward()
-                optimizer.step()
-            times.append(time.perf_counter() - tic)
+    config = AbstractionConfig.for_task("fourrooms_grid", obs_type="pixels", n_updates=updates)
+    times, tic = [], [time.perf_counter()]
+
+    def progress(update):
+        if (update + 1) % block == 0 or update == updates - 1:
+            times.append(time.perf_counter() - tic[0])
+            tic[0] = time.perf_counter()
+
+    keep = contextlib.nullcontext() if flush else mock.patch("agents.abstraction.flush_denormals",
+                                                            contextlib.nullcontext)
+    with keep:  # next obs = obs: the cost of an update, not the SR, is measured
+        train_abstraction(images, images, np.zeros(len(images)), space, config, seed=seed, progress=progress)
     return times
 
 
@@ -62,7 +59,6 @@ def main(argv=None) -> int:
     rng = np.random.default_rng(0)
     images = np.zeros((4096, 19, 19, 1), np.uint8)
     images[np.arange(len(images)), rng.integers(1, 18, len(images)), rng.integers(1, 18, len(images)), 0] = 255
-    images = torch.as_tensor(images)
     kept = block_seconds(images, args.updates, args.block, flush=False)
     flushed = block_seconds(images, args.updates, args.block, flush=True)
     print(f"{platform.machine()}, torch {torch.__version__}, 1 thread; 19x19 images, N=4, batch 1024")

@@ -106,10 +106,9 @@ scalability() {
   for group in pixels_grid pixels_grid_paper; do
     python -m eval.abstraction_sweep --group $group --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
     export_sweep $group
-  done
-  for name in pixels_grid_n4 pixels_grid_n8 pixels_grid_n4_beta10 pixels_grid_n4_paper pixels_grid_n8_paper \
-              pixels_grid_n4_paper_beta10 pixels_grid_n8_paper_beta10; do
-    cp $RUNS/abstractions/$name/seed0/abstraction.png docs/img/results/${name}_abstraction.png
+    for name in $(python -c "from eval.abstraction_sweep import GROUPS; print(*GROUPS['$group'])"); do
+      cp $RUNS/abstractions/$name/seed0/abstraction.png docs/img/results/${name}_abstraction.png
+    done
   done
   python -m eval.abstraction_sweep --group arm10 --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep arm10
