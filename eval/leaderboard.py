@@ -122,9 +122,16 @@ def _fmt(value) -> str:
     return f"{value:.2f}" if isinstance(value, float) else str(value)
 
 
-def write_markdown(rows, improvement_rows, path: Path) -> None:
+def overrides_in(runs: list[dict]) -> list[str]:
+    """The `eval.run --set` overrides the stored runs were made with (none for the defaults)."""
+    return sorted({text for run in runs for text in run["provenance"].get("overrides", [])})
+
+
+def write_markdown(rows, improvement_rows, path: Path, overrides=()) -> None:
     lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     lines += ["| " + " | ".join(_fmt(row[c]) for c in COLUMNS) + " |" for row in rows]
+    if overrides:
+        lines += ["", "Not the defaults: these runs were made with `--set " + " --set ".join(overrides) + "`."]
     if improvement_rows:
         lines += ["", IMPROVEMENT_CAPTION, "",
                   "| task | protocol | preset | metric | baseline | P(DSAA better) |", "|---|---|---|---|---|---|"]
@@ -305,7 +312,7 @@ def build(runs_dir) -> dict:
         store.close()
     rows = table_rows(runs) if runs else []
     improvement_rows = improvements(runs) if runs else []
-    write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md")
+    write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md", overrides_in(runs))
     write_csv(rows, runs_dir / "leaderboard.csv")
     if improvement_rows:
         write_rows(improvement_rows, runs_dir / "improvements.csv")

@@ -17,9 +17,9 @@ from tqdm import tqdm
 
 import suite
 from agents.registry import METHODS, check_method
-from eval import leaderboard, sweep
+from eval import leaderboard, overrides, sweep
 from eval.presets import PRESETS, PROTOCOLS, budget, default_methods, is_goal_task
-from eval.runner import make_specs
+from eval.runner import make_specs, method_config
 from eval.store import ResultsStore, RunKey, StoreError
 
 DEVICES = ("cpu", "cuda")
@@ -59,10 +59,17 @@ def parse_args(argv=None) -> argparse.Namespace:
     parser.add_argument("--video", action=argparse.BooleanOptionalAction, default=True,
                         help="film the first seed's last episode per method (default: on)")
     parser.add_argument("--device", default="cpu", type=_choice(DEVICES, "device"))
+    parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="METHOD.FIELD=VALUE",
+                        help="change one setting of a method's config, e.g. dsaa.abstraction.beta=2 (repeatable; "
+                             "see eval/overrides.py)")
     args = parser.parse_args(argv)
     try:
         args.methods = tuple(check_method(m.strip()) for m in args.methods.split(",")) if args.methods else \
             default_methods(args.task)
+        args.overrides = [overrides.parse(text, args.methods) for text in args.overrides]
+        plan = budget(args.task, args.preset, args.protocol)
+        for method in args.methods:  # a bad field or value fails here, before any run starts
+            method_config(method, args.task, plan, [str(o) for o in args.overrides if o.method == method])
     except ValueError as error:
         parser.error(str(error))
     if args.device == "cuda":
@@ -72,14 +79,32 @@ def parse_args(argv=None) -> argparse.Namespace:
     return args
 
 
+def _check_one_config_per_method(store: ResultsStore, specs: list[dict]) -> None:
+    """The leaderboard pools a method's seeds, so one store must not hold two configs of the same method
+    (after a `--set`, or a change of the defaults): that is an error, not a silent mix."""
+    stored = {}
+    for run in store.runs():
+        stored.setdefault((run["task"], run["protocol"], run["preset"], run["method"]), set()).add(run["config_hash"])
+    for spec in specs:
+        others = stored.get((spec["task"], spec["protocol"], spec["preset"], spec["method"]), set()) - \
+            {spec["config_hash"]}
+        if others:
+            store.close()
+            raise ValueError(
+                f"{store.path} already holds {spec['method']} runs of {spec['task']} ({spec['protocol']} protocol, "
+                f"{spec['preset']} preset) with another config (hash {', '.join(sorted(others))}; this one: "
+                f"{spec['config_hash']}, set: {', '.join(spec['overrides']) or 'none'}); use another --out")
+
+
 def main(argv=None) -> int:
     args = parse_args(argv)
     plan = budget(args.task, args.preset, args.protocol)
     n_seeds = args.seeds or plan.n_seeds
     specs = make_specs(args.task, args.methods, list(range(n_seeds)), args.protocol, args.preset, plan, args.out,
-                       args.video)
+                       args.video, args.overrides)
     try:
         store = ResultsStore(args.out)
+        _check_one_config_per_method(store, specs)
     except (StoreError, ValueError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2

@@ -29,6 +29,8 @@ from agents.option_agent import TabularOptionSet
 from agents.random_agent import RandomAgent
 from agents.tabular import StateIndex, fits_tabular, option_paths, transition_model
 from eval.metrics import diffusion_time, exact_diffusion_time
+from eval.overrides import apply_all
+from eval.overrides import parse as parse_override
 from eval.presets import Budget, goal_tasks, is_goal_task, scaled_config
 from eval.video import LastEpisodeRecorder
 
@@ -43,17 +45,25 @@ def config_hash(payload: dict) -> str:
     return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()[:12]
 
 
+def method_config(method: str, task: str, budget: Budget, overrides: list[str]):
+    """The method's config for a run: the paper's defaults, scaled by the preset, then `--set` overrides."""
+    config = scaled_config(method, task, budget.training_scale)
+    return apply_all(config, [parse_override(text, (method,)) for text in overrides], method)
+
+
 def make_specs(task: str, methods, seeds, protocol: str, preset: str, budget: Budget, out: str,
-               video: bool) -> list[dict]:
-    """One spec per (method, seed); the goal tasks are fixed by the protocol, not the seed."""
+               video: bool, overrides=()) -> list[dict]:
+    """One spec per (method, seed); the goal tasks are fixed by the protocol, not the seed. `overrides`
+    (`eval.overrides.Override`s) change settings of their method's config, and so its config hash."""
     tasks = goal_tasks(task, protocol, budget.n_tasks) if is_goal_task(task) else [None]
     specs = []
     for method in methods:
-        config = config_json(scaled_config(method, task, budget.training_scale))
+        changed = [str(o) for o in overrides if o.method == method]
+        config = config_json(method_config(method, task, budget, changed))
         payload = {"budget": asdict(budget), "config": config, "tasks": tasks}
         for seed in seeds:
             specs.append({"task": task, "method": method, "seed": int(seed), "protocol": protocol, "preset": preset,
-                          "budget": asdict(budget), "tasks": tasks, "config": config,
+                          "budget": asdict(budget), "tasks": tasks, "config": config, "overrides": changed,
                           "config_hash": config_hash(payload), "out": out,
                           "video": bool(video and seed == seeds[0])})
     return specs
@@ -98,7 +108,7 @@ def one_thread():
 def _execute(spec: dict, progress) -> dict:
     start = time.perf_counter()
     task, budget = spec["task"], Budget(**spec["budget"])
-    config = scaled_config(spec["method"], task, budget.training_scale)
+    config = method_config(spec["method"], task, budget, spec.get("overrides", []))
     # goal reaching ends at the goal; reward maximization runs whole episodes earning 1 per step below the
     # line (the paper's Arm2D reward), so its return measures how soon and how stably the ball got there
     env_kwargs = {"max_episode_steps": budget.episode_steps, "terminate_on_success": is_goal_task(task)}
@@ -140,7 +150,7 @@ def _execute(spec: dict, progress) -> dict:
             progress()
     artifacts = _artifacts(spec, method, last_env) if spec["video"] else {}
     return {"metrics": metrics, "episodes": episodes, "config": spec["config"],
-            "provenance": {**provenance(task), "artifacts": artifacts,
+            "provenance": {**provenance(task), "artifacts": artifacts, "overrides": spec.get("overrides", []),
                            "pretrain": {k: v for k, v in summary.items() if _jsonable(v)}},
             "wall_seconds": time.perf_counter() - start}
 

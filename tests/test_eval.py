@@ -179,6 +179,77 @@ def test_out_that_is_a_file_is_a_clear_error(tmp_path, capsys):
     assert "is a file" in capsys.readouterr().err
 
 
+# ---------------------------------------------------------------------------- --set overrides
+
+
+def test_an_override_sets_one_nested_field_and_keeps_the_rest():
+    from agents.registry import default_config
+    from eval import overrides
+
+    config = default_config("dsaa", "arm2d_hard")
+    beta = overrides.parse("dsaa.abstraction.beta=2", ("soft_q", "dsaa"))
+    assert (beta.method, beta.path, beta.value) == ("dsaa", ("abstraction", "beta"), "2")
+    changed = overrides.apply(config, beta)
+    assert changed.abstraction.beta == 2.0 and isinstance(changed.abstraction.beta, float)
+    assert changed.abstraction.n_states == config.abstraction.n_states and changed.options == config.options
+    assert config.abstraction.beta == 25.0  # the default is left as it was
+    hidden = overrides.apply(config, overrides.parse("dsaa.abstraction.phi_hidden=32,16", ("dsaa",)))
+    assert hidden.abstraction.phi_hidden == (32, 16)
+    assert overrides.apply_all(config, [beta], "soft_q") == config  # another method's override is not applied
+
+
+@pytest.mark.parametrize("text, message", [
+    ("beta=2", "expected METHOD.FIELD=VALUE"),
+    ("dsaa.abstraction.beta", "expected METHOD.FIELD=VALUE"),
+    ("random.x=1", "the methods run are: soft_q, dsaa"),
+    ("dsaa.abstraction.bta=2", "AbstractionConfig has no field 'bta'; its fields: n_states, tau"),
+    ("dsaa.abstraction=2", "is a group of settings; name one of its fields: n_states"),
+    ("dsaa.abstraction.beta.x=2", "dsaa.abstraction.beta is a single setting"),
+    ("dsaa.abstraction.beta=two", "'two' is not a float"),
+    ("dsaa.abstraction.n_states=2.5", "'2.5' is not an int"),
+    ("dsaa.abstraction.relaxation=hard", "unknown relaxation 'hard'; valid values: gumbel, softmax"),
+])
+def test_a_bad_override_is_a_clear_error_before_any_run(text, message, capsys):
+    with pytest.raises(SystemExit):
+        eval_run.parse_args(["--task", "arm2d_hard", "--set", text])
+    assert message in capsys.readouterr().err
+
+
+def test_an_override_changes_the_config_hash_and_reaches_the_run(tmp_path, monkeypatch):
+    from eval import overrides, runner
+
+    override = overrides.parse("eigenoptions.n_eigenvectors=2", ("eigenoptions",))
+    default, = runner.make_specs("fourrooms_grid", ["eigenoptions"], [0], "fair", "quick", TINY, str(tmp_path), False)
+    changed, = runner.make_specs("fourrooms_grid", ["eigenoptions"], [0], "fair", "quick", TINY, str(tmp_path), False,
+                                 [override])
+    assert default["overrides"] == [] and changed["overrides"] == ["eigenoptions.n_eigenvectors=2"]
+    assert changed["config"]["n_eigenvectors"] == 2 and default["config"]["n_eigenvectors"] == 4
+    assert changed["config_hash"] != default["config_hash"]
+    made = []
+    real_make = runner.make_method
+    monkeypatch.setattr(runner, "make_method", lambda *args: made.append(args[-1]) or real_make(*args))
+    record = runner.execute(changed)
+    assert made[0].n_eigenvectors == 2  # the run itself used the changed config
+    assert record["provenance"]["overrides"] == ["eigenoptions.n_eigenvectors=2"]
+    assert leaderboard.overrides_in([record]) == ["eigenoptions.n_eigenvectors=2"]
+    leaderboard.write_markdown([], [], tmp_path / "leaderboard.md", leaderboard.overrides_in([record]))
+    assert "made with `--set eigenoptions.n_eigenvectors=2`" in (tmp_path / "leaderboard.md").read_text()
+
+
+def test_eval_run_refuses_to_mix_two_configs_of_a_method_in_one_store(tmp_path, capsys):
+    out = tmp_path / "runs"
+    store = ResultsStore(out)
+    store.put(RunKey("arm2d_hard", "fair", "quick", "dsaa", 0, "0123456789ab"),
+              {"metrics": {}, "episodes": [], "config": {}, "provenance": {}, "wall_seconds": 1.0})
+    store.close()
+    argv = ["--task", "arm2d_hard", "--methods", "dsaa", "--out", str(out), "--set", "dsaa.abstraction.beta=2"]
+    assert eval_run.main(argv) == 2
+    err = capsys.readouterr().err
+    assert "already holds dsaa runs of arm2d_hard" in err and "0123456789ab" in err
+    assert "set: dsaa.abstraction.beta=2" in err and "use another --out" in err
+    assert len(ResultsStore(out).runs()) == 1  # nothing ran, nothing was written
+
+
 @pytest.fixture
 def tiny_budget(monkeypatch):
     monkeypatch.setattr(eval_run, "budget", lambda task, preset, protocol: TINY)
