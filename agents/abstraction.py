@@ -87,6 +87,9 @@ class AbstractionConfig:
 # ----------------------------------------------------------------------------- the math
 
 
+_TINY = 1e-30  # stands in for an exact 0 probability in the entropy: p log p = -7e-29, no gradient
+
+
 def gumbel_softmax(logits: torch.Tensor, tau: float, generator: torch.Generator | None) -> torch.Tensor:
     """A Gumbel-Softmax sample with noise from `generator` (torch's own uses the global RNG)."""
     uniform = torch.rand(logits.shape, generator=generator, device=logits.device).clamp_(1e-10, 1.0 - 1e-7)
@@ -95,7 +98,15 @@ def gumbel_softmax(logits: torch.Tensor, tau: float, generator: torch.Generator 
 
 
 def negative_entropy(p: torch.Tensor, dim: int = -1) -> torch.Tensor:
-    """sum p log p along `dim` (0 log 0 = 0)."""
+    """sum p log p along `dim` (0 log 0 = 0, with a zero gradient there).
+
+    xlogy's own gradient at p = 0 is NaN (log 0 times 0/0), and it poisons every weight in one update: on
+    the arms with beta 2, a batch in which no sample gives some abstract state any probability (a
+    Gumbel-Softmax probability that underflows to exactly 0) turned the whole model into NaN. An exact 0
+    is swapped for a tiny constant, which carries no gradient; every p > 0 is computed as before, bit for
+    bit.
+    """
+    p = torch.where(p == 0, torch.full_like(p, _TINY), p)
     return torch.sum(torch.xlogy(p, p), dim=dim)
 
 
@@ -205,6 +216,11 @@ def train_abstraction(
         for update in range(config.n_updates):
             index = torch.randint(len(obs_t), (config.batch_size,), generator=generator)
             loss, parts = model.loss(obs_t[index], next_t[index], term_t[index], generator)
+            if not math.isfinite(parts["loss"]):  # a NaN or inf would silently become "one abstract state"
+                raise FloatingPointError(
+                    f"the abstraction loss is {parts['loss']} at update {update} of {config.n_updates} (fit "
+                    f"{parts['fit']}, negentropy {parts['negentropy']}; beta {config.beta}, seed {seed}); "
+                    f"the model diverged, its abstraction would be meaningless")
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             optimizer.step()

@@ -9,7 +9,7 @@ import pytest
 import torch
 
 from agents.abstraction import (AbstractionConfig, AbstractionModel, balance, gumbel_softmax, marginal_negentropy,
-                                per_sample_negentropy, sr_target, sr_td_loss)
+                                negative_entropy, per_sample_negentropy, sr_target, sr_td_loss)
 from agents.graph import AbstractGraph
 from agents.networks import flush_denormals
 from agents.options import OptionConfig, option_loss
@@ -31,6 +31,32 @@ def test_marginal_and_per_sample_entropy_disagree_where_they_should():
     uniform = torch.full((4, 4), 0.25)
     assert per_sample_negentropy(uniform).item() == pytest.approx(-math.log(4))
     assert marginal_negentropy(uniform).item() == pytest.approx(-math.log(4))
+
+
+def test_negative_entropy_has_a_finite_gradient_where_a_probability_is_exactly_zero():
+    p = torch.tensor([0.5, 0.5, 0.0], requires_grad=True)
+    value = negative_entropy(p)
+    value.backward()
+    assert value.item() == pytest.approx(-math.log(2))
+    assert torch.isfinite(p.grad).all()  # torch.xlogy(p, p) alone gives NaN here
+    assert p.grad[2].item() == 0.0 and p.grad[0].item() == pytest.approx(math.log(0.5) + 1)
+    q = torch.tensor([0.7, 0.2, 0.1], requires_grad=True)  # no zero: exactly xlogy's value and gradient
+    reference = q.detach().clone().requires_grad_(True)
+    negative_entropy(q).backward()
+    torch.sum(torch.xlogy(reference, reference)).backward()
+    assert torch.equal(q.grad, reference.grad)
+
+
+def test_a_diverged_abstraction_is_an_error_not_one_abstract_state():
+    from gymnasium import spaces
+
+    from agents.abstraction import train_abstraction
+
+    obs = np.full((8, 2), np.nan, np.float32)
+    space = spaces.Box(-1.0, 1.0, (2,), np.float32)
+    with pytest.raises(FloatingPointError, match="the abstraction loss is nan at update 0 of 3"):
+        train_abstraction(obs, obs, np.zeros(8), space, AbstractionConfig(n_states=2, batch_size=4, n_updates=3),
+                          seed=0)
 
 
 def test_sr_target_holds_no_gradient_and_stops_at_terminals():
