@@ -87,6 +87,8 @@ class AbstractionConfig:
 # ----------------------------------------------------------------------------- the math
 
 
+ASSIGN_ONE_PASS_VALUES = 2**30  # AbstractionModel.assign: larger inputs are labelled in chunks
+ASSIGN_CHUNK = 4096  # rows per chunk: about 1.2 GB of CNN activations for 64x64 RGB
 _TINY = 1e-30  # stands in for an exact 0 probability in the entropy: p log p = -7e-29, no gradient
 
 
@@ -155,11 +157,20 @@ class AbstractionModel(nn.Module):
 
     @torch.no_grad()
     def assign(self, obs) -> np.ndarray:
-        """Integer abstract states (argmax of phi) for a batch of observations."""
+        """Integer abstract states (argmax of phi) for a batch of observations.
+
+        One forward pass where the input has at most ASSIGN_ONE_PASS_VALUES values (every result in
+        docs/results.md before 2026-12-15 was computed so, and a batch's size can change the last bits of
+        a float); larger inputs go through in chunks of ASSIGN_CHUNK rows. 200k 64x64 RGB renders in one
+        pass would need about 60 GB for the CNN's activations: one such run was killed for memory.
+        """
         x = torch.as_tensor(np.asarray(obs))
-        single = x.shape == self.obs_space.shape
-        labels = self.phi(x.unsqueeze(0) if single else x).argmax(dim=-1).numpy()
-        return labels[0] if single else labels
+        if x.shape == self.obs_space.shape:
+            return self.phi(x.unsqueeze(0)).argmax(dim=-1).numpy()[0]
+        if x.numel() <= ASSIGN_ONE_PASS_VALUES:
+            return self.phi(x).argmax(dim=-1).numpy()
+        return np.concatenate([self.phi(x[i:i + ASSIGN_CHUNK]).argmax(dim=-1).numpy()
+                               for i in range(0, len(x), ASSIGN_CHUNK)])
 
     def _reconstruction_target(self, obs: torch.Tensor) -> torch.Tensor:
         if obs.dtype == torch.uint8:

@@ -47,6 +47,21 @@ def test_negative_entropy_has_a_finite_gradient_where_a_probability_is_exactly_z
     assert torch.equal(q.grad, reference.grad)
 
 
+def test_assign_in_chunks_gives_the_labels_of_one_pass(monkeypatch):
+    import agents.abstraction as abstraction
+    from gymnasium import spaces
+
+    space = spaces.Box(0, 255, (6, 6, 3), np.uint8)
+    model = AbstractionModel(space, AbstractionConfig(n_states=4))
+    images = np.random.default_rng(0).integers(0, 256, (10, 6, 6, 3), dtype=np.uint8)
+    whole = model.assign(images)
+    monkeypatch.setattr(abstraction, "ASSIGN_ONE_PASS_VALUES", 6 * 6 * 3 * 4)  # more than 4 rows: chunks
+    monkeypatch.setattr(abstraction, "ASSIGN_CHUNK", 3)
+    chunked = model.assign(images)
+    assert chunked.shape == (10,) and np.array_equal(chunked, whole)
+    assert model.assign(images[0]) == whole[0]  # a single observation
+
+
 def test_a_diverged_abstraction_is_an_error_not_one_abstract_state():
     from gymnasium import spaces
 
