@@ -78,6 +78,9 @@ figure1() {
 figure5() {
   python -m eval.abstraction_sweep --group figure5 --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep figure5 montage
+  # the same datasets with beta 2 instead of the paper's 10
+  python -m eval.abstraction_sweep --group figure5_beta2 --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep figure5_beta2 montage
 }
 ablations() {
   python -m eval.abstraction_sweep --group ablations --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
@@ -85,6 +88,10 @@ ablations() {
   # the same N = 4, 8, 16 with beta 2 instead of the paper's 10
   python -m eval.abstraction_sweep --group entropy_weight --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep entropy_weight montage
+  # the arms' N=8 abstraction on uniform data, with the paper's beta 25 and with 2
+  python -m eval.abstraction_sweep --group arms_entropy_weight --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep arms_entropy_weight montage
+  cp $RUNS/abstractions/arm10_n8_beta2/seed0/poses.png docs/img/results/arm10_n8_beta2_poses.png
 }
 
 # Arm2D return curves: DSAA (iterative, 10 x 100k exploration steps) against soft Q, the paper's budgets.
@@ -97,6 +104,12 @@ arm2d_easy() {
 arm2d_hard() {
   python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-10}" --out $RUNS/arm2d_hard --workers "$WORKERS"
   export_leaderboard arm2d_hard
+}
+# DSAA on arm2d_hard with the entropy weight beta 2 instead of the paper's 25 (seeds 0-4 by default)
+arm2d_hard_beta2() {
+  python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-5}" --methods dsaa \
+    --set dsaa.abstraction.beta=2 --out $RUNS/arm2d_hard_beta2 --workers "$WORKERS"
+  export_leaderboard arm2d_hard_beta2
 }
 
 # Scalability (appendix A.5): pixel abstractions (one seed each: on the 19x19 grid 1 min at the reduced
@@ -115,6 +128,11 @@ scalability() {
   cp $RUNS/abstractions/arm10_n8/seed0/poses.png docs/img/results/arm10_n8_poses.png
   python -m eval.abstraction_sweep --group pixels_mujoco --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep pixels_mujoco
+  # the point mass's 64x64 renders at the paper's budget: about an hour on one core
+  python -m eval.abstraction_sweep --group pixels_mujoco_paper --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep pixels_mujoco_paper
+  cp $RUNS/abstractions/pixels_fourrooms_n4_paper/seed0/abstraction.png \
+    docs/img/results/pixels_fourrooms_n4_paper_abstraction.png
 }
 arm10_easy() {
   python -m eval.run --task arm10_easy --preset paper --seeds "${SEEDS:-1}" --out $RUNS/arm10_easy --workers "$WORKERS"
@@ -122,7 +140,7 @@ arm10_easy() {
 }
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
-       arm2d_easy arm2d_hard scalability arm10_easy)
+       arm2d_easy arm2d_hard arm2d_hard_beta2 scalability arm10_easy)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

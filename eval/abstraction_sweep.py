@@ -7,7 +7,8 @@ interrupted sweep resumes), and summarizes the metrics over seeds:
 - adjusted Rand index against the four rooms (doors left out), and the share of seeds where it is 1;
 - room purity: the share of cells whose abstract state lies mostly in their own room (1 when the
   abstraction refines the rooms, whatever N);
-- balance: entropy of the abstract-state sizes over the cells, over log N;
+- balance: entropy of the abstract-state sizes over the cells (on the arms: over a slice of poses), over
+  log N; data balance: the same over the transitions the abstraction was trained on;
 - noise invariance (noisy data only): the share of cells given the same abstract state with either value
   of the noise bit;
 - edges of the abstract graph, and training seconds.
@@ -77,6 +78,18 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     "pixels_grid_n8_paper_beta10": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8", "--obs-type",
                                                        "pixels", "--beta", "10")),
     "arm10_n8": ("arm10_easy", ("--dataset", "uniform", "--n-states", "8")),
+    # Figure 5's datasets (b)-(d) with beta 2 instead of the paper's 10 (with beta 2, N = 8 and 16 refine
+    # the rooms on uniform data; section 4 of docs/results.md)
+    "expert_n8_beta2": ("fourrooms_grid", ("--dataset", "expert", "--n-states", "8", "--beta", "2")),
+    "options_n16_beta2": ("fourrooms_grid", ("--dataset", "options", "--n-states", "16", "--beta", "2")),
+    "noisy_n16_beta2": ("fourrooms_grid", ("--dataset", "noisy", "--n-states", "16", "--beta", "2")),
+    # the arms' N=8 abstraction on uniform data, with the paper's beta 25 and with beta 2
+    "arm2d_n8": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "8")),
+    "arm2d_n8_beta2": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
+    "arm10_n8_beta2": ("arm10_easy", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
+    # The point mass's 64x64 renders at the paper's budget (200k steps, 5k updates of 1024): about an hour
+    # on one core of the dev VM. Arm2D's paper budget (20k updates of 512) would be about 2 h, not run
+    "pixels_fourrooms_n4_paper": ("fourrooms", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
 }
 GROUPS = {
     "figure5": ("uniform_n4", "expert_n8", "options_n16", "noisy_n16"),
@@ -88,8 +101,12 @@ GROUPS = {
                           "pixels_grid_n8_paper_beta10"),
     "arm10": ("arm10_n8",),
     "pixels_mujoco": ("pixels_fourrooms_n4", "pixels_arm2d_n16"),
+    "pixels_mujoco_paper": ("pixels_fourrooms_n4_paper",),
+    "figure5_beta2": ("uniform_n4_beta2", "expert_n8_beta2", "options_n16_beta2", "noisy_n16_beta2"),
+    "arms_entropy_weight": ("arm2d_n8", "arm2d_n8_beta2", "arm10_n8", "arm10_n8_beta2"),
 }
-SUMMARY_FIELDS = ("adjusted_rand_index", "room_purity", "balance", "noise_invariance", "edges", "train_seconds")
+SUMMARY_FIELDS = ("adjusted_rand_index", "room_purity", "balance", "dataset_balance", "noise_invariance", "edges",
+                  "train_seconds")
 
 
 def command(name: str, seed: int, out: Path, extra: tuple[str, ...] = ()) -> list[str]:
@@ -134,21 +151,27 @@ def write_tables(rows: list[dict], path_stem: Path) -> None:
         writer = csv.DictWriter(handle, fieldnames=fields)
         writer.writeheader()
         writer.writerows(rows)
-    lines = ["| config | seeds | ARI (rooms) | rooms recovered | room purity | balance | noise invariance | edges | "
-             "train s |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| config | seeds | ARI (rooms) | rooms recovered | room purity | balance | data balance | "
+             "noise invariance | edges | train s |", "|---|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
         lines.append(f"| `{row['config']}` | {row['n_seeds']} | {_pm(row, 'adjusted_rand_index')} | "
-                     f"{row.get('rooms_recovered', '-')}/{row['n_seeds']} | {_pm(row, 'room_purity')} | "
-                     f"{_pm(row, 'balance')} | {_pm(row, 'noise_invariance')} | {_pm(row, 'edges', 1)} | "
-                     f"{_pm(row, 'train_seconds', 0)} |")
+                     f"{_recovered(row)} | {_pm(row, 'room_purity')} | "
+                     f"{_pm(row, 'balance')} | {_pm(row, 'dataset_balance')} | {_pm(row, 'noise_invariance')} | "
+                     f"{_pm(row, 'edges', 1)} | {_pm(row, 'train_seconds', 0)} |")
     path_stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
+
+
+def _recovered(row: dict) -> str:
+    """'3/5' seeds that recovered the rooms; '-' on the arms, which have no rooms."""
+    return f"{row['rooms_recovered']}/{row['n_seeds']}" if "rooms_recovered" in row else "-"
 
 
 def _pm(row: dict, field: str, digits: int = 2) -> str:
     """'mean ± std' of a summarized field, '-' where the runs have none."""
     if field + "_mean" not in row:
         return "-"
-    return f"{row[field + '_mean']:.{digits}f} ± {row[field + '_std']:.{digits}f}"
+    # + 0.0: a mean of -0.0 (the balance of a single occupied state, in older runs) prints 0.00
+    return f"{row[field + '_mean'] + 0.0:.{digits}f} ± {row[field + '_std']:.{digits}f}"
 
 
 def montage(names: list[str], seeds: list[int], out: Path, path: Path) -> None:
@@ -204,8 +227,9 @@ def main(argv=None) -> int:
 
     def on_result(spec, metrics):
         results[(spec["name"], spec["seed"])] = metrics
-        print(f"  {spec['name']} seed {spec['seed']}: ARI {metrics.get('adjusted_rand_index', float('nan')):.3f}, "
-              f"balance {metrics['balance']:.3f}, {metrics['train_seconds']:.0f} s", flush=True)
+        ari = f"ARI {metrics['adjusted_rand_index']:.3f}, " if "adjusted_rand_index" in metrics else ""  # no rooms
+        print(f"  {spec['name']} seed {spec['seed']}: {ari}balance {metrics['balance']:.3f}, "
+              f"{metrics['train_seconds']:.0f} s", flush=True)
 
     run_local(todo, args.workers, on_result, job=run_one)
     rows = [summarize(name, [results[(name, seed)] for seed in seeds]) for name in names]

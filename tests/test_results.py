@@ -115,6 +115,30 @@ def test_arm_points_follow_the_links_from_the_base_to_the_fingertip(task):
         env.arm_points([0.0])
 
 
+@pytest.mark.slow
+def test_check_iterations_compares_a_rerun_with_the_committed_iterations(monkeypatch, capsys):
+    """docs/check_iterations.py on a tiny budget: it cannot match the paper-budget run, and must say so."""
+    import importlib.util
+
+    import agents.abstraction
+    import agents.dsaa
+    from eval import presets
+
+    spec = importlib.util.spec_from_file_location("check_iterations", ROOT / "docs" / "check_iterations.py")
+    check = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(check)
+    tiny = presets.Budget(2000, 1, 1, 1, 100, training_scale=0.01, exploration_iterations=2)
+    monkeypatch.setattr(presets, "budget", lambda task, preset, protocol: tiny)
+    entropy, train = agents.abstraction.negative_entropy, agents.dsaa.train_abstraction
+    assert check.main(["--task", "arm2d_hard", "--seed", "8"]) == 1
+    out = capsys.readouterr().out
+    assert "| iteration | data balance | committed |" in out and "some iterations differ" in out
+    assert re.search(r"^\| 1 \| [0-9.]+ \| [0-9.]+ \| \d+ \| \d+ \| \d+ \|", out, re.M)
+    assert (agents.abstraction.negative_entropy, agents.dsaa.train_abstraction) == (entropy, train)  # restored
+    with pytest.raises(SystemExit):
+        check.main(["--task", "arm2d_hard", "--seed", "99"])  # no such committed seed
+
+
 def test_arm_abstraction_cli_draws_poses_per_abstract_state(tmp_path):
     from agents.abstraction import main
 
@@ -231,13 +255,24 @@ def test_pixel_table_matches_the_committed_sweep(group):
         assert line.endswith("| " + " | ".join(cells) + " |"), (line, cells)
 
 
-def test_entropy_weight_table_matches_the_committed_sweep():
-    """Section 4's beta-2 rows (ARI, rooms recovered, purity, balance, edges) are the sweep's exported cells."""
-    report = (ROOT / "docs" / "results.md").read_text()
-    exported = (ROOT / "docs" / "results" / "entropy_weight" / "entropy_weight.md").read_text().splitlines()[2:]
-    assert len(exported) == len(abstraction_sweep.GROUPS["entropy_weight"])
+# the exported columns of an abstraction sweep's table (eval.abstraction_sweep.write_tables)
+SWEEP_COLUMNS = ("config", "seeds", "ari", "recovered", "purity", "balance", "data_balance", "noise", "edges",
+                 "seconds")
+
+
+@pytest.mark.parametrize("group, section, columns", [
+    ("entropy_weight", 4, ("ari", "recovered", "purity", "balance", "edges")),
+    ("figure5_beta2", 2, ("ari", "recovered", "purity", "balance", "noise", "edges")),
+    ("arms_entropy_weight", 4, ("balance", "data_balance", "edges")),
+])
+def test_sweep_tables_in_the_report_match_the_committed_exports(group, section, columns):
+    """The report section's rows for a sweep group end with the sweep's exported cells, one per configuration."""
+    report = next(part for part in (ROOT / "docs" / "results.md").read_text().split("\n## ")
+                  if part.startswith(f"{section}. "))
+    exported = (ROOT / "docs" / "results" / group / f"{group}.md").read_text().splitlines()[2:]
+    assert len(exported) == len(abstraction_sweep.GROUPS[group])
     for line in exported:
-        config, _, ari, recovered, purity, balance, _, edges, _ = (c.strip() for c in line.strip("|").split("|"))
-        row = next((row for row in report.splitlines() if row.startswith(f"| {config} |")), None)
-        assert row, f"no section 4 row for {config}"
-        assert row.endswith(f"| {ari} | {recovered} | {purity} | {balance} | {edges} |"), (row, line)
+        cells = dict(zip(SWEEP_COLUMNS, (c.strip() for c in line.strip("|").split("|"))))
+        row = next((row for row in report.splitlines() if row.startswith(f"| {cells['config']} |")), None)
+        assert row, f"no report row for {cells['config']} of {group}"
+        assert row.endswith("| " + " | ".join(cells[c] for c in columns) + " |"), (row, line)
