@@ -128,7 +128,7 @@ scalability() {
   cp $RUNS/abstractions/arm10_n8/seed0/poses.png docs/img/results/arm10_n8_poses.png
   python -m eval.abstraction_sweep --group pixels_mujoco --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep pixels_mujoco
-  # the point mass's 64x64 renders at the paper's budget: about an hour on one core
+  # the point mass's 64x64 renders at the paper's budget: about 40 min on one core
   python -m eval.abstraction_sweep --group pixels_mujoco_paper --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep pixels_mujoco_paper
   cp $RUNS/abstractions/pixels_fourrooms_n4_paper/seed0/abstraction.png \

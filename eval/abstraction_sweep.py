@@ -56,8 +56,7 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     # scalability (appendix A.5): the CNN encoder on pixels (the paper's N: 4 and 8 on FourRooms, 16 on
     # Arm2D), and the 10-joint arm with its poses per abstract state
     # The CNN at a reduced budget: 2k updates of 256 (and 50k steps of 64x64 renders), which one CPU core
-    # trains in minutes. At the paper's 5k updates of 1024, a 64x64 update takes about 0.85 s on one core
-    # of the dev VM (70 min a run), so the MuJoCo tasks keep the reduced budget
+    # trains in minutes. The paper's 5k updates of 1024 on 64x64 renders: see pixels_fourrooms_n4_paper
     "pixels_grid_n4": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels",
                                           "--updates", "2000", "--batch-size", "256")),
     "pixels_grid_n8": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8", "--obs-type", "pixels",
@@ -87,8 +86,8 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     "arm2d_n8": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "8")),
     "arm2d_n8_beta2": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
     "arm10_n8_beta2": ("arm10_easy", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
-    # The point mass's 64x64 renders at the paper's budget (200k steps, 5k updates of 1024): about an hour
-    # on one core of the dev VM. Arm2D's paper budget (20k updates of 512) would be about 2 h, not run
+    # The point mass's 64x64 renders at the paper's budget (200k steps, 5k updates of 1024): 37 min on one
+    # core of the dev VM (0.44 s an update). Arm2D's paper budget (20k updates of 512) would be about 75 min
     "pixels_fourrooms_n4_paper": ("fourrooms", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
 }
 GROUPS = {

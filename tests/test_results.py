@@ -239,7 +239,7 @@ def test_readme_arm2d_hard_sentence_matches_the_committed_leaderboard():
     assert f"P(DSAA better) = {_committed_improvements('arm2d_hard')['soft_q']} on the mean return" in readme
 
 
-@pytest.mark.parametrize("group", ["pixels_grid", "pixels_grid_paper", "pixels_mujoco"])
+@pytest.mark.parametrize("group", ["pixels_grid", "pixels_grid_paper", "pixels_mujoco", "pixels_mujoco_paper"])
 def test_pixel_table_matches_the_committed_sweep(group):
     """Section 6's pixel rows (ARI, room purity, balance, edges, train s) are the sweep's exported numbers."""
     report = (ROOT / "docs" / "results.md").read_text()
