@@ -276,3 +276,20 @@ def test_sweep_tables_in_the_report_match_the_committed_exports(group, section, 
         row = next((row for row in report.splitlines() if row.startswith(f"| {cells['config']} |")), None)
         assert row, f"no report row for {cells['config']} of {group}"
         assert row.endswith("| " + " | ".join(cells[c] for c in columns) + " |"), (row, line)
+
+def test_arm2d_beta2_sentence_matches_the_committed_iterations():
+    """Section 5's beta-2 sentence: the data balance and edges over DSAA's iterations, for both betas."""
+    report = (ROOT / "docs" / "results.md").read_text().replace("\n", " ")
+
+    def seed0(step):
+        with open(ROOT / "docs" / "results" / step / "per_iteration.csv") as handle:
+            rows = [row for row in csv.DictReader(handle) if row["method"] == "dsaa" and row["seed"] == "0"]
+        balance, edges = [float(r["balance"]) for r in rows], [int(r["edges"]) for r in rows]
+        assert len(rows) == 10
+        return balance, edges
+
+    low, high = seed0("arm2d_hard_beta2"), seed0("arm2d_hard")
+    assert (f"the data balance was {min(low[0]):.2f} to {max(low[0]):.2f} (mean {np.mean(low[0]):.2f}), with "
+            f"{min(low[1])} to {max(low[1])} graph edges") in report
+    assert (f"{min(high[0]):.4f} to {max(high[0]):.2f} (mean {np.mean(high[0]):.2f}) and {min(high[1])} to "
+            f"{max(high[1])} edges") in report
