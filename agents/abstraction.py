@@ -30,7 +30,7 @@ from gymnasium import spaces
 from torch import nn
 
 import suite
-from agents.networks import flush_denormals, is_image_space, make_encoder, mlp, seeded
+from agents.networks import flush_denormals, is_image_space, make_encoder, mlp, predict, seeded
 
 ENTROPY_MODES = ("marginal", "per_sample")
 RELAXATIONS = ("gumbel", "softmax")
@@ -164,13 +164,13 @@ class AbstractionModel(nn.Module):
         a float); larger inputs go through in chunks of ASSIGN_CHUNK rows. 200k 64x64 RGB renders in one
         pass would need about 60 GB for the CNN's activations: one such run was killed for memory.
         """
-        x = torch.as_tensor(np.asarray(obs))
+        obs = np.asarray(obs)
+        x = torch.as_tensor(obs)
         if x.shape == self.obs_space.shape:
             return self.phi(x.unsqueeze(0)).argmax(dim=-1).numpy()[0]
         if x.numel() <= ASSIGN_ONE_PASS_VALUES:
             return self.phi(x).argmax(dim=-1).numpy()
-        return np.concatenate([self.phi(x[i:i + ASSIGN_CHUNK]).argmax(dim=-1).numpy()
-                               for i in range(0, len(x), ASSIGN_CHUNK)])
+        return predict(self.phi, obs, ASSIGN_CHUNK).argmax(axis=-1)
 
     def _reconstruction_target(self, obs: torch.Tensor) -> torch.Tensor:
         if obs.dtype == torch.uint8:

@@ -25,8 +25,8 @@ def main(argv=None) -> int:
     parser.add_argument("--task", default="arm2d_hard", choices=("arm2d_easy", "arm2d_hard", "arm10_easy"))
     parser.add_argument("--seed", type=int, required=True)
     args = parser.parse_args(argv)
-    committed = [row for row in csv.DictReader(open(ROOT / "docs" / "results" / args.task / "per_iteration.csv"))
-                 if row["method"] == "dsaa" and int(row["seed"]) == args.seed]
+    with open(ROOT / "docs" / "results" / args.task / "per_iteration.csv") as handle:
+        committed = [row for row in csv.DictReader(handle) if row["method"] == "dsaa" and int(row["seed"]) == args.seed]
     if not committed:
         parser.error(f"docs/results/{args.task}/per_iteration.csv has no DSAA seed {args.seed}")
 

@@ -82,14 +82,11 @@ def parse_args(argv=None) -> argparse.Namespace:
 def _check_one_config_per_method(store: ResultsStore, specs: list[dict]) -> None:
     """The leaderboard pools a method's seeds, so one store must not hold two configs of the same method
     (after a `--set`, or a change of the defaults): that is an error, not a silent mix."""
-    stored = {}
-    for run in store.runs():
-        stored.setdefault((run["task"], run["protocol"], run["preset"], run["method"]), set()).add(run["config_hash"])
+    stored = store.config_hashes()
     for spec in specs:
         others = stored.get((spec["task"], spec["protocol"], spec["preset"], spec["method"]), set()) - \
             {spec["config_hash"]}
         if others:
-            store.close()
             raise ValueError(
                 f"{store.path} already holds {spec['method']} runs of {spec['task']} ({spec['protocol']} protocol, "
                 f"{spec['preset']} preset) with another config (hash {', '.join(sorted(others))}; this one: "
@@ -104,8 +101,13 @@ def main(argv=None) -> int:
                        args.video, args.overrides)
     try:
         store = ResultsStore(args.out)
-        _check_one_config_per_method(store, specs)
     except (StoreError, ValueError) as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    try:
+        _check_one_config_per_method(store, specs)
+    except ValueError as error:
+        store.close()
         print(f"error: {error}", file=sys.stderr)
         return 2
     keys = {id(s): RunKey(s["task"], s["protocol"], s["preset"], s["method"], s["seed"], s["config_hash"])

@@ -98,6 +98,14 @@ class ResultsStore:
                 (*_key_tuple(key), json.dumps(record["metrics"]), json.dumps(record["episodes"]),
                  json.dumps(record["config"]), json.dumps(record["provenance"]), float(record["wall_seconds"])))
 
+    def config_hashes(self) -> dict[tuple[str, str, str, str], set[str]]:
+        """(task, protocol, preset, method) -> the config hashes stored for it; reads the keys only."""
+        hashes: dict[tuple[str, str, str, str], set[str]] = {}
+        for task, protocol, preset, method, digest in self._db.execute(
+                "SELECT task, protocol, preset, method, config_hash FROM runs"):
+            hashes.setdefault((task, protocol, preset, method), set()).add(digest)
+        return hashes
+
     def runs(self) -> list[dict]:
         """Every stored run as a dict (JSON columns decoded), in key order."""
         cursor = self._db.execute("SELECT * FROM runs ORDER BY task, protocol, preset, method, seed, config_hash")
