@@ -105,9 +105,10 @@ arm2d_hard() {
   python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-10}" --out $RUNS/arm2d_hard --workers "$WORKERS"
   export_leaderboard arm2d_hard
 }
-# DSAA on arm2d_hard with the entropy weight beta 2 instead of the paper's 25 (seeds 0-4 by default)
+# DSAA on arm2d_hard with the entropy weight beta 2 instead of the paper's 25: seeds 0-6 by default, what
+# docs/results.md reports (about 40 min a seed, two side by side; SEEDS=10 adds the paper's last three)
 arm2d_hard_beta2() {
-  python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-5}" --methods dsaa \
+  python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-7}" --methods dsaa \
     --set dsaa.abstraction.beta=2 --out $RUNS/arm2d_hard_beta2 --workers "$WORKERS"
   export_leaderboard arm2d_hard_beta2
 }

@@ -277,19 +277,65 @@ def test_sweep_tables_in_the_report_match_the_committed_exports(group, section, 
         assert row, f"no report row for {cells['config']} of {group}"
         assert row.endswith("| " + " | ".join(cells[c] for c in columns) + " |"), (row, line)
 
-def test_arm2d_beta2_sentence_matches_the_committed_iterations():
-    """Section 5's beta-2 sentence: the data balance and edges over DSAA's iterations, for both betas."""
-    report = (ROOT / "docs" / "results.md").read_text().replace("\n", " ")
 
-    def seed0(step):
-        with open(ROOT / "docs" / "results" / step / "per_iteration.csv") as handle:
-            rows = [row for row in csv.DictReader(handle) if row["method"] == "dsaa" and row["seed"] == "0"]
-        balance, edges = [float(r["balance"]) for r in rows], [int(r["edges"]) for r in rows]
-        assert len(rows) == 10
-        return balance, edges
+COLLAPSED = 0.15  # section 5 calls an iteration's abstraction nearly collapsed below this data balance
 
-    low, high = seed0("arm2d_hard_beta2"), seed0("arm2d_hard")
-    assert (f"the data balance was {min(low[0]):.2f} to {max(low[0]):.2f} (mean {np.mean(low[0]):.2f}), with "
-            f"{min(low[1])} to {max(low[1])} graph edges") in report
-    assert (f"{min(high[0]):.4f} to {max(high[0]):.2f} (mean {np.mean(high[0]):.2f}) and {min(high[1])} to "
-            f"{max(high[1])} edges") in report
+
+def _dsaa_by_seed(step: str) -> dict[int, dict]:
+    """Per DSAA seed of a committed step: the data balance of each exploration iteration, the rewarded
+    episodes as 'episode (return)', and the return averaged over the online episodes."""
+    seeds: dict[int, dict] = {}
+    with open(ROOT / "docs" / "results" / step / "per_iteration.csv") as handle:
+        for row in csv.DictReader(handle):
+            if row["method"] == "dsaa":
+                seeds.setdefault(int(row["seed"]), {"balance": [], "rewarded": [], "returns": []})
+                seeds[int(row["seed"])]["balance"].append(float(row["balance"]))
+    with open(ROOT / "docs" / "results" / step / "per_episode.csv") as handle:
+        for row in csv.DictReader(handle):
+            if row["method"] == "dsaa":
+                seed = seeds[int(row["seed"])]
+                seed["returns"].append(float(row["episode_return"]))
+                if row["success"] == "True":
+                    seed["rewarded"].append(f"{row['episode']} ({int(float(row['episode_return'])):,})")
+    return seeds
+
+
+def test_arm2d_beta2_table_and_sentence_match_the_committed_runs():
+    """Section 5's beta-2 table (per seed, both betas) and its totals are read off the committed CSVs."""
+    from eval.metrics import probability_of_improvement
+
+    report = (ROOT / "docs" / "results.md").read_text()
+    low, high = _dsaa_by_seed("arm2d_hard_beta2"), _dsaa_by_seed("arm2d_hard")
+    seeds = sorted(low)
+    assert seeds == list(range(len(seeds))) and all(len(low[s]["balance"]) == 10 for s in seeds)
+    for seed in seeds:
+        cells = [f"{np.mean(runs[seed]['balance']):.2f} ({runs[seed]['balance'][-1]:.2f})" for runs in (high, low)]
+        cells += [", ".join(runs[seed]["rewarded"]) or "-" for runs in (high, low)]
+        assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
+
+    def totals(runs):
+        balance = [b for s in seeds for b in runs[s]["balance"]]
+        return (sum(b < COLLAPSED for b in balance), len(balance), sum(bool(runs[s]["rewarded"]) for s in seeds),
+                sum(len(runs[s]["rewarded"]) for s in seeds))
+
+    with open(ROOT / "docs" / "results" / "arm2d_hard" / "per_episode.csv") as handle:
+        soft_q = {}
+        for row in csv.DictReader(handle):
+            if row["method"] == "soft_q" and int(row["seed"]) in seeds:
+                soft_q.setdefault(int(row["seed"]), []).append(float(row["episode_return"]))
+    theirs = [np.mean(soft_q[s]) for s in seeds]
+    p_better = [probability_of_improvement([np.mean(runs[s]["returns"]) for s in seeds], theirs,
+                                           lower_is_better=False) for runs in (low, high)]
+    text = " ".join(report.split())
+    low_collapsed, n, low_seeds, low_episodes = totals(low)
+    high_collapsed, _, high_seeds, high_episodes = totals(high)
+    assert (f"nearly collapsed (data balance below {COLLAPSED}) in {low_collapsed} of the {n} iterations with beta 2, "
+            f"against {high_collapsed} with beta 25") in text
+    assert (f"beta 2 reached the reward on {low_seeds} of the {len(seeds)} seeds ({low_episodes} episodes), beta 25 "
+            f"on {high_seeds} ({high_episodes} episodes)") in text
+    assert f"P(DSAA better than soft Q) on these seeds is {p_better[0]:.2f} with beta 2 and {p_better[1]:.2f}" in text
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"on seeds 0-{seeds[-1]} DSAA's abstraction nearly collapsed in {low_collapsed} of {n} exploration "
+            f"iterations instead of {high_collapsed}, and DSAA still reached the reward on {low_seeds} of the "
+            f"{len(seeds)} seeds") in readme
+    assert low_seeds == high_seeds, "the README says 'as with beta 25'"
