@@ -189,6 +189,11 @@ ARM2D_TASKS = ("arm2d_easy", "arm2d_hard")
 SHOWN = {"soft_q": "soft Q", "dsaa": "DSAA"}
 
 
+def _rewarded_cell(row: dict[str, str]) -> str:
+    """A rewarded episode as the report's tables show it: 'episode (return)'."""
+    return f"{row['episode']} ({int(float(row['episode_return'])):,})"
+
+
 def test_arm2d_per_seed_table_matches_the_committed_episodes():
     """docs/results.md's per-seed Arm2D table is read off docs/results/arm2d_*/per_episode.csv."""
     successes = {}
@@ -197,7 +202,7 @@ def test_arm2d_per_seed_table_matches_the_committed_episodes():
             for row in csv.DictReader(handle):
                 cell = successes.setdefault((task, row["method"], int(row["seed"])), [])
                 if row["success"] == "True":
-                    cell.append(f"{row['episode']} ({int(float(row['episode_return'])):,})")
+                    cell.append(_rewarded_cell(row))
     seeds = sorted({seed for _, _, seed in successes})
     report = (ROOT / "docs" / "results.md").read_text()
     for seed in seeds:
@@ -296,7 +301,7 @@ def _dsaa_by_seed(step: str) -> dict[int, dict]:
                 seed = seeds[int(row["seed"])]
                 seed["returns"].append(float(row["episode_return"]))
                 if row["success"] == "True":
-                    seed["rewarded"].append(f"{row['episode']} ({int(float(row['episode_return'])):,})")
+                    seed["rewarded"].append(_rewarded_cell(row))
     return seeds
 
 
