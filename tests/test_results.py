@@ -189,6 +189,13 @@ ARM2D_TASKS = ("arm2d_easy", "arm2d_hard")
 SHOWN = {"soft_q": "soft Q", "dsaa": "DSAA"}
 
 
+def _committed_episodes(step: str) -> list[dict[str, str]]:
+    """The online episodes (method, seed, episode, episode_return, success, ...) that docs/reproduce.sh STEP
+    committed."""
+    with (ROOT / "docs" / "results" / step / "per_episode.csv").open() as handle:
+        return list(csv.DictReader(handle))
+
+
 def _rewarded_cell(row: dict[str, str]) -> str:
     """A rewarded episode as the report's tables show it: 'episode (return)'."""
     return f"{row['episode']} ({int(float(row['episode_return'])):,})"
@@ -198,11 +205,10 @@ def test_arm2d_per_seed_table_matches_the_committed_episodes():
     """docs/results.md's per-seed Arm2D table is read off docs/results/arm2d_*/per_episode.csv."""
     successes = {}
     for task in ARM2D_TASKS:
-        with (ROOT / "docs" / "results" / task / "per_episode.csv").open() as handle:
-            for row in csv.DictReader(handle):
-                cell = successes.setdefault((task, row["method"], int(row["seed"])), [])
-                if row["success"] == "True":
-                    cell.append(_rewarded_cell(row))
+        for row in _committed_episodes(task):
+            cell = successes.setdefault((task, row["method"], int(row["seed"])), [])
+            if row["success"] == "True":
+                cell.append(_rewarded_cell(row))
     seeds = sorted({seed for _, _, seed in successes})
     report = (ROOT / "docs" / "results.md").read_text()
     for seed in seeds:
@@ -295,13 +301,12 @@ def _dsaa_by_seed(step: str) -> dict[int, dict]:
             if row["method"] == "dsaa":
                 seeds.setdefault(int(row["seed"]), {"balance": [], "rewarded": [], "returns": []})
                 seeds[int(row["seed"])]["balance"].append(float(row["balance"]))
-    with open(ROOT / "docs" / "results" / step / "per_episode.csv") as handle:
-        for row in csv.DictReader(handle):
-            if row["method"] == "dsaa":
-                seed = seeds[int(row["seed"])]
-                seed["returns"].append(float(row["episode_return"]))
-                if row["success"] == "True":
-                    seed["rewarded"].append(_rewarded_cell(row))
+    for row in _committed_episodes(step):
+        if row["method"] == "dsaa":
+            seed = seeds[int(row["seed"])]
+            seed["returns"].append(float(row["episode_return"]))
+            if row["success"] == "True":
+                seed["rewarded"].append(_rewarded_cell(row))
     return seeds
 
 
@@ -323,11 +328,10 @@ def test_arm2d_beta2_table_and_sentence_match_the_committed_runs():
         return (sum(b < COLLAPSED for b in balance), len(balance), sum(bool(runs[s]["rewarded"]) for s in seeds),
                 sum(len(runs[s]["rewarded"]) for s in seeds))
 
-    with open(ROOT / "docs" / "results" / "arm2d_hard" / "per_episode.csv") as handle:
-        soft_q = {}
-        for row in csv.DictReader(handle):
-            if row["method"] == "soft_q" and int(row["seed"]) in seeds:
-                soft_q.setdefault(int(row["seed"]), []).append(float(row["episode_return"]))
+    soft_q = {}
+    for row in _committed_episodes("arm2d_hard"):
+        if row["method"] == "soft_q" and int(row["seed"]) in seeds:
+            soft_q.setdefault(int(row["seed"]), []).append(float(row["episode_return"]))
     theirs = [np.mean(soft_q[s]) for s in seeds]
     p_better = [probability_of_improvement([np.mean(runs[s]["returns"]) for s in seeds], theirs,
                                            lower_is_better=False) for runs in (low, high)]
