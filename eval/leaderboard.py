@@ -234,9 +234,12 @@ def _in_method_order(runs: list[dict]) -> list[dict]:
 
 
 def per_episode_rows(runs: list[dict]) -> list[dict]:
-    """One row per online episode of a reward task: the points behind returns.png and the return rows."""
+    """One row per online episode of a reward task: the points behind returns.png and the return rows,
+    and how many options the episode started and how many of those reached what they aimed for (DSAA: the
+    option's target abstract state; 0 and 0 for a flat method)."""
     return [{**_run_fields(run), "episode": index, "env_steps": episode["env_steps"],
-             "episode_return": episode["episode_return"], "success": episode["success"]}
+             "episode_return": episode["episode_return"], "success": episode["success"],
+             "options_run": episode["options_run"], "option_successes": episode["option_successes"]}
             for run in _in_method_order(runs) if "return" in run["metrics"]
             for index, episode in enumerate(run["episodes"][0], start=1)]
 

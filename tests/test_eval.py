@@ -350,8 +350,8 @@ def _put_arm_run(store, method: str, seed: int, returns: list[float]) -> None:
     first = 2000 if any(returns) else None
     store.put(RunKey("arm2d_hard", "fair", "quick", method, seed, "h"),
               {**RECORD, "metrics": {"return": returns, "final_return": returns[-1], "steps_to_first_success": first},
-               "episodes": [[{"env_steps": 1000 * (i + 1), "episode_return": r, "success": r > 0}
-                             for i, r in enumerate(returns)]],
+               "episodes": [[{"env_steps": 1000 * (i + 1), "episode_return": r, "success": r > 0,
+                              "options_run": 3 + i, "option_successes": i} for i, r in enumerate(returns)]],
                "provenance": {"pretrain": {"iterations": [{"iteration": 1, "balance": 0.25},
                                                           {"iteration": 0, "balance": 0.5}]}}})
 
@@ -364,10 +364,12 @@ def test_arm_leaderboard_reports_the_last_and_the_mean_episode_return(tmp_path):
     result = leaderboard.build(tmp_path)
     with (tmp_path / "per_episode.csv").open() as handle:
         episodes = list(csv.DictReader(handle))
-    assert [(e["seed"], e["episode"], e["episode_return"], e["success"]) for e in episodes[:3]] == [
-        ("0", "1", "0.0", "False"), ("0", "2", "300.0", "True"), ("0", "3", "0.0", "False")]
+    assert [(e["seed"], e["episode"], e["episode_return"], e["success"], e["options_run"], e["option_successes"])
+            for e in episodes[:3]] == [("0", "1", "0.0", "False", "3", "0"), ("0", "2", "300.0", "True", "4", "1"),
+                                       ("0", "3", "0.0", "False", "5", "2")]
     assert len(episodes) == 6 and list(episodes[0]) == ["task", "protocol", "preset", "method", "seed", "episode",
-                                                        "env_steps", "episode_return", "success"]
+                                                        "env_steps", "episode_return", "success", "options_run",
+                                                        "option_successes"]
     with (tmp_path / "per_iteration.csv").open() as handle:
         iterations = list(csv.DictReader(handle))
     assert [(i["seed"], i["iteration"], i["balance"]) for i in iterations] == [
