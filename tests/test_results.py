@@ -130,13 +130,27 @@ def test_check_iterations_compares_a_rerun_with_the_committed_iterations(monkeyp
     tiny = presets.Budget(2000, 1, 1, 1, 100, training_scale=0.01, exploration_iterations=2)
     monkeypatch.setattr(presets, "budget", lambda task, preset, protocol: tiny)
     entropy, train = agents.abstraction.negative_entropy, agents.dsaa.train_abstraction
-    assert check.main(["--task", "arm2d_hard", "--seed", "8"]) == 1
+    coverage = agents.dsaa.coverage
+    assert check.main(["--task", "arm2d_hard", "--step", "arm2d_hard_beta2", "--set", "dsaa.abstraction.beta=2",
+                       "--seed", "0"]) == 1
     out = capsys.readouterr().out
     assert "| iteration | data balance | committed |" in out and "some iterations differ" in out
-    assert re.search(r"^\| 1 \| [0-9.]+ \| [0-9.]+ \| \d+ \| \d+ \| \d+ \|", out, re.M)
-    assert (agents.abstraction.negative_entropy, agents.dsaa.train_abstraction) == (entropy, train)  # restored
-    with pytest.raises(SystemExit):
-        check.main(["--task", "arm2d_hard", "--seed", "99"])  # no such committed seed
+    assert re.search(r"^\| 1 \| [0-9.]+ \| [0-9.]+ \| \d+ \| \d+ \| \d+ \| [\d,]+ \|", out, re.M)
+    final = re.findall(r"^\| (\d) \| ([\d,]+) \| ([\d,]+) \| [-\d, ]+ \|$", out, re.M)
+    assert [int(s) for s, _, _ in final] == list(range(8))  # the arms' N = 8 abstract states
+    assert sum(int(n.replace(",", "")) for _, n, _ in final) == tiny.reward_free_steps
+    assert all(int(b.replace(",", "")) <= int(n.replace(",", "")) for _, n, b in final)
+    restored = (agents.abstraction.negative_entropy, agents.dsaa.train_abstraction, agents.dsaa.coverage)
+    assert restored == (entropy, train, coverage)
+    for bad in (["--seed", "99"],  # no such committed seed
+                ["--step", "arm2d_easy", "--seed", "0"],  # another task's runs
+                ["--step", "nope", "--seed", "0"],
+                ["--set", "dsaa.abstraction.betta=2", "--seed", "0"]):
+        with pytest.raises(SystemExit):
+            check.main(["--task", "arm2d_hard", *bad])
+    errors = capsys.readouterr().err
+    for named in ("seed 99", "arm2d_easy", "'nope'", "betta"):
+        assert named in errors, named
 
 
 def test_arm_abstraction_cli_draws_poses_per_abstract_state(tmp_path):
