@@ -105,12 +105,28 @@ arm2d_hard() {
   python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-10}" --out $RUNS/arm2d_hard --workers "$WORKERS"
   export_leaderboard arm2d_hard
 }
-# DSAA on arm2d_hard with the entropy weight beta 2 instead of the paper's 25: seeds 0-6 by default, what
-# docs/results.md reports (about 40 min a seed, two side by side; SEEDS=10 adds the paper's last three)
+# DSAA on arm2d_hard with the entropy weight beta 2 instead of the paper's 25: the paper's 10 seeds, what
+# docs/results.md reports (about 40 min a seed, two side by side; SEEDS=N for another count)
 arm2d_hard_beta2() {
-  python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-7}" --methods dsaa \
+  python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-10}" --methods dsaa \
     --set dsaa.abstraction.beta=2 --out $RUNS/arm2d_hard_beta2 --workers "$WORKERS"
   export_leaderboard arm2d_hard_beta2
+}
+
+# Reruns of committed DSAA seeds' exploration iterations (docs/check_iterations.py; section 5 of
+# docs/results.md): where the reward's poses fall in the final abstraction, and no batch with a probability
+# of exactly 0 on the beta-25 seeds 7 and 9. About 25 min a check on one core (beta 2: about 40)
+check_one() {  # NAME ARGS...: docs/results/check_iterations/NAME.md, headed by its command
+  local name=$1
+  shift
+  mkdir -p docs/results/check_iterations
+  { echo "\`python docs/check_iterations.py $*\`:"; echo; python docs/check_iterations.py "$@"; } \
+    > docs/results/check_iterations/"$name".md
+}
+check_iterations() {
+  check_one arm2d_hard_beta2_seed0 --task arm2d_hard --step arm2d_hard_beta2 --set dsaa.abstraction.beta=2 --seed 0
+  check_one arm2d_hard_seed7 --task arm2d_hard --seed 7
+  check_one arm2d_hard_seed9 --task arm2d_hard --seed 9
 }
 
 # Scalability (appendix A.5): pixel abstractions (one seed each: on the 19x19 grid 1 min at the reduced
@@ -141,7 +157,7 @@ arm10_easy() {
 }
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
-       arm2d_easy arm2d_hard arm2d_hard_beta2 scalability arm10_easy)
+       arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations scalability arm10_easy)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -308,17 +308,21 @@ COLLAPSED = 0.15  # section 5 calls an iteration's abstraction nearly collapsed 
 
 def _dsaa_by_seed(step: str) -> dict[int, dict]:
     """Per DSAA seed of a committed step: the data balance of each exploration iteration, the rewarded
-    episodes as 'episode (return)', and the return averaged over the online episodes."""
+    episodes as 'episode (return)', the return averaged over the online episodes, and the options run online
+    and how many of them reached their target abstract state."""
     seeds: dict[int, dict] = {}
     with open(ROOT / "docs" / "results" / step / "per_iteration.csv") as handle:
         for row in csv.DictReader(handle):
             if row["method"] == "dsaa":
-                seeds.setdefault(int(row["seed"]), {"balance": [], "rewarded": [], "returns": []})
+                seeds.setdefault(int(row["seed"]), {"balance": [], "rewarded": [], "returns": [], "options": 0,
+                                                    "reached": 0})
                 seeds[int(row["seed"])]["balance"].append(float(row["balance"]))
     for row in _committed_episodes(step):
         if row["method"] == "dsaa":
             seed = seeds[int(row["seed"])]
             seed["returns"].append(float(row["episode_return"]))
+            seed["options"] += int(row["options_run"])
+            seed["reached"] += int(row["option_successes"])
             if row["success"] == "True":
                 seed["rewarded"].append(_rewarded_cell(row))
     return seeds
@@ -359,6 +363,101 @@ def test_arm2d_beta2_table_and_sentence_match_the_committed_runs():
     assert f"P(DSAA better than soft Q) on these seeds is {p_better[0]:.2f} with beta 2 and {p_better[1]:.2f}" in text
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert (f"on seeds 0-{seeds[-1]} DSAA's abstraction nearly collapsed in {low_collapsed} of {n} exploration "
-            f"iterations instead of {high_collapsed}, and DSAA still reached the reward on {low_seeds} of the "
-            f"{len(seeds)} seeds") in readme
-    assert low_seeds == high_seeds, "the README says 'as with beta 25'"
+            f"iterations instead of {high_collapsed}, and DSAA reached the reward on {low_seeds} of the "
+            f"{len(seeds)} seeds instead of {high_seeds}") in readme
+
+
+def _reached_cell(seed: dict) -> str:
+    """The options of a seed's online episodes that reached their target, as section 5 shows them."""
+    if not seed["options"]:
+        return "none run"
+    return f"{seed['reached']:,} of {seed['options']:,} ({seed['reached'] / seed['options']:.2f})"
+
+
+def test_arm2d_option_table_and_sentence_match_the_committed_runs():
+    """Section 5's table of options that reached their target (per seed, both betas) and the totals over
+    the seeds whose final abstraction had structure are read off the committed per_episode.csv files."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    low, high = _dsaa_by_seed("arm2d_hard_beta2"), _dsaa_by_seed("arm2d_hard")
+    seeds = sorted(low)
+    for seed in seeds:
+        cells = [f"{runs[seed]['balance'][-1]:.2f}" for runs in (high, low)]
+        cells = [cells[0], _reached_cell(high[seed]), cells[1], _reached_cell(low[seed])]
+        assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
+    text = " ".join(report.split())
+    for beta, runs in (("2", low), ("25", high)):
+        structured = [s for s in seeds if runs[s]["balance"][-1] >= COLLAPSED]
+        options, reached = (sum(runs[s][key] for s in structured) for key in ("options", "reached"))
+        shown = f"seeds {', '.join(map(str, structured[:-1]))} and {structured[-1]}" if len(structured) > 1 else \
+            f"seed {structured[0]}"
+        sentence = (f"with beta {beta}, on {shown}, {reached:,} of the {options:,} options run online reached their "
+                    f"target ({reached / options:.2f})")
+        assert sentence in text, sentence
+        if beta == "2":  # the README rounds it to a percentage
+            readme = " ".join((ROOT / "README.md").read_text().split())
+            assert f"{round(100 * reached / options)}% of its options reached their target abstract state" in readme
+
+
+def _committed_check(name: str) -> tuple[list[list[str]], list[str]]:
+    """docs/results/check_iterations/NAME.md: its per-iteration rows (as cells) and the final abstraction's
+    table (as lines)."""
+    text = (ROOT / "docs" / "results" / "check_iterations" / f"{name}.md").read_text()
+    iterations, final = text.split("trained on:")
+    rows = [[c.strip() for c in line.strip("|").split("|")] for line in iterations.splitlines()
+            if re.match(r"^\| \d+ \|", line)]
+    assert "every iteration as committed" in iterations and len(rows) == 10, name
+    return rows, [line for line in final.strip().splitlines() if line.startswith("|")]
+
+
+@pytest.mark.parametrize("name, step, seed", [("arm2d_hard_beta2_seed0", "arm2d_hard_beta2", 0),
+                                              ("arm2d_hard_seed7", "arm2d_hard", 7),
+                                              ("arm2d_hard_seed9", "arm2d_hard", 9)])
+def test_committed_checks_are_reruns_of_the_committed_iterations(name, step, seed):
+    """Each committed check_iterations output shows the committed seed's balance and edges, iteration by
+    iteration (so its counts are about that run), and the report links it with its command."""
+    rows, _ = _committed_check(name)
+    with open(ROOT / "docs" / "results" / step / "per_iteration.csv") as handle:
+        committed = [r for r in csv.DictReader(handle) if r["method"] == "dsaa" and int(r["seed"]) == seed]
+    assert [(float(r[1]), int(r[3])) for r in rows] == [(round(float(c["balance"]), 6), int(c["edges"]))
+                                                        for c in committed]
+    command = (ROOT / "docs" / "results" / "check_iterations" / f"{name}.md").read_text().split("`")[1]
+    assert command in (ROOT / "docs" / "results.md").read_text()
+
+
+def test_section5_reward_sentences_match_the_committed_checks():
+    """Section 5's counts of samples with the ball below the line, and beta 2 seed 0's table of where the
+    final abstraction puts them, are the committed check outputs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+
+    def below(rows):  # iteration -> samples with the ball below the line, where there were any
+        return {int(r[0]): r[6] for r in rows if r[6] != "0"}
+
+    rows, final = _committed_check("arm2d_hard_beta2_seed0")
+    assert "\n".join(final) in report
+    counts = below(rows)
+    assert (f"{', '.join(list(counts.values())[:-1])} and {list(counts.values())[-1]} of the 100k samples of "
+            f"iterations {', '.join(map(str, list(counts)[:-1]))} and {list(counts)[-1]} had it there") in text
+    state = next(line for line in final[2:] if line.split("|")[3].strip() != "0").split("|")
+    samples, in_reward = (int(state[i].replace(",", "")) for i in (2, 3))
+    assert in_reward == int(counts[9].replace(",", ""))  # every such sample of the final data is in one state
+    assert (f"all {in_reward:,} in abstract state {state[1].strip()}, with {samples - in_reward:,} other samples"
+            in text)
+    assert f"the reward's poses are {round(100 * in_reward / samples)}% of the largest abstract state" in text
+    assert samples == max(int(line.split("|")[2].replace(",", "")) for line in final[2:])
+    zero_batches = sum(int(r[5]) for r in rows)
+    assert f"seed 0 counted {zero_batches:,} of its 200,000 training batches" in text
+    rows, _ = _committed_check("arm2d_hard_seed7")
+    counts = below(rows)
+    assert 9 not in counts and f"iterations {' and '.join(map(str, counts))} had {' and '.join(counts.values())}" \
+        in text
+    rows, _ = _committed_check("arm2d_hard_seed9")
+    counts = below(rows)
+    assert 9 not in counts and (f"iterations {', '.join(map(str, list(counts)[:-1]))} and {list(counts)[-1]} had "
+                                f"{', '.join(list(counts.values())[:-1])} and {list(counts.values())[-1]})") in text
+    for name in ("arm2d_hard_seed7", "arm2d_hard_seed9"):  # section 4: the beta-25 reruns had no such batch
+        assert all(r[5] == "0" for r in _committed_check(name)[0]), name
+    commands = (ROOT / "docs" / "reproduce.sh").read_text()
+    for path in (ROOT / "docs" / "results" / "check_iterations").glob("*.md"):
+        args = path.read_text().split("`")[1].removeprefix("python docs/check_iterations.py ")
+        assert f"check_one {path.stem} {args}\n" in commands, path.name  # reproduce.sh regenerates it
