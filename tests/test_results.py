@@ -210,6 +210,19 @@ def _committed_episodes(step: str) -> list[dict[str, str]]:
         return list(csv.DictReader(handle))
 
 
+def _committed_iterations(step: str) -> list[dict[str, str]]:
+    """DSAA's exploration iterations (method, seed, iteration, balance, edges, ...) that docs/reproduce.sh
+    STEP committed."""
+    with (ROOT / "docs" / "results" / step / "per_iteration.csv").open() as handle:
+        return list(csv.DictReader(handle))
+
+
+def _listed(items) -> str:
+    """Items as the report's sentences list them: 'a', 'a and b', 'a, b and c'."""
+    items = [str(item) for item in items]
+    return items[0] if len(items) == 1 else f"{', '.join(items[:-1])} and {items[-1]}"
+
+
 def _rewarded_cell(row: dict[str, str]) -> str:
     """A rewarded episode as the report's tables show it: 'episode (return)'."""
     return f"{row['episode']} ({int(float(row['episode_return'])):,})"
@@ -311,12 +324,11 @@ def _dsaa_by_seed(step: str) -> dict[int, dict]:
     episodes as 'episode (return)', the return averaged over the online episodes, and the options run online
     and how many of them reached their target abstract state."""
     seeds: dict[int, dict] = {}
-    with open(ROOT / "docs" / "results" / step / "per_iteration.csv") as handle:
-        for row in csv.DictReader(handle):
-            if row["method"] == "dsaa":
-                seeds.setdefault(int(row["seed"]), {"balance": [], "rewarded": [], "returns": [], "options": 0,
-                                                    "reached": 0})
-                seeds[int(row["seed"])]["balance"].append(float(row["balance"]))
+    for row in _committed_iterations(step):
+        if row["method"] == "dsaa":
+            seeds.setdefault(int(row["seed"]), {"balance": [], "rewarded": [], "returns": [], "options": 0,
+                                                "reached": 0})
+            seeds[int(row["seed"])]["balance"].append(float(row["balance"]))
     for row in _committed_episodes(step):
         if row["method"] == "dsaa":
             seed = seeds[int(row["seed"])]
@@ -381,17 +393,15 @@ def test_arm2d_option_table_and_sentence_match_the_committed_runs():
     low, high = _dsaa_by_seed("arm2d_hard_beta2"), _dsaa_by_seed("arm2d_hard")
     seeds = sorted(low)
     for seed in seeds:
-        cells = [f"{runs[seed]['balance'][-1]:.2f}" for runs in (high, low)]
-        cells = [cells[0], _reached_cell(high[seed]), cells[1], _reached_cell(low[seed])]
+        cells = [cell for runs in (high, low) for cell in (f"{runs[seed]['balance'][-1]:.2f}",
+                                                           _reached_cell(runs[seed]))]
         assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
     text = " ".join(report.split())
     for beta, runs in (("2", low), ("25", high)):
         structured = [s for s in seeds if runs[s]["balance"][-1] >= COLLAPSED]
         options, reached = (sum(runs[s][key] for s in structured) for key in ("options", "reached"))
-        shown = f"seeds {', '.join(map(str, structured[:-1]))} and {structured[-1]}" if len(structured) > 1 else \
-            f"seed {structured[0]}"
-        sentence = (f"with beta {beta}, on {shown}, {reached:,} of the {options:,} options run online reached their "
-                    f"target ({reached / options:.2f})")
+        sentence = (f"with beta {beta}, on seed{'s' * (len(structured) > 1)} {_listed(structured)}, {reached:,} of "
+                    f"the {options:,} options run online reached their target ({reached / options:.2f})")
         assert sentence in text, sentence
         if beta == "2":  # the README rounds it to a percentage
             readme = " ".join((ROOT / "README.md").read_text().split())
@@ -416,8 +426,7 @@ def test_committed_checks_are_reruns_of_the_committed_iterations(name, step, see
     """Each committed check_iterations output shows the committed seed's balance and edges, iteration by
     iteration (so its counts are about that run), and the report links it with its command."""
     rows, _ = _committed_check(name)
-    with open(ROOT / "docs" / "results" / step / "per_iteration.csv") as handle:
-        committed = [r for r in csv.DictReader(handle) if r["method"] == "dsaa" and int(r["seed"]) == seed]
+    committed = [r for r in _committed_iterations(step) if r["method"] == "dsaa" and int(r["seed"]) == seed]
     assert [(float(r[1]), int(r[3])) for r in rows] == [(round(float(c["balance"]), 6), int(c["edges"]))
                                                         for c in committed]
     command = (ROOT / "docs" / "results" / "check_iterations" / f"{name}.md").read_text().split("`")[1]
@@ -436,8 +445,7 @@ def test_section5_reward_sentences_match_the_committed_checks():
     rows, final = _committed_check("arm2d_hard_beta2_seed0")
     assert "\n".join(final) in report
     counts = below(rows)
-    assert (f"{', '.join(list(counts.values())[:-1])} and {list(counts.values())[-1]} of the 100k samples of "
-            f"iterations {', '.join(map(str, list(counts)[:-1]))} and {list(counts)[-1]} had it there") in text
+    assert f"{_listed(counts.values())} of the 100k samples of iterations {_listed(counts)} had it there" in text
     state = next(line for line in final[2:] if line.split("|")[3].strip() != "0").split("|")
     samples, in_reward = (int(state[i].replace(",", "")) for i in (2, 3))
     assert in_reward == int(counts[9].replace(",", ""))  # every such sample of the final data is in one state
@@ -449,12 +457,10 @@ def test_section5_reward_sentences_match_the_committed_checks():
     assert f"seed 0 counted {zero_batches:,} of its 200,000 training batches" in text
     rows, _ = _committed_check("arm2d_hard_seed7")
     counts = below(rows)
-    assert 9 not in counts and f"iterations {' and '.join(map(str, counts))} had {' and '.join(counts.values())}" \
-        in text
+    assert 9 not in counts and f"iterations {_listed(counts)} had {_listed(counts.values())}" in text
     rows, _ = _committed_check("arm2d_hard_seed9")
     counts = below(rows)
-    assert 9 not in counts and (f"iterations {', '.join(map(str, list(counts)[:-1]))} and {list(counts)[-1]} had "
-                                f"{', '.join(list(counts.values())[:-1])} and {list(counts.values())[-1]})") in text
+    assert 9 not in counts and f"iterations {_listed(counts)} had {_listed(counts.values())})" in text
     for name in ("arm2d_hard_seed7", "arm2d_hard_seed9"):  # section 4: the beta-25 reruns had no such batch
         assert all(r[5] == "0" for r in _committed_check(name)[0]), name
     commands = (ROOT / "docs" / "reproduce.sh").read_text()
