@@ -87,8 +87,11 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     "arm2d_n8_beta2": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
     "arm10_n8_beta2": ("arm10_easy", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
     # The point mass's 64x64 renders at the paper's budget (200k steps, 5k updates of 1024): 37 min on one
-    # core of the dev VM (0.44 s an update). Arm2D's paper budget (20k updates of 512) would be about 75 min
+    # core of the dev VM (0.44 s an update)
     "pixels_fourrooms_n4_paper": ("fourrooms", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
+    # Arm2D's 64x64 renders at the paper's budget (100k steps, 20k updates of 512, N=16 as in the paper's
+    # appendix A.5 figure)
+    "pixels_arm2d_n16_paper": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "16", "--obs-type", "pixels")),
 }
 GROUPS = {
     "figure5": ("uniform_n4", "expert_n8", "options_n16", "noisy_n16"),
@@ -101,6 +104,7 @@ GROUPS = {
     "arm10": ("arm10_n8",),
     "pixels_mujoco": ("pixels_fourrooms_n4", "pixels_arm2d_n16"),
     "pixels_mujoco_paper": ("pixels_fourrooms_n4_paper",),
+    "pixels_arm2d_paper": ("pixels_arm2d_n16_paper",),
     "figure5_beta2": ("uniform_n4_beta2", "expert_n8_beta2", "options_n16_beta2", "noisy_n16_beta2"),
     "arms_entropy_weight": ("arm2d_n8", "arm2d_n8_beta2", "arm10_n8", "arm10_n8_beta2"),
 }
