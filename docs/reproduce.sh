@@ -150,14 +150,26 @@ scalability() {
   export_sweep pixels_mujoco_paper
   cp $RUNS/abstractions/pixels_fourrooms_n4_paper/seed0/abstraction.png \
     docs/img/results/pixels_fourrooms_n4_paper_abstraction.png
+  # Arm2D's 64x64 renders at the paper's budget: about 60 min on one core
+  python -m eval.abstraction_sweep --group pixels_arm2d_paper --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep pixels_arm2d_paper
+  cp $RUNS/abstractions/pixels_arm2d_n16_paper/seed0/abstraction.png \
+    docs/img/results/pixels_arm2d_n16_paper_abstraction.png
 }
 arm10_easy() {
   python -m eval.run --task arm10_easy --preset paper --seeds "${SEEDS:-1}" --out $RUNS/arm10_easy --workers "$WORKERS"
   export_leaderboard arm10_easy
 }
+# DSAA with beta 2 instead of 25 (with beta 25 its abstraction collapsed in every iteration) against
+# soft Q on arm10_easy, seeds 0-2: about 45 min a DSAA seed on one core beside another run
+arm10_easy_beta2() {
+  python -m eval.run --task arm10_easy --preset paper --seeds "${SEEDS:-3}" --methods soft_q,dsaa \
+    --set dsaa.abstraction.beta=2 --out $RUNS/arm10_easy_beta2 --workers "$WORKERS"
+  export_leaderboard arm10_easy_beta2
+}
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
-       arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations scalability arm10_easy)
+       arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations scalability arm10_easy arm10_easy_beta2)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -90,7 +90,7 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     # core of the dev VM (0.44 s an update)
     "pixels_fourrooms_n4_paper": ("fourrooms", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
     # Arm2D's 64x64 renders at the paper's budget (100k steps, 20k updates of 512, N=16 as in the paper's
-    # appendix A.5 figure)
+    # appendix A.5 figure): 61 min on one core of the dev VM (0.18 s an update)
     "pixels_arm2d_n16_paper": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "16", "--obs-type", "pixels")),
 }
 GROUPS = {

@@ -277,9 +277,11 @@ def test_readme_arm2d_hard_sentence_matches_the_committed_leaderboard():
     assert f"P(DSAA better) = {_committed_improvements('arm2d_hard')['soft_q']} on the mean return" in readme
 
 
-@pytest.mark.parametrize("group", ["pixels_grid", "pixels_grid_paper", "pixels_mujoco", "pixels_mujoco_paper"])
+@pytest.mark.parametrize("group", ["pixels_grid", "pixels_grid_paper", "pixels_mujoco", "pixels_mujoco_paper",
+                                   "pixels_arm2d_paper"])
 def test_pixel_table_matches_the_committed_sweep(group):
-    """Section 6's pixel rows (ARI, room purity, balance, edges, train s) are the sweep's exported numbers."""
+    """Section 6's pixel rows (ARI, room purity, balance, edges, train s) are the sweep's exported numbers (a
+    group without FourRooms exports no room columns: '-')."""
     report = (ROOT / "docs" / "results.md").read_text()
     with open(ROOT / "docs" / "results" / group / f"{group}.csv") as handle:
         rows = list(csv.DictReader(handle))
@@ -287,7 +289,7 @@ def test_pixel_table_matches_the_committed_sweep(group):
     for row in rows:
         line = next((line for line in report.splitlines() if line.startswith(f"| `{row['config']}` |")), None)
         assert line, f"no section 6 row for {row['config']}"
-        cells = [f"{float(row[f + '_mean']):.2f}".replace("-0.00", "0.00") if row[f + "_mean"] else "-"
+        cells = [f"{float(row[f + '_mean']):.2f}".replace("-0.00", "0.00") if row.get(f + "_mean") else "-"
                  for f in ("adjusted_rand_index", "room_purity", "balance")]
         cells += [f"{float(row['edges_mean']):.0f}", f"{float(row['train_seconds_mean']):.0f}"]
         assert line.endswith("| " + " | ".join(cells) + " |"), (line, cells)
