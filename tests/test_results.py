@@ -469,3 +469,45 @@ def test_section5_reward_sentences_match_the_committed_checks():
     for path in (ROOT / "docs" / "results" / "check_iterations").glob("*.md"):
         args = path.read_text().split("`")[1].removeprefix("python docs/check_iterations.py ")
         assert f"check_one {path.stem} {args}\n" in commands, path.name  # reproduce.sh regenerates it
+
+
+def test_arm10_beta2_table_and_sentences_match_the_committed_runs():
+    """Section 6's arm10_easy table (per seed: DSAA's data balance with beta 25 and 2, the rewarded episodes
+    of soft Q and of both DSAAs, beta 2's options) and its sentences are read off the committed CSVs; soft Q's
+    seed 0, run again in this step, gave the episodes of the arm10_easy step."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    low, high = _dsaa_by_seed("arm10_easy_beta2"), _dsaa_by_seed("arm10_easy")
+    soft_q: dict[int, list[str]] = {}
+    for row in _committed_episodes("arm10_easy_beta2"):
+        if row["method"] == "soft_q":
+            soft_q.setdefault(int(row["seed"]), []).extend([_rewarded_cell(row)] * (row["success"] == "True"))
+    seeds = sorted(low)
+    assert seeds == sorted(soft_q) == list(range(len(seeds))) and all(len(low[s]["balance"]) == 10 for s in seeds)
+
+    def balance(runs, seed):
+        return f"{np.mean(runs[seed]['balance']):.2f} ({runs[seed]['balance'][-1]:.2f})" if seed in runs else "not run"
+
+    def rewarded(episodes):
+        return "not run" if episodes is None else ", ".join(episodes) or "-"
+
+    for seed in seeds:
+        cells = [balance(high, seed), balance(low, seed), rewarded(soft_q[seed]),
+                 rewarded(high[seed]["rewarded"] if seed in high else None), rewarded(low[seed]["rewarded"]),
+                 _reached_cell(low[seed])]
+        assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
+    text = " ".join(report.split())
+    balances = [b for s in seeds for b in low[s]["balance"]]
+    assert (f"nearly collapsed (data balance below {COLLAPSED}) in {sum(b < COLLAPSED for b in balances)} of its "
+            f"{len(balances)} iterations") in text
+    options, reached = (sum(low[s][key] for s in seeds) for key in ("options", "reached"))
+    rewarded_seeds, episodes = sum(bool(low[s]["rewarded"]) for s in seeds), sum(len(low[s]["rewarded"]) for s in seeds)
+    assert rewarded_seeds == len(seeds) and not any(soft_q.values())  # what "all 3 seeds ... soft Q on none" says
+    assert (f"DSAA reached the reward on all {len(seeds)} seeds ({episodes} of {20 * len(seeds)} episodes), where soft "
+            f"Q reached it on none (0 of {20 * len(seeds)})") in text
+    share = f"{reached / options:.2f}"
+    assert f"{reached:,} of the {options:,} options it ran online reached their target ({share})" in text
+    assert f"P(DSAA better than soft Q) = {_committed_improvements('arm10_easy_beta2')['soft_q']}" in text
+    columns = ("episode", "env_steps", "episode_return", "success")
+    again, before = ([tuple(r[c] for c in columns) for r in _committed_episodes(step)
+                      if r["method"] == "soft_q" and r["seed"] == "0"] for step in ("arm10_easy_beta2", "arm10_easy"))
+    assert again == before and len(before) == 20
