@@ -228,6 +228,17 @@ def _rewarded_cell(row: dict[str, str]) -> str:
     return f"{row['episode']} ({int(float(row['episode_return'])):,})"
 
 
+def _rewarded_episodes_cell(cells: list[str]) -> str:
+    """A seed's rewarded episodes as the report's tables list them: 'a, b', or '-' for none."""
+    return ", ".join(cells) or "-"
+
+
+def _balance_cell(seed: dict) -> str:
+    """A DSAA seed's data balance as the report's tables show it: the mean over its exploration iterations,
+    the final iteration's in brackets."""
+    return f"{np.mean(seed['balance']):.2f} ({seed['balance'][-1]:.2f})"
+
+
 def test_arm2d_per_seed_table_matches_the_committed_episodes():
     """docs/results.md's per-seed Arm2D table is read off docs/results/arm2d_*/per_episode.csv."""
     successes = {}
@@ -239,7 +250,7 @@ def test_arm2d_per_seed_table_matches_the_committed_episodes():
     seeds = sorted({seed for _, _, seed in successes})
     report = (ROOT / "docs" / "results.md").read_text()
     for seed in seeds:
-        cells = [("-" if successes[key] == [] else ", ".join(successes[key])) if key in successes else "not run"
+        cells = [_rewarded_episodes_cell(successes[key]) if key in successes else "not run"
                  for key in ((task, method, seed) for task in ARM2D_TASKS for method in SHOWN)]
         assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
 
@@ -351,8 +362,8 @@ def test_arm2d_beta2_table_and_sentence_match_the_committed_runs():
     seeds = sorted(low)
     assert seeds == list(range(len(seeds))) and all(len(low[s]["balance"]) == 10 for s in seeds)
     for seed in seeds:
-        cells = [f"{np.mean(runs[seed]['balance']):.2f} ({runs[seed]['balance'][-1]:.2f})" for runs in (high, low)]
-        cells += [", ".join(runs[seed]["rewarded"]) or "-" for runs in (high, low)]
+        cells = [_balance_cell(runs[seed]) for runs in (high, low)]
+        cells += [_rewarded_episodes_cell(runs[seed]["rewarded"]) for runs in (high, low)]
         assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
 
     def totals(runs):
@@ -483,17 +494,11 @@ def test_arm10_beta2_table_and_sentences_match_the_committed_runs():
             soft_q.setdefault(int(row["seed"]), []).extend([_rewarded_cell(row)] * (row["success"] == "True"))
     seeds = sorted(low)
     assert seeds == sorted(soft_q) == list(range(len(seeds))) and all(len(low[s]["balance"]) == 10 for s in seeds)
-
-    def balance(runs, seed):
-        return f"{np.mean(runs[seed]['balance']):.2f} ({runs[seed]['balance'][-1]:.2f})" if seed in runs else "not run"
-
-    def rewarded(episodes):
-        return "not run" if episodes is None else ", ".join(episodes) or "-"
-
     for seed in seeds:
-        cells = [balance(high, seed), balance(low, seed), rewarded(soft_q[seed]),
-                 rewarded(high[seed]["rewarded"] if seed in high else None), rewarded(low[seed]["rewarded"]),
-                 _reached_cell(low[seed])]
+        beta25 = ([_balance_cell(high[seed]), _rewarded_episodes_cell(high[seed]["rewarded"])] if seed in high
+                  else ["not run", "not run"])
+        cells = [beta25[0], _balance_cell(low[seed]), _rewarded_episodes_cell(soft_q[seed]), beta25[1],
+                 _rewarded_episodes_cell(low[seed]["rewarded"]), _reached_cell(low[seed])]
         assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
     text = " ".join(report.split())
     balances = [b for s in seeds for b in low[s]["balance"]]
