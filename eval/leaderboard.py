@@ -1,4 +1,5 @@
-"""Leaderboard exports from the results store: `python -m eval.leaderboard --runs runs/`.
+"""Leaderboard exports from the results store: `python -m eval.leaderboard --runs runs/`, or from several
+stores and exports pooled (`--runs A B --exports DIR --out C`; eval/pooling.py).
 
 Writes, under the runs folder: leaderboard.md, leaderboard.csv, leaderboard.html (a static page with
 the plots), diffusion_time.png (IQM and 95% CI per method), per_goal.csv and diffusion_per_goal.png
@@ -26,7 +27,7 @@ import numpy as np
 
 from agents.registry import METHODS
 from eval.metrics import bootstrap_mean_interval, probability_of_improvement, summarize
-from eval.store import ResultsStore
+from eval.pooling import load_store, overrides_line, pooled_runs
 
 IMPROVEMENT_CAPTION = ("Probability that a DSAA run does better than a baseline run, ties counting half (rliable): "
                        "diffusion_time, in fewer episodes; mean_return, with a higher mean return per episode.")
@@ -131,7 +132,7 @@ def write_markdown(rows, improvement_rows, path: Path, overrides=()) -> None:
     lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     lines += ["| " + " | ".join(_fmt(row[c]) for c in COLUMNS) + " |" for row in rows]
     if overrides:
-        lines += ["", "Not the defaults: these runs were made with `--set " + " --set ".join(overrides) + "`."]
+        lines += ["", overrides_line(overrides)]
     if improvement_rows:
         lines += ["", IMPROVEMENT_CAPTION, "",
                   "| task | protocol | preset | metric | baseline | P(DSAA better) |", "|---|---|---|---|---|---|"]
@@ -306,13 +307,14 @@ def write_html(rows, improvement_rows, pictures: list[str], abstractions: list[s
 
 
 def build(runs_dir) -> dict:
-    """Rebuilds every export from the store under `runs_dir`; returns the table rows and file paths."""
-    runs_dir = Path(runs_dir)
-    store = ResultsStore(runs_dir)
-    try:
-        runs = store.runs()
-    finally:
-        store.close()
+    """Rebuilds every export from the store under `runs_dir`, into it; returns the table rows and file paths."""
+    return export(load_store(runs_dir), runs_dir)
+
+
+def export(runs: list[dict], out_dir) -> dict:
+    """Writes every export of `runs` (one store's, or a pool's) under `out_dir`; returns the rows and paths."""
+    runs_dir = Path(out_dir)
+    runs_dir.mkdir(parents=True, exist_ok=True)
     rows = table_rows(runs) if runs else []
     improvement_rows = improvements(runs) if runs else []
     write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md", overrides_in(runs))
@@ -337,14 +339,29 @@ def build(runs_dir) -> dict:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m eval.leaderboard",
-                                     description="Rebuild the leaderboard files from a results store.")
-    parser.add_argument("--runs", default="runs", help="the --out folder of eval.run (default: runs)")
+                                     description="Rebuild the leaderboard files from a results store, or from "
+                                                 "several pooled (eval/pooling.py).")
+    parser.add_argument("--runs", nargs="+", default=None, metavar="DIR",
+                        help="the --out folders of eval.run whose stores to export (default: runs)")
+    parser.add_argument("--exports", nargs="+", default=[], metavar="DIR",
+                        help="export folders of a reward task (per_episode.csv, leaderboard.md) to pool with them")
+    parser.add_argument("--out", default=None,
+                        help="where to write (default: the one --runs folder; required to pool several sources)")
     args = parser.parse_args(argv)
-    if not (Path(args.runs) / "results.sqlite").exists():
-        parser.error(f"no results store in {args.runs} (expected {Path(args.runs) / 'results.sqlite'})")
-    result = build(args.runs)
-    print((Path(args.runs) / "leaderboard.md").read_text(), end="")
-    print(f"wrote leaderboard.md, leaderboard.csv, leaderboard.html, {', '.join(result['pictures']) or 'no plots'}")
+    stores = args.runs if args.runs is not None else ([] if args.exports else ["runs"])
+    if args.out is None:
+        if len(stores) != 1 or args.exports:
+            parser.error(f"--out is needed to pool {len(stores) + len(args.exports)} sources "
+                         f"({', '.join(stores + args.exports)})")
+        args.out = stores[0]
+    try:
+        runs = pooled_runs(stores, args.exports)
+    except ValueError as error:
+        parser.error(str(error))
+    result = export(runs, args.out)
+    print((Path(args.out) / "leaderboard.md").read_text(), end="")
+    print(f"wrote {args.out}/leaderboard.md, leaderboard.csv, leaderboard.html, "
+          f"{', '.join(result['pictures']) or 'no plots'}")
     return 0
 
 

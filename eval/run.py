@@ -35,6 +35,16 @@ def _positive_int(text: str) -> int:
     return value
 
 
+def _non_negative_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be a non-negative integer, got {text!r}")
+    return value
+
+
 def _choice(valid: tuple[str, ...], what: str):
     def parse(text: str) -> str:
         if text not in valid:
@@ -49,7 +59,11 @@ def parse_args(argv=None) -> argparse.Namespace:
     parser.add_argument("--task", required=True, type=_choice(suite.TASKS, "task"),
                         help=f"one of: {', '.join(suite.TASKS)}")
     parser.add_argument("--methods", help=f"comma-separated, from: {', '.join(METHODS)} (default: per task)")
-    parser.add_argument("--seeds", type=_positive_int, help="pretraining seeds 0..N-1 (default: the preset's)")
+    parser.add_argument("--seeds", type=_positive_int, help="how many seeds: K..K+N-1, K from --first-seed "
+                        "(default: the preset's)")
+    parser.add_argument("--first-seed", type=_non_negative_int, default=0, metavar="K",
+                        help="the first seed (default 0): adds seeds to a sweep in another sitting or on another "
+                             "machine, whose store the leaderboard can pool (eval.leaderboard --runs A B)")
     parser.add_argument("--preset", default="quick", type=_choice(PRESETS, "preset"))
     parser.add_argument("--protocol", default="fair", type=_choice(PROTOCOLS, "protocol"))
     parser.add_argument("--out", default="runs", help="results folder (created; default runs/)")
@@ -79,6 +93,10 @@ def parse_args(argv=None) -> argparse.Namespace:
     return args
 
 
+def _seed_range(seeds: list[int]) -> str:
+    return f"seed {seeds[0]}" if len(seeds) == 1 else f"seeds {seeds[0]}-{seeds[-1]}"
+
+
 def _check_one_config_per_method(store: ResultsStore, specs: list[dict]) -> None:
     """The leaderboard pools a method's seeds, so one store must not hold two configs of the same method
     (after a `--set`, or a change of the defaults): that is an error, not a silent mix."""
@@ -97,7 +115,8 @@ def main(argv=None) -> int:
     args = parse_args(argv)
     plan = budget(args.task, args.preset, args.protocol)
     n_seeds = args.seeds or plan.n_seeds
-    specs = make_specs(args.task, args.methods, list(range(n_seeds)), args.protocol, args.preset, plan, args.out,
+    seeds = list(range(args.first_seed, args.first_seed + n_seeds))
+    specs = make_specs(args.task, args.methods, seeds, args.protocol, args.preset, plan, args.out,
                        args.video, args.overrides)
     try:
         store = ResultsStore(args.out)
@@ -114,8 +133,8 @@ def main(argv=None) -> int:
             for s in specs}
     todo = [s for s in specs if not store.has(keys[id(s)])]
     kind = "goals" if is_goal_task(args.task) else "episodes"
-    print(f"{args.task}: {len(specs)} runs ({', '.join(args.methods)} x {n_seeds} seeds), preset {args.preset}, "
-          f"protocol {args.protocol}; {len(specs) - len(todo)} already in {store.path}")
+    print(f"{args.task}: {len(specs)} runs ({', '.join(args.methods)} x {n_seeds} seeds, {_seed_range(seeds)}), "
+          f"preset {args.preset}, protocol {args.protocol}; {len(specs) - len(todo)} already in {store.path}")
     if args.preset == "quick":
         print("quick preset: small budgets and few seeds, a check of the pipeline and not a result; "
               "use --preset paper for the paper's budgets")

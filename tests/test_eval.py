@@ -164,6 +164,7 @@ def test_quick_preset_scales_every_training_budget():
     (["--task", "fourrooms_grid", "--protocol", "x"], "valid protocols: fair, paper"),
     (["--task", "fourrooms_grid", "--seeds", "0"], "positive integer"),
     (["--task", "fourrooms_grid", "--workers", "-1"], "positive integer"),
+    (["--task", "fourrooms_grid", "--first-seed", "-1"], "non-negative integer"),
 ])
 def test_bad_arguments_are_clear_errors(argv, message, capsys):
     with pytest.raises(SystemExit):
@@ -253,6 +254,24 @@ def test_eval_run_refuses_to_mix_two_configs_of_a_method_in_one_store(tmp_path, 
 @pytest.fixture
 def tiny_budget(monkeypatch):
     monkeypatch.setattr(eval_run, "budget", lambda task, preset, protocol: TINY)
+
+
+def test_first_seed_runs_the_seeds_from_k_and_the_pool_of_both_stores_equals_one_store(tmp_path, tiny_budget,
+                                                                                       capsys):
+    def run(out, *extra):
+        argv = ["--task", "fourrooms_grid", "--methods", "random", "--out", str(tmp_path / out), "--workers", "1",
+                "--no-video", *extra]
+        assert eval_run.main(argv) == 0
+
+    run("first", "--seeds", "1")
+    run("later", "--seeds", "2", "--first-seed", "1")
+    run("whole", "--seeds", "3")
+    assert "seeds 1-2" in capsys.readouterr().out
+    assert [r["seed"] for r in ResultsStore(tmp_path / "later").runs()] == [1, 2]
+    assert leaderboard.main(["--runs", str(tmp_path / "first"), str(tmp_path / "later"),
+                             "--out", str(tmp_path / "pool")]) == 0
+    for name in ("leaderboard.md", "leaderboard.csv", "per_goal.csv"):
+        assert (tmp_path / "pool" / name).read_text() == (tmp_path / "whole" / name).read_text()
 
 
 @pytest.mark.slow
@@ -399,6 +418,61 @@ def test_arm_leaderboard_gives_the_probability_that_dsaa_earns_a_higher_mean_ret
         assert list(csv.DictReader(handle)) == [{"task": "arm2d_hard", "protocol": "fair", "preset": "quick",
                                                  "metric": "mean_return", "baseline": "soft_q",
                                                  "p_dsaa_better": "0.75"}]
+
+
+def test_pooling_an_export_gives_the_files_of_its_store(tmp_path):
+    store = ResultsStore(tmp_path / "store")
+    for seed, returns in enumerate(([0.0, 300.0, 0.0], [0.0, 0.0, 0.0])):
+        _put_arm_run(store, "dsaa", seed, returns)
+    _put_arm_run(store, "soft_q", 0, [0.0, 12.5, 0.0])
+    store.close()
+    leaderboard.build(tmp_path / "store")
+    assert leaderboard.main(["--exports", str(tmp_path / "store"), "--out", str(tmp_path / "pool")]) == 0
+    for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv", "per_episode.csv", "per_iteration.csv"):
+        assert (tmp_path / "pool" / name).read_text() == (tmp_path / "store" / name).read_text(), name
+
+
+def test_a_pool_refuses_a_run_twice_and_a_method_with_two_configs(tmp_path, capsys):
+    def put(folder, seed, digest="h", overrides=()):
+        store = ResultsStore(tmp_path / folder)
+        store.put(RunKey("arm2d_hard", "fair", "quick", "dsaa", seed, digest),
+                  {**RECORD, "metrics": {"return": [0.0], "final_return": 0.0, "steps_to_first_success": None},
+                   "episodes": [[{"env_steps": 10, "episode_return": 0.0, "success": False, "options_run": 0,
+                                  "option_successes": 0}]], "provenance": {"overrides": list(overrides)}})
+        store.close()
+        leaderboard.build(tmp_path / folder)
+
+    put("a", 0)
+    put("b", 0)
+    put("c", 1, digest="g")
+    put("d", 1, overrides=["dsaa.abstraction.beta=2"])
+    for sources, message in ((["--runs", "a", "b"], "is in both"), (["--runs", "a", "--exports", "b"], "is in both"),
+                             (["--runs", "a", "c"], "runs of 2 configs"),
+                             (["--runs", "a", "--exports", "d"], "different --set overrides"),
+                             (["--exports", "a", "d"], "different --set overrides"),
+                             (["--runs", "a", "c"], "pool runs of one config"),
+                             (["--runs", "a", "d"], "none; dsaa.abstraction.beta=2")):
+        argv = [str(tmp_path / s) if not s.startswith("--") else s for s in sources]
+        with pytest.raises(SystemExit):
+            leaderboard.main([*argv, "--out", str(tmp_path / "pool")])
+        assert message in capsys.readouterr().err
+    assert not (tmp_path / "pool").exists()  # nothing was written
+    with pytest.raises(SystemExit):
+        leaderboard.main(["--runs", str(tmp_path / "a"), str(tmp_path / "c")])
+    assert "--out is needed to pool 2 sources" in capsys.readouterr().err
+    assert leaderboard.main(["--exports", str(tmp_path / "a"), "--runs", str(tmp_path / "c"),
+                             "--out", str(tmp_path / "ok")]) == 0  # one config hash: an export has none
+
+
+def test_goal_task_exports_are_not_pooled(tmp_path, capsys):
+    store = ResultsStore(tmp_path)
+    store.put(RunKey("fourrooms_grid", "fair", "quick", "random", 0, "h"),
+              {**RECORD, "metrics": {"diffusion_time": [1, 3], "solved": [True, True]}})
+    store.close()
+    leaderboard.build(tmp_path)
+    with pytest.raises(SystemExit):
+        leaderboard.main(["--exports", str(tmp_path), "--out", str(tmp_path / "pool")])
+    assert "export of a goal task" in capsys.readouterr().err
 
 
 def test_return_curve_interval_stays_inside_the_observed_returns_and_is_seeded():

@@ -516,3 +516,26 @@ def test_arm10_beta2_table_and_sentences_match_the_committed_runs():
     again, before = ([tuple(r[c] for c in columns) for r in _committed_episodes(step)
                       if r["method"] == "soft_q" and r["seed"] == "0"] for step in ("arm10_easy_beta2", "arm10_easy"))
     assert again == before and len(before) == 20
+
+
+@pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2"])
+def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
+    """An export holds every number its leaderboard is computed from: rebuilt from the export alone
+    (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
+    from eval import leaderboard
+
+    folder = ROOT / "docs" / "results" / step
+    assert leaderboard.main(["--exports", str(folder), "--out", str(tmp_path)]) == 0
+    for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv", "per_episode.csv", "per_iteration.csv"):
+        if (folder / name).exists():
+            assert (tmp_path / name).read_text() == (folder / name).read_text(), name
+
+
+def test_a_pool_of_committed_exports_refuses_two_betas_of_dsaa(capsys, tmp_path):
+    from eval import leaderboard
+
+    exports = [str(ROOT / "docs" / "results" / step) for step in ("arm2d_hard", "arm2d_hard_beta2")]
+    with pytest.raises(SystemExit):
+        leaderboard.main(["--exports", *exports, "--out", str(tmp_path)])
+    assert "dsaa of arm2d_hard (fair protocol, paper preset) was run with different --set overrides" in \
+        capsys.readouterr().err

@@ -1,0 +1,132 @@
+"""Pool runs from several results stores, or from the exports committed with a report, into one leaderboard.
+
+Seeds of one sweep are often run in several sittings or on several machines (`eval.run --first-seed K`
+starts a sweep at seed K). `python -m eval.leaderboard --runs A B --out C` pools the stores A and B;
+`--exports DIR` adds an export folder instead of a store (its `per_episode.csv`, `per_iteration.csv` and
+`leaderboard.md`, as `eval.leaderboard` writes them), for seeds whose store is on another machine or gone.
+An export holds what the reward tasks' leaderboard is computed from, so pooling an export gives the same
+files as pooling the store it came from (tests/test_eval.py checks this); goal tasks' exports hold only
+the per-goal scores, so they are refused: pool their stores.
+
+A pool must be one sweep: a run (task, protocol, preset, method, seed) found twice is an error, and so is
+a method whose runs differ in their `--set` overrides or, between stores, in their config hash. An export
+keeps the overrides (in its leaderboard.md) but not the config hash, so a change of the defaults between
+two versions of dsaa-bench is not caught when an export is pooled: pool exports of one version.
+"""
+
+from __future__ import annotations
+
+import csv
+from collections import defaultdict
+from pathlib import Path
+
+from eval.store import FILENAME, ResultsStore
+
+RUN_FIELDS = ("task", "protocol", "preset", "method", "seed")
+OVERRIDES_PREFIX = "Not the defaults: these runs were made with `--set "  # eval.leaderboard.write_markdown's line
+
+
+def overrides_line(overrides) -> str:
+    return OVERRIDES_PREFIX + " --set ".join(overrides) + "`."
+
+
+def load_store(directory) -> list[dict]:
+    directory = Path(directory)
+    if not (directory / FILENAME).exists():
+        raise ValueError(f"no results store in {directory} (expected {directory / FILENAME})")
+    store = ResultsStore(directory)
+    try:
+        runs = store.runs()
+    finally:
+        store.close()
+    return [{**run, "source": str(directory)} for run in runs]
+
+
+def _value(text: str):
+    """A CSV cell back to the Python value that eval.leaderboard wrote (str() of a bool, an int or a float)."""
+    if text in ("True", "False"):
+        return text == "True"
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
+
+
+def _read_rows(path: Path) -> list[dict]:
+    with path.open(newline="") as handle:
+        return [{key: _value(value) for key, value in row.items()} for row in csv.DictReader(handle)]
+
+
+def _export_overrides(folder: Path) -> list[str]:
+    lines = [line for line in (folder / "leaderboard.md").read_text().splitlines() if line.startswith(OVERRIDES_PREFIX)]
+    if not lines:
+        return []
+    return lines[0][len(OVERRIDES_PREFIX):-len("`.")].split(" --set ")
+
+
+def load_export(folder) -> list[dict]:
+    """The runs of an export folder of a reward task, rebuilt as the store holds them (the fields the
+    leaderboard reads: the episodes, the metrics computed from them, the iterations and the overrides)."""
+    folder = Path(folder)
+    if (folder / "per_goal.csv").exists():
+        raise ValueError(f"{folder} is an export of a goal task, whose per-goal scores are not the whole run; "
+                         "pool its results store with --runs instead")
+    for name in ("per_episode.csv", "leaderboard.md"):
+        if not (folder / name).exists():
+            raise ValueError(f"{folder} is not an export of eval.leaderboard: it has no {name}")
+    episodes, iterations = defaultdict(list), defaultdict(list)
+    for row in _read_rows(folder / "per_episode.csv"):
+        episodes[tuple(row[f] for f in RUN_FIELDS)].append(row)
+    if (folder / "per_iteration.csv").exists():
+        for row in _read_rows(folder / "per_iteration.csv"):
+            iterations[tuple(row[f] for f in RUN_FIELDS)].append({k: v for k, v in row.items() if k not in RUN_FIELDS})
+    overrides = _export_overrides(folder)
+    runs = []
+    for key, rows in episodes.items():
+        if [row["episode"] for row in rows] != list(range(1, len(rows) + 1)):
+            raise ValueError(f"{folder}/per_episode.csv: the episodes of {dict(zip(RUN_FIELDS, key))} are not 1 to "
+                             f"{len(rows)} in order")
+        records = [{name: row[name] for name in ("env_steps", "episode_return", "success", "options_run",
+                                                 "option_successes")} for row in rows]
+        returns = [float(record["episode_return"]) for record in records]
+        first = next((record["env_steps"] for record in records if record["success"]), None)
+        method = key[3]
+        runs.append({**dict(zip(RUN_FIELDS, key)), "config_hash": None, "source": str(folder),
+                     "metrics": {"return": returns, "final_return": returns[-1], "steps_to_first_success": first},
+                     "episodes": [records],
+                     "provenance": {"overrides": [o for o in overrides if o.startswith(method + ".")],
+                                    "pretrain": {"iterations": iterations.get(key, [])}}})
+    return runs
+
+
+def check_one_sweep(runs: list[dict]) -> None:
+    """A run twice, or a method with two configs, is an error that names them (see the module docstring)."""
+    groups = defaultdict(list)
+    for run in runs:
+        groups[tuple(run[f] for f in RUN_FIELDS[:4])].append(run)
+    for key, group in groups.items():
+        name = f"{key[3]} of {key[0]} ({key[1]} protocol, {key[2]} preset)"
+        settings = {tuple(run["provenance"].get("overrides", [])) for run in group}
+        if len(settings) > 1:
+            raise ValueError(f"{name} was run with different --set overrides in the pool: "
+                             + "; ".join(", ".join(s) or "none" for s in sorted(settings)))
+        hashes = {run["config_hash"] for run in group} - {None}
+        if len(hashes) > 1:
+            raise ValueError(f"{name} has runs of {len(hashes)} configs in the pool (hashes "
+                             f"{', '.join(sorted(hashes))}); pool runs of one config")
+    seen = {}
+    for run in runs:
+        key = tuple(run[f] for f in RUN_FIELDS)
+        if key in seen:
+            raise ValueError(f"run {dict(zip(RUN_FIELDS, key))} is in both {seen[key]} and {run['source']}; "
+                             "pool each run once")
+        seen[key] = run["source"]
+
+
+def pooled_runs(stores=(), exports=()) -> list[dict]:
+    runs = [run for directory in stores for run in load_store(directory)]
+    runs += [run for folder in exports for run in load_export(folder)]
+    check_one_sweep(runs)
+    return runs
