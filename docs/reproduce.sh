@@ -167,9 +167,34 @@ arm10_easy_beta2() {
     --set dsaa.abstraction.beta=2 --out $RUNS/arm10_easy_beta2 --workers "$WORKERS"
   export_leaderboard arm10_easy_beta2
 }
+# The same sweep's seeds 3 and 4, run in a later sitting into a store of their own (--first-seed 3):
+# about 45 min a DSAA seed and 17 min a soft Q seed on one core; then the pool of seeds 0-4
+arm10_easy_beta2_seeds3_4() {
+  python -m eval.run --task arm10_easy --preset paper --first-seed 3 --seeds "${SEEDS:-2}" --methods soft_q,dsaa \
+    --set dsaa.abstraction.beta=2 --out $RUNS/arm10_easy_beta2_seeds3_4 --workers "$WORKERS"
+  export_leaderboard arm10_easy_beta2_seeds3_4
+  arm10_easy_beta2_seeds0_4
+}
+# Seeds 0-4 pooled from the two committed exports (seconds; eval/pooling.py): the same files as one
+# store holding seeds 0-4 (SEEDS=5 bash docs/reproduce.sh arm10_easy_beta2) would export
+arm10_easy_beta2_seeds0_4() {
+  local out=docs/results/arm10_easy_beta2_seeds0_4
+  python -m eval.leaderboard --exports docs/results/arm10_easy_beta2 docs/results/arm10_easy_beta2_seeds3_4 \
+    --out $RUNS/arm10_easy_beta2_seeds0_4
+  mkdir -p $out
+  cp $RUNS/arm10_easy_beta2_seeds0_4/{leaderboard.md,leaderboard.csv,improvements.csv} $out/
+  cp $RUNS/arm10_easy_beta2_seeds0_4/returns.png docs/img/results/arm10_easy_beta2_seeds0_4_returns.png
+}
+# DSAA with the paper's beta 25 on arm10_easy, seed 1 (the arm10_easy step ran seed 0): about 45 min
+arm10_easy_seed1() {
+  python -m eval.run --task arm10_easy --preset paper --first-seed 1 --seeds "${SEEDS:-1}" --methods dsaa \
+    --out $RUNS/arm10_easy_seed1 --workers "$WORKERS"
+  export_leaderboard arm10_easy_seed1
+}
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
-       arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations scalability arm10_easy arm10_easy_beta2)
+       arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations scalability arm10_easy arm10_easy_beta2
+       arm10_easy_beta2_seeds3_4 arm10_easy_beta2_seeds0_4 arm10_easy_seed1)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -482,14 +482,27 @@ def test_section5_reward_sentences_match_the_committed_checks():
         assert f"check_one {path.stem} {args}\n" in commands, path.name  # reproduce.sh regenerates it
 
 
+ARM10_BETA2 = ("arm10_easy_beta2", "arm10_easy_beta2_seeds3_4")  # seeds 0-2, then 3-4 (--first-seed 3)
+ARM10_BETA25 = ("arm10_easy", "arm10_easy_seed1")  # DSAA seed 0 (and soft Q's), then DSAA seed 1
+
+
+def _pooled_dsaa_by_seed(steps) -> dict[int, dict]:
+    seeds = {}
+    for step in steps:
+        more = _dsaa_by_seed(step)
+        assert not set(more) & set(seeds), step  # each seed in one step
+        seeds.update(more)
+    return seeds
+
+
 def test_arm10_beta2_table_and_sentences_match_the_committed_runs():
     """Section 6's arm10_easy table (per seed: DSAA's data balance with beta 25 and 2, the rewarded episodes
     of soft Q and of both DSAAs, beta 2's options) and its sentences are read off the committed CSVs; soft Q's
     seed 0, run again in this step, gave the episodes of the arm10_easy step."""
     report = (ROOT / "docs" / "results.md").read_text()
-    low, high = _dsaa_by_seed("arm10_easy_beta2"), _dsaa_by_seed("arm10_easy")
+    low, high = _pooled_dsaa_by_seed(ARM10_BETA2), _pooled_dsaa_by_seed(ARM10_BETA25)
     soft_q: dict[int, list[str]] = {}
-    for row in _committed_episodes("arm10_easy_beta2"):
+    for row in (row for step in ARM10_BETA2 for row in _committed_episodes(step)):
         if row["method"] == "soft_q":
             soft_q.setdefault(int(row["seed"]), []).extend([_rewarded_cell(row)] * (row["success"] == "True"))
     seeds = sorted(low)
@@ -504,18 +517,51 @@ def test_arm10_beta2_table_and_sentences_match_the_committed_runs():
     balances = [b for s in seeds for b in low[s]["balance"]]
     assert (f"nearly collapsed (data balance below {COLLAPSED}) in {sum(b < COLLAPSED for b in balances)} of its "
             f"{len(balances)} iterations") in text
+    high_balances = [b for s in sorted(high) for b in high[s]["balance"]]
+    collapsed_high = sum(b < COLLAPSED for b in high_balances)
+    assert f"where beta 25 was in {collapsed_high} of {len(high_balances)}" in text
+    assert f"{collapsed_high} of DSAA's {len(high_balances)} iterations on the 10-joint arm (seeds 0 and 1)" in text
     options, reached = (sum(low[s][key] for s in seeds) for key in ("options", "reached"))
-    rewarded_seeds, episodes = sum(bool(low[s]["rewarded"]) for s in seeds), sum(len(low[s]["rewarded"]) for s in seeds)
-    assert rewarded_seeds == len(seeds) and not any(soft_q.values())  # what "all 3 seeds ... soft Q on none" says
-    assert (f"DSAA reached the reward on all {len(seeds)} seeds ({episodes} of {20 * len(seeds)} episodes), where soft "
-            f"Q reached it on none (0 of {20 * len(seeds)})") in text
+    rewarded = [s for s in seeds if low[s]["rewarded"]]
+    episodes = sum(len(low[s]["rewarded"]) for s in seeds)
+    soft_q_rewarded = [s for s in seeds if soft_q[s]]
+    soft_q_episodes = sum(len(soft_q[s]) for s in seeds)
+    assert (f"DSAA reached the reward on {len(rewarded)} of {len(seeds)} seeds ({episodes} of {20 * len(seeds)} "
+            f"episodes), soft Q on {len(soft_q_rewarded)} (seed {_listed(soft_q_rewarded)}: {soft_q_episodes} of "
+            f"{20 * len(seeds)})") in text
+    assert not any(high[s]["rewarded"] for s in high) and f"beta 25 on none of its {len(high)} seeds" in text
     share = f"{reached / options:.2f}"
     assert f"{reached:,} of the {options:,} options it ran online reached their target ({share})" in text
-    assert f"P(DSAA better than soft Q) = {_committed_improvements('arm10_easy_beta2')['soft_q']}" in text
+    p_better = [_committed_improvements(step)["soft_q"] for step in (*ARM10_BETA2, "arm10_easy_beta2_seeds0_4")]
+    assert (f"P(DSAA better than soft Q) = {p_better[0]} (seeds 0-2), {p_better[1]} (seeds 3-4) and {p_better[2]} "
+            "(seeds 0-4)") in text
+    seed1 = high[1]["balance"]
+    assert (f"nearly collapsed in {sum(b < COLLAPSED for b in seed1)} of the 10 iterations (data balance "
+            f"{min(seed1[:-1]):.2f} to {max(seed1[:-1]):.2f}; the final iteration's {seed1[-1]:.2f}") in text
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert len(rewarded) == len(seeds)
+    assert (f"DSAA with beta 2 reached the reward on all {len(rewarded)} seeds and soft Q on {len(soft_q_rewarded)}, "
+            f"again without keeping it (P(DSAA better) = {p_better[2]};") in readme
+    assert all(low[s]["returns"][-1] == 0 for s in seeds) and not any(float(r["episode_return"]) for step in
+                                                                       ARM10_BETA2 for r in _committed_episodes(step)
+                                                                       if r["episode"] == "20")
+    rows = {m: committed_rows("arm10_easy_beta2_seeds0_4", "mean_return")[m] for m in ("dsaa", "soft_q")}
+    assert f"mean return per episode, IQM {iqm_with_ci(rows['dsaa'])} against {iqm_with_ci(rows['soft_q'])}" in text
     columns = ("episode", "env_steps", "episode_return", "success")
     again, before = ([tuple(r[c] for c in columns) for r in _committed_episodes(step)
                       if r["method"] == "soft_q" and r["seed"] == "0"] for step in ("arm10_easy_beta2", "arm10_easy"))
     assert again == before and len(before) == 20
+
+
+def test_the_committed_arm10_pool_is_the_pool_of_its_two_exports(tmp_path):
+    """docs/results/arm10_easy_beta2_seeds0_4 is `eval.leaderboard --exports` of seeds 0-2 and 3-4, as committed."""
+    from eval import leaderboard
+
+    exports = [str(ROOT / "docs" / "results" / step) for step in ARM10_BETA2]
+    assert leaderboard.main(["--exports", *exports, "--out", str(tmp_path)]) == 0
+    for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv"):
+        assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / "arm10_easy_beta2_seeds0_4" /
+                                                  name).read_text(), name
 
 
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2"])
