@@ -446,16 +446,17 @@ def test_a_pool_refuses_a_run_twice_and_a_method_with_two_configs(tmp_path, caps
     put("b", 0)
     put("c", 1, digest="g")
     put("d", 1, overrides=["dsaa.abstraction.beta=2"])
-    for sources, message in ((["--runs", "a", "b"], "is in both"), (["--runs", "a", "--exports", "b"], "is in both"),
-                             (["--runs", "a", "c"], "runs of 2 configs"),
-                             (["--runs", "a", "--exports", "d"], "different --set overrides"),
-                             (["--exports", "a", "d"], "different --set overrides"),
-                             (["--runs", "a", "c"], "pool runs of one config"),
-                             (["--runs", "a", "d"], "none; dsaa.abstraction.beta=2")):
+    for sources, messages in ((["--runs", "a", "b"], ["is in both"]),
+                              (["--runs", "a", "--exports", "b"], ["is in both"]),
+                              (["--runs", "a", "c"], ["runs of 2 configs", "pool runs of one config"]),
+                              (["--runs", "a", "--exports", "d"], ["different --set overrides"]),
+                              (["--exports", "a", "d"], ["different --set overrides"]),
+                              (["--runs", "a", "d"], ["none; dsaa.abstraction.beta=2"])):
         argv = [str(tmp_path / s) if not s.startswith("--") else s for s in sources]
         with pytest.raises(SystemExit):
             leaderboard.main([*argv, "--out", str(tmp_path / "pool")])
-        assert message in capsys.readouterr().err
+        err = capsys.readouterr().err
+        assert all(message in err for message in messages), (sources, err)
     assert not (tmp_path / "pool").exists()  # nothing was written
     with pytest.raises(SystemExit):
         leaderboard.main(["--runs", str(tmp_path / "a"), str(tmp_path / "c")])

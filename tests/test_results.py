@@ -538,13 +538,13 @@ def test_arm10_beta2_table_and_sentences_match_the_committed_runs():
     seed1 = high[1]["balance"]
     assert (f"nearly collapsed in {sum(b < COLLAPSED for b in seed1)} of the 10 iterations (data balance "
             f"{min(seed1[:-1]):.2f} to {max(seed1[:-1]):.2f}; the final iteration's {seed1[-1]:.2f}") in text
+    assert len(rewarded) == len(seeds)  # the README's "all"
     readme = " ".join((ROOT / "README.md").read_text().split())
-    assert len(rewarded) == len(seeds)
     assert (f"DSAA with beta 2 reached the reward on all {len(rewarded)} seeds and soft Q on {len(soft_q_rewarded)}, "
             f"again without keeping it (P(DSAA better) = {p_better[2]};") in readme
-    assert all(low[s]["returns"][-1] == 0 for s in seeds) and not any(float(r["episode_return"]) for step in
-                                                                       ARM10_BETA2 for r in _committed_episodes(step)
-                                                                       if r["episode"] == "20")
+    final_returns = [float(r["episode_return"]) for step in ARM10_BETA2 for r in _committed_episodes(step)
+                     if r["episode"] == "20"]  # "every final return of either method is 0"
+    assert len(final_returns) == 2 * len(seeds) and not any(final_returns)
     rows = {m: committed_rows("arm10_easy_beta2_seeds0_4", "mean_return")[m] for m in ("dsaa", "soft_q")}
     assert f"mean return per episode, IQM {iqm_with_ci(rows['dsaa'])} against {iqm_with_ci(rows['soft_q'])}" in text
     columns = ("episode", "env_steps", "episode_return", "success")
