@@ -36,6 +36,8 @@ export_sweep() {  # GROUP [montage]: the eval.abstraction_sweep exports of runs/
   local group=$1 out=docs/results/$1
   mkdir -p "$out" docs/img/results
   cp "$RUNS/abstractions/$group.md" "$RUNS/abstractions/$group.csv" "$out"/
+  # every run's metrics (groups last exported before 2026-12-16 have none committed)
+  cp "$RUNS/abstractions/${group}_per_seed.csv" "$out"/
   if [ "${2:-}" = montage ]; then cp "$RUNS/abstractions/$group.png" "docs/img/results/$group.png"; fi
 }
 
@@ -129,32 +131,31 @@ check_iterations() {
   check_one arm2d_hard_seed9 --task arm2d_hard --seed 9
 }
 
-# Scalability (appendix A.5): pixel abstractions (one seed each: on the 19x19 grid 1 min at the reduced
-# budget and about 8 at the paper's), the 10-joint arm's poses per abstract state, and DSAA against soft Q
-# on arm10_easy
-scalability() {
-  for group in pixels_grid pixels_grid_paper; do
-    python -m eval.abstraction_sweep --group $group --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
-    export_sweep $group
-    for name in $(python -c "from eval.abstraction_sweep import GROUPS; print(*GROUPS['$group'])"); do
-      cp $RUNS/abstractions/$name/seed0/abstraction.png docs/img/results/${name}_abstraction.png
-    done
+# Scalability (appendix A.5), pixels: the CNN abstraction on the 19x19 grid at the reduced budget (about
+# 1 min a run) and the paper's (5 to 6.5 min), and on the 64x64 renders at the reduced budget (5 to 6 min);
+# seeds 0-4, about 100 min on the 2 cores
+pixels() {
+  for group in pixels_grid pixels_grid_paper pixels_mujoco; do
+    python -m eval.abstraction_sweep --group $group --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
+    export_sweep $group montage
   done
-  python -m eval.abstraction_sweep --group arm10 --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
-  export_sweep arm10
-  cp $RUNS/abstractions/arm10_n8/seed0/poses.png docs/img/results/arm10_n8_poses.png
-  python -m eval.abstraction_sweep --group pixels_mujoco --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
-  export_sweep pixels_mujoco
-  # the point mass's 64x64 renders at the paper's budget: about 40 min on one core
+}
+# The 64x64 renders at the paper's budget, seed 0: the point mass about 40 min on one core, Arm2D about 60
+pixels_64_paper() {
   python -m eval.abstraction_sweep --group pixels_mujoco_paper --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep pixels_mujoco_paper
   cp $RUNS/abstractions/pixels_fourrooms_n4_paper/seed0/abstraction.png \
     docs/img/results/pixels_fourrooms_n4_paper_abstraction.png
-  # Arm2D's 64x64 renders at the paper's budget: about 60 min on one core
   python -m eval.abstraction_sweep --group pixels_arm2d_paper --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep pixels_arm2d_paper
   cp $RUNS/abstractions/pixels_arm2d_n16_paper/seed0/abstraction.png \
     docs/img/results/pixels_arm2d_n16_paper_abstraction.png
+}
+# The 10-joint arm's poses per abstract state (seed 0, about 2 min)
+arm10_poses() {
+  python -m eval.abstraction_sweep --group arm10 --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep arm10
+  cp $RUNS/abstractions/arm10_n8/seed0/poses.png docs/img/results/arm10_n8_poses.png
 }
 arm10_easy() {
   python -m eval.run --task arm10_easy --preset paper --seeds "${SEEDS:-1}" --out $RUNS/arm10_easy --workers "$WORKERS"
@@ -193,8 +194,8 @@ arm10_easy_seed1() {
 }
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
-       arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations scalability arm10_easy arm10_easy_beta2
-       arm10_easy_beta2_seeds3_4 arm10_easy_beta2_seeds0_4 arm10_easy_seed1)
+       arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations pixels pixels_64_paper arm10_poses arm10_easy
+       arm10_easy_beta2 arm10_easy_beta2_seeds3_4 arm10_easy_beta2_seeds0_4 arm10_easy_seed1)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -16,8 +16,9 @@ interrupted sweep resumes), and summarizes the metrics over seeds:
     python -m eval.abstraction_sweep --group figure5 --seeds 5 --workers 2 --out runs/abstractions
     python -m eval.abstraction_sweep --group ablations --seeds 5 --workers 2 --out runs/abstractions
 
-writes `runs/abstractions/<group>.csv`, `<group>.md` and `<group>.png` (each configuration's pictures,
-one column per seed) beside one folder per run.
+writes `runs/abstractions/<group>.csv`, `<group>.md` (the summary over seeds), `<group>_per_seed.csv`
+(every run's metrics, one row per configuration and seed) and `<group>.png` (each configuration's
+pictures, one column per seed) beside one folder per run.
 """
 
 from __future__ import annotations
@@ -164,6 +165,22 @@ def write_tables(rows: list[dict], path_stem: Path) -> None:
     path_stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
 
 
+PER_SEED_FIELDS = ("adjusted_rand_index", "room_purity", "balance", "dataset_balance", "noise_invariance",
+                   "empty_states", "edges", "final_sr_loss", "train_seconds", "wall_seconds")
+
+
+def write_per_seed(results: dict[tuple[str, int], dict], names: list[str], seeds: list[int], path: Path) -> None:
+    """Every run's metrics, so that a claim about one seed can be checked against the committed table (a
+    field a run does not have, such as the rooms' on the arms, is left empty)."""
+    with open(path, "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(("config", "seed", *PER_SEED_FIELDS))
+        for name in names:
+            for seed in seeds:
+                run = results[(name, seed)]
+                writer.writerow((name, seed, *(run.get(field, "") for field in PER_SEED_FIELDS)))
+
+
 def _recovered(row: dict) -> str:
     """'3/5' seeds that recovered the rooms; '-' on the arms, which have no rooms."""
     return f"{row['rooms_recovered']}/{row['n_seeds']}" if "rooms_recovered" in row else "-"
@@ -173,8 +190,9 @@ def _pm(row: dict, field: str, digits: int = 2) -> str:
     """'mean ± std' of a summarized field, '-' where the runs have none."""
     if field + "_mean" not in row:
         return "-"
-    # + 0.0: a mean of -0.0 (the balance of a single occupied state, in older runs) prints 0.00
-    return f"{row[field + '_mean'] + 0.0:.{digits}f} ± {row[field + '_std']:.{digits}f}"
+    # round, then + 0.0: a mean of -0.0 (the balance of a single occupied state, in older runs) or a tiny
+    # negative one (an ARI of -2e-5) prints 0.00, not -0.00
+    return f"{round(row[field + '_mean'], digits) + 0.0:.{digits}f} ± {row[field + '_std']:.{digits}f}"
 
 
 def montage(names: list[str], seeds: list[int], out: Path, path: Path) -> None:
@@ -237,9 +255,10 @@ def main(argv=None) -> int:
     run_local(todo, args.workers, on_result, job=run_one)
     rows = [summarize(name, [results[(name, seed)] for seed in seeds]) for name in names]
     write_tables(rows, out / args.group)
+    write_per_seed(results, names, seeds, out / f"{args.group}_per_seed.csv")
     montage(names, seeds, out, out / f"{args.group}.png")
     print((out / f"{args.group}.md").read_text())
-    print(f"wrote {out / args.group}.csv, .md and .png")
+    print(f"wrote {out / args.group}.csv, .md, _per_seed.csv and .png")
     return 0
 
 

@@ -84,6 +84,13 @@ def test_abstraction_sweep_summarizes_seeds_and_resumes(tmp_path, capsys):
     rows = (tmp_path / "figure5.csv").read_text().splitlines()
     assert len(rows) == 1 + len(abstraction_sweep.GROUPS["figure5"])
     assert (tmp_path / "figure5.png").exists() and "room purity" in (tmp_path / "figure5.md").read_text()
+    with open(tmp_path / "figure5_per_seed.csv") as handle:
+        per_seed = {row["config"]: row for row in csv.DictReader(handle)}
+    assert list(per_seed) == list(abstraction_sweep.GROUPS["figure5"])
+    summary = {row["config"]: row for row in csv.DictReader((tmp_path / "figure5.csv").read_text().splitlines())}
+    for name, row in per_seed.items():  # one seed: the summary's mean is that seed's value
+        assert row["seed"] == "0" and float(row["balance"]) == float(summary[name]["balance_mean"])
+    assert per_seed["noisy_n16"]["noise_invariance"] and per_seed["uniform_n4"]["noise_invariance"] == ""
     metrics = json.loads((tmp_path / "expert_n8" / "seed0" / "metrics.json").read_text())
     assert metrics["config"]["n_states"] == 8 and metrics["dataset"]["policy"] == "expert"
     noisy = json.loads((tmp_path / "noisy_n16" / "seed0" / "metrics.json").read_text())
@@ -91,6 +98,13 @@ def test_abstraction_sweep_summarizes_seeds_and_resumes(tmp_path, capsys):
     capsys.readouterr()
     assert abstraction_sweep.main(argv) == 0  # the same sweep again: nothing to run
     assert "4 already done, 0 to run" in capsys.readouterr().out
+
+
+def test_sweep_cells_print_no_negative_zero():
+    """A mean that rounds to zero (an ARI of -2e-5 on a collapsed run) prints 0.00, a missing field '-'."""
+    assert abstraction_sweep._pm({"ari_mean": -2.03e-05, "ari_std": 1e-5}, "ari") == "0.00 ± 0.00"
+    assert abstraction_sweep._pm({"ari_mean": -0.012, "ari_std": 0.0}, "ari") == "-0.01 ± 0.00"
+    assert abstraction_sweep._pm({}, "ari") == "-"
 
 
 def test_abstraction_sweep_rejects_an_unknown_group():
@@ -173,6 +187,15 @@ def committed_diffusion_times(step: str) -> dict[str, dict[str, str]]:
 def iqm_with_ci(row: dict[str, str]) -> str:
     """A leaderboard row's IQM and 95% CI as the README prints them: '1.38 [1.22, 1.62]'."""
     return f"{float(row['iqm']):.2f} [{float(row['ci_low']):.2f}, {float(row['ci_high']):.2f}]"
+
+
+@pytest.mark.parametrize("doc", ["README.md", "docs/results.md"])
+def test_every_file_a_document_links_is_committed(doc):
+    """A picture or table the report (or the README) links, such as a sweep's montage, exists in the repository."""
+    path = ROOT / doc
+    targets = [t for t in re.findall(r"\]\(([^)#\s]+)", path.read_text()) if not t.startswith(("http:", "https:"))]
+    assert targets
+    assert [t for t in targets if not (path.parent / t).exists()] == []
 
 
 def test_readme_headline_table_matches_the_committed_exports():
@@ -288,22 +311,61 @@ def test_readme_arm2d_hard_sentence_matches_the_committed_leaderboard():
     assert f"P(DSAA better) = {_committed_improvements('arm2d_hard')['soft_q']} on the mean return" in readme
 
 
-@pytest.mark.parametrize("group", ["pixels_grid", "pixels_grid_paper", "pixels_mujoco", "pixels_mujoco_paper",
-                                   "pixels_arm2d_paper"])
-def test_pixel_table_matches_the_committed_sweep(group):
-    """Section 6's pixel rows (ARI, room purity, balance, edges, train s) are the sweep's exported numbers (a
-    group without FourRooms exports no room columns: '-')."""
-    report = (ROOT / "docs" / "results.md").read_text()
-    with open(ROOT / "docs" / "results" / group / f"{group}.csv") as handle:
-        rows = list(csv.DictReader(handle))
-    assert rows
-    for row in rows:
-        line = next((line for line in report.splitlines() if line.startswith(f"| `{row['config']}` |")), None)
-        assert line, f"no section 6 row for {row['config']}"
-        cells = [f"{float(row[f + '_mean']):.2f}".replace("-0.00", "0.00") if row.get(f + "_mean") else "-"
-                 for f in ("adjusted_rand_index", "room_purity", "balance")]
-        cells += [f"{float(row['edges_mean']):.0f}", f"{float(row['train_seconds_mean']):.0f}"]
-        assert line.endswith("| " + " | ".join(cells) + " |"), (line, cells)
+@pytest.mark.parametrize("path", sorted((ROOT / "docs" / "results").glob("*/*_per_seed.csv")), ids=lambda p: p.stem)
+def test_a_committed_per_seed_table_is_the_runs_of_its_summary(path):
+    """A sweep's per-seed export holds every seed of every configuration of its summary, and the summary's
+    mean and std over seeds are those of the per-seed rows."""
+    group = path.stem.removesuffix("_per_seed")
+    with open(path) as handle:
+        runs = list(csv.DictReader(handle))
+    with open(path.with_name(f"{group}.csv")) as handle:
+        summary = list(csv.DictReader(handle))
+    assert [row["config"] for row in summary] == list(abstraction_sweep.GROUPS[group])
+    for row in summary:
+        mine = [run for run in runs if run["config"] == row["config"]]
+        assert [int(run["seed"]) for run in mine] == list(range(int(row["n_seeds"])))
+        for field in ("adjusted_rand_index", "room_purity", "balance", "edges", "train_seconds"):
+            if row.get(f"{field}_mean"):
+                values = np.array([float(run[field]) for run in mine])
+                assert np.isclose(values.mean(), float(row[f"{field}_mean"]), rtol=0, atol=1e-12), field
+                assert np.isclose(values.std(), float(row[f"{field}_std"]), rtol=0, atol=1e-12), field
+    assert len(runs) == sum(int(row["n_seeds"]) for row in summary)
+
+
+def _sweep_seeds(group: str, config: str, keep) -> str:
+    """'k of n seeds (a, b and c)': the seeds of one configuration whose committed per-seed row passes keep."""
+    with open(ROOT / "docs" / "results" / group / f"{group}_per_seed.csv") as handle:
+        runs = [row for row in csv.DictReader(handle) if row["config"] == config]
+    kept = [row["seed"] for row in runs if keep({k: float(v) for k, v in row.items() if v and k != "config"})]
+    return f"{len(kept)} of {len(runs)} seeds ({_listed(kept)})"
+
+
+def test_pixel_sentences_match_the_committed_per_seed_runs():
+    """Section 6's counts of the seeds that found the rooms (ARI 1) or refined them (purity 1) at each budget,
+    and of those that collapsed (grid and 64x64 renders), are the committed per-seed runs'."""
+    report = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    rooms, refines = (lambda run: run["adjusted_rand_index"] > 0.999), (lambda run: run["room_purity"] == 1.0)
+    collapsed = lambda run: run["balance"] < COLLAPSED  # noqa: E731
+    assert (f"the four rooms exactly, on {_sweep_seeds('pixels_grid_paper', 'pixels_grid_n4_paper', rooms)} with "
+            f"beta 2 and on {_sweep_seeds('pixels_grid_paper', 'pixels_grid_n4_paper_beta10', rooms)} with the "
+            "paper's beta 10") in report
+    assert f"the CNN refines the rooms on {_sweep_seeds('pixels_grid_paper', 'pixels_grid_n8_paper', refines)}" \
+        in report
+    assert f"N=8 collapses on {_sweep_seeds('pixels_grid_paper', 'pixels_grid_n8_paper_beta10', collapsed)}" in report
+    assert f"beta 10 collapses on {_sweep_seeds('pixels_grid_paper', 'pixels_grid_n4_paper_beta10', collapsed)}" \
+        in report
+    assert f"beta 2 finds the rooms at N=4 on {_sweep_seeds('pixels_grid', 'pixels_grid_n4', rooms)}" in report
+    assert f"N=8 refines the rooms on {_sweep_seeds('pixels_grid', 'pixels_grid_n8', refines)}" in report
+    assert f"the point mass collapses on {_sweep_seeds('pixels_mujoco', 'pixels_fourrooms_n4', collapsed)}" in report
+    assert f"So does the arm, at N=16, on {_sweep_seeds('pixels_mujoco', 'pixels_arm2d_n16', collapsed)}" in report
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    found = _sweep_seeds("pixels_grid_paper", "pixels_grid_n4_paper_beta10", rooms).split(" seeds")[0]
+    assert f"beta 10, the CNN finds the grid's four rooms on {found} seeds (the MLP on 4 of 5)" in readme
+    with open(ROOT / "docs" / "results" / "ablations" / "ablations.csv") as handle:  # the MLP, the paper's beta 10
+        mlp = next(row for row in csv.DictReader(handle) if row["config"] == "uniform_n4")
+    assert f"{mlp['rooms_recovered']} of {mlp['n_seeds']}" == "4 of 5"
+    with open(ROOT / "docs" / "results" / "pixels_mujoco" / "pixels_mujoco_per_seed.csv") as handle:
+        assert all(float(run["balance"]) < COLLAPSED for run in csv.DictReader(handle))  # "on every seed"
 
 
 # the exported columns of an abstraction sweep's table (eval.abstraction_sweep.write_tables)
@@ -315,6 +377,8 @@ SWEEP_COLUMNS = ("config", "seeds", "ari", "recovered", "purity", "balance", "da
     ("entropy_weight", 4, ("ari", "recovered", "purity", "balance", "edges")),
     ("figure5_beta2", 2, ("ari", "recovered", "purity", "balance", "noise", "edges")),
     ("arms_entropy_weight", 4, ("balance", "data_balance", "edges")),
+    *[(group, 6, ("seeds", "ari", "recovered", "purity", "balance", "edges", "seconds"))
+      for group in ("pixels_grid", "pixels_grid_paper", "pixels_mujoco", "pixels_mujoco_paper", "pixels_arm2d_paper")],
 ])
 def test_sweep_tables_in_the_report_match_the_committed_exports(group, section, columns):
     """The report section's rows for a sweep group end with the sweep's exported cells, one per configuration."""
