@@ -87,7 +87,7 @@ def test_abstraction_sweep_summarizes_seeds_and_resumes(tmp_path, capsys):
     with open(tmp_path / "figure5_per_seed.csv") as handle:
         per_seed = {row["config"]: row for row in csv.DictReader(handle)}
     assert list(per_seed) == list(abstraction_sweep.GROUPS["figure5"])
-    summary = {row["config"]: row for row in csv.DictReader((tmp_path / "figure5.csv").read_text().splitlines())}
+    summary = {row["config"]: row for row in csv.DictReader(rows)}
     for name, row in per_seed.items():  # one seed: the summary's mean is that seed's value
         assert row["seed"] == "0" and float(row["balance"]) == float(summary[name]["balance_mean"])
     assert per_seed["noisy_n16"]["noise_invariance"] and per_seed["uniform_n4"]["noise_invariance"] == ""
@@ -332,12 +332,12 @@ def test_a_committed_per_seed_table_is_the_runs_of_its_summary(path):
     assert len(runs) == sum(int(row["n_seeds"]) for row in summary)
 
 
-def _sweep_seeds(group: str, config: str, keep) -> str:
-    """'k of n seeds (a, b and c)': the seeds of one configuration whose committed per-seed row passes keep."""
+def _kept_seeds(group: str, config: str, keep) -> tuple[list[str], int]:
+    """The seeds of one configuration whose committed per-seed row passes keep, and how many seeds it has."""
     with open(ROOT / "docs" / "results" / group / f"{group}_per_seed.csv") as handle:
         runs = [row for row in csv.DictReader(handle) if row["config"] == config]
     kept = [row["seed"] for row in runs if keep({k: float(v) for k, v in row.items() if v and k != "config"})]
-    return f"{len(kept)} of {len(runs)} seeds ({_listed(kept)})"
+    return kept, len(runs)
 
 
 def test_pixel_sentences_match_the_committed_per_seed_runs():
@@ -346,26 +346,38 @@ def test_pixel_sentences_match_the_committed_per_seed_runs():
     report = " ".join((ROOT / "docs" / "results.md").read_text().split())
     rooms, refines = (lambda run: run["adjusted_rand_index"] > 0.999), (lambda run: run["room_purity"] == 1.0)
     collapsed = lambda run: run["balance"] < COLLAPSED  # noqa: E731
-    assert (f"the four rooms exactly, on {_sweep_seeds('pixels_grid_paper', 'pixels_grid_n4_paper', rooms)} with "
-            f"beta 2 and on {_sweep_seeds('pixels_grid_paper', 'pixels_grid_n4_paper_beta10', rooms)} with the "
-            "paper's beta 10") in report
-    assert f"the CNN refines the rooms on {_sweep_seeds('pixels_grid_paper', 'pixels_grid_n8_paper', refines)}" \
-        in report
-    assert f"N=8 collapses on {_sweep_seeds('pixels_grid_paper', 'pixels_grid_n8_paper_beta10', collapsed)}" in report
-    assert f"beta 10 collapses on {_sweep_seeds('pixels_grid_paper', 'pixels_grid_n4_paper_beta10', collapsed)}" \
-        in report
-    assert f"beta 2 finds the rooms at N=4 on {_sweep_seeds('pixels_grid', 'pixels_grid_n4', rooms)}" in report
-    assert f"N=8 refines the rooms on {_sweep_seeds('pixels_grid', 'pixels_grid_n8', refines)}" in report
-    assert f"the point mass collapses on {_sweep_seeds('pixels_mujoco', 'pixels_fourrooms_n4', collapsed)}" in report
-    assert f"So does the arm, at N=16, on {_sweep_seeds('pixels_mujoco', 'pixels_arm2d_n16', collapsed)}" in report
+    kept = {(config, what): _kept_seeds(group, config, keep) for group, config, what, keep in [
+        ("pixels_grid_paper", "pixels_grid_n4_paper", "rooms", rooms),
+        ("pixels_grid_paper", "pixels_grid_n4_paper_beta10", "rooms", rooms),
+        ("pixels_grid_paper", "pixels_grid_n4_paper_beta10", "collapsed", collapsed),
+        ("pixels_grid_paper", "pixels_grid_n8_paper", "refines", refines),
+        ("pixels_grid_paper", "pixels_grid_n8_paper_beta10", "collapsed", collapsed),
+        ("pixels_grid", "pixels_grid_n4", "rooms", rooms),
+        ("pixels_grid", "pixels_grid_n8", "refines", refines),
+        ("pixels_mujoco", "pixels_fourrooms_n4", "collapsed", collapsed),
+        ("pixels_mujoco", "pixels_arm2d_n16", "collapsed", collapsed)]}
+    said = {key: f"{len(seeds)} of {n} seeds ({_listed(seeds)})" for key, (seeds, n) in kept.items()}
+    expected = [
+        f"the four rooms exactly, on {said['pixels_grid_n4_paper', 'rooms']} with beta 2 and on "
+        f"{said['pixels_grid_n4_paper_beta10', 'rooms']} with the paper's beta 10",
+        f"the CNN refines the rooms on {said['pixels_grid_n8_paper', 'refines']}",
+        f"N=8 collapses on {said['pixels_grid_n8_paper_beta10', 'collapsed']}",
+        f"beta 10 collapses on {said['pixels_grid_n4_paper_beta10', 'collapsed']}",
+        f"beta 2 finds the rooms at N=4 on {said['pixels_grid_n4', 'rooms']}",
+        f"N=8 refines the rooms on {said['pixels_grid_n8', 'refines']}",
+        f"the point mass collapses on {said['pixels_fourrooms_n4', 'collapsed']}",
+        f"So does the arm, at N=16, on {said['pixels_arm2d_n16', 'collapsed']}",
+    ]
+    assert [sentence for sentence in expected if sentence not in report] == []
     readme = " ".join((ROOT / "README.md").read_text().split())
-    found = _sweep_seeds("pixels_grid_paper", "pixels_grid_n4_paper_beta10", rooms).split(" seeds")[0]
-    assert f"beta 10, the CNN finds the grid's four rooms on {found} seeds (the MLP on 4 of 5)" in readme
     with open(ROOT / "docs" / "results" / "ablations" / "ablations.csv") as handle:  # the MLP, the paper's beta 10
         mlp = next(row for row in csv.DictReader(handle) if row["config"] == "uniform_n4")
-    assert f"{mlp['rooms_recovered']} of {mlp['n_seeds']}" == "4 of 5"
-    with open(ROOT / "docs" / "results" / "pixels_mujoco" / "pixels_mujoco_per_seed.csv") as handle:
-        assert all(float(run["balance"]) < COLLAPSED for run in csv.DictReader(handle))  # "on every seed"
+    found, n = kept["pixels_grid_n4_paper_beta10", "rooms"]
+    assert (f"beta 10, the CNN finds the grid's four rooms on {len(found)} of {n} seeds (the MLP on "
+            f"{mlp['rooms_recovered']} of {mlp['n_seeds']})") in readme
+    for config in ("pixels_fourrooms_n4", "pixels_arm2d_n16"):  # the README's "collapses ... on every seed tried"
+        seeds, n = kept[config, "collapsed"]
+        assert len(seeds) == n, config
 
 
 # the exported columns of an abstraction sweep's table (eval.abstraction_sweep.write_tables)
