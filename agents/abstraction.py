@@ -53,6 +53,9 @@ class AbstractionConfig:
     entropy: str = "marginal"  # "marginal" (appendix, code) or "per_sample" (Eq. 1 read literally)
     relaxation: str = "gumbel"  # "gumbel" or "softmax" (the appendix ablation)
     decoder: str = "sr"  # "sr" (psi) or "reconstruction" (the D-VAE ablation)
+    # pixels only, this project's option (not the paper's): the CNN subtracts the training data's mean image.
+    # Added after results were stored: left out of eval.run's config hash while False (eval.runner.config_json)
+    centre_pixels: bool = field(default=False, metadata={"omit_at_default": True})
 
     def __post_init__(self):
         for name, valid in (("entropy", ENTROPY_MODES), ("relaxation", RELAXATIONS), ("decoder", DECODERS)):
@@ -144,7 +147,7 @@ class AbstractionModel(nn.Module):
         self.obs_space = obs_space
         self.config = config
         n = config.n_states
-        self.phi = make_encoder(obs_space, config.phi_hidden, n)
+        self.phi = make_encoder(obs_space, config.phi_hidden, n, centred=config.centre_pixels)
         if config.decoder == "sr":
             self.decoder = mlp([n, *config.psi_hidden, n])
         else:
@@ -215,6 +218,8 @@ def train_abstraction(
         )
     with seeded(seed):  # initial weights from the seed, global generator left as it was
         model = AbstractionModel(obs_space, config)
+    if config.centre_pixels:
+        model.phi.set_mean_image(obs)
     generator = torch.Generator().manual_seed(seed)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     obs_t, next_t = torch.as_tensor(obs), torch.as_tensor(next_obs)
@@ -323,7 +328,7 @@ def _space_from_json(data: dict) -> spaces.Box:
 # ----------------------------------------------------------------------------- command line
 
 
-def _evaluation_points(env, task: str, dataset_name: str):
+def evaluation_points(env, task: str, dataset_name: str):
     """Observations to picture and score the abstraction on, with what each stands for.
 
     FourRooms: every free cell (and, for the noisy dataset, with each value of the noise bit).
@@ -354,7 +359,7 @@ def picture_abstraction(model: AbstractionModel, graph, task: str, obs_type: str
     out.mkdir(parents=True, exist_ok=True)
     n_states = model.config.n_states
     env = suite.make(task, obs_type=obs_type)
-    points = _evaluation_points(env, task, dataset_name)
+    points = evaluation_points(env, task, dataset_name)
     labels = model.assign(points["obs"])
     if points["kind"] == "cells":
         metrics = abstraction_metrics(labels, n_states, points["rooms"])
@@ -394,11 +399,15 @@ def main(argv=None) -> int:
     parser.add_argument("--relaxation", default="gumbel", choices=RELAXATIONS)
     parser.add_argument("--decoder", default="sr", choices=DECODERS)
     parser.add_argument("--beta", type=float, default=None, help="entropy weight (default: the paper's)")
+    parser.add_argument("--centre-pixels", action="store_true",
+                        help="pixels: the CNN subtracts the data's mean image from its inputs (not the paper's)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", default="runs/abstraction", help="output folder")
     args = parser.parse_args(argv)
     if args.task not in suite.TASKS:
         parser.error(f"unknown task {args.task!r}; valid tasks: {', '.join(suite.TASKS)}")
+    if args.centre_pixels and args.obs_type != "pixels":
+        parser.error(f"--centre-pixels needs --obs-type pixels, got --obs-type {args.obs_type}")
     if not args.dataset.endswith(".npz") and args.dataset not in DATASETS:
         parser.error(f"unknown dataset {args.dataset!r}; valid: {', '.join(DATASETS)} or a .npz file")
 
@@ -406,7 +415,8 @@ def main(argv=None) -> int:
                                    "beta": args.beta}.items() if v is not None}
     try:
         config = AbstractionConfig.for_task(args.task, args.obs_type, entropy=args.entropy,
-                                            relaxation=args.relaxation, decoder=args.decoder, **overrides)
+                                            relaxation=args.relaxation, decoder=args.decoder,
+                                            centre_pixels=args.centre_pixels, **overrides)
         if args.dataset.endswith(".npz"):
             data = TransitionDataset.load(args.dataset)
             dataset_name = data.meta["policy"]

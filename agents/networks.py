@@ -61,9 +61,17 @@ class CNNEncoder(nn.Module):
     a CPU. The paper does not give its image architecture.
     """
 
-    def __init__(self, space: spaces.Box, hidden: tuple[int, ...], out_dim: int):
+    def __init__(self, space: spaces.Box, hidden: tuple[int, ...], out_dim: int, centred: bool = False):
         super().__init__()
         height, width, channels = space.shape
+        # centred: subtract `mean_image` (set it from the data with `set_mean_image`) from every input first.
+        # On a 64x64 render the walls and floor, the same in every frame, dominate the normalised features:
+        # the fresh CNN sees every position of the point mass alike (feature cosine 1.000), and even trained
+        # on the room labels it cannot tell them apart; minus the mean image, only what moves is left
+        # (docs/probe_pixels.py, docs/results.md section 6). Off by default: the paper's CNN is not centred.
+        self.centred = centred
+        if centred:
+            self.register_buffer("mean_image", torch.zeros(space.shape, dtype=torch.float32))
         self.conv = nn.Sequential(
             nn.Conv2d(channels, 16, 3, stride=2, padding=1, bias=False), nn.LeakyReLU(),
             nn.Conv2d(16, 32, 3, stride=2, padding=1, bias=False), nn.LeakyReLU(),
@@ -79,8 +87,18 @@ class CNNEncoder(nn.Module):
         self.norm = nn.LayerNorm(n_flat)
         self.head = mlp([n_flat, *hidden, out_dim])
 
+    def set_mean_image(self, images: np.ndarray) -> None:
+        """Sets the image a centred encoder subtracts: the mean of `images` (N, H, W, C)."""
+        if not self.centred:
+            raise ValueError("set_mean_image needs a CNNEncoder built with centred=True")
+        mean = np.mean(images, axis=0, dtype=np.float64)
+        if mean.shape != tuple(self.mean_image.shape):
+            raise ValueError(f"images of shape {mean.shape} for an encoder of {tuple(self.mean_image.shape)} inputs")
+        self.mean_image.copy_(torch.as_tensor(mean, dtype=torch.float32))
+
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        x = x.float().permute(0, 3, 1, 2) / 255.0
+        x = x.float() - self.mean_image if self.centred else x.float()
+        x = x.permute(0, 3, 1, 2) / 255.0
         return self.head(self.norm(self.conv(x)))
 
 
@@ -88,10 +106,14 @@ def is_image_space(space: spaces.Space) -> bool:
     return isinstance(space, spaces.Box) and len(space.shape) == 3 and space.dtype == np.uint8
 
 
-def make_encoder(space: spaces.Space, hidden: tuple[int, ...], out_dim: int) -> nn.Module:
-    """The encoder for an observation space: CNN for uint8 images (H, W, C), MLP for flat Boxes."""
+def make_encoder(space: spaces.Space, hidden: tuple[int, ...], out_dim: int, centred: bool = False) -> nn.Module:
+    """The encoder for an observation space: CNN for uint8 images (H, W, C), MLP for flat Boxes.
+
+    `centred` (images only): the CNN subtracts a mean image from its inputs (see CNNEncoder)."""
     if is_image_space(space):
-        return CNNEncoder(space, hidden, out_dim)
+        return CNNEncoder(space, hidden, out_dim, centred)
+    if centred:
+        raise ValueError(f"centred encoders are for images (uint8 Box (H, W, C)); got observation space {space}")
     if isinstance(space, spaces.Box) and len(space.shape) == 1:
         return MLPEncoder(space, hidden, out_dim)
     raise ValueError(

@@ -140,6 +140,19 @@ pixels() {
     export_sweep $group montage
   done
 }
+# Section 6's probe of the pixels (docs/probe_pixels.py), seeds 0-4: can the CNN see the rooms when it is
+# told them, with and without the data's mean image subtracted, and does DSAA's loss prefer the rooms or
+# the constant? About 2 min a seed on the grid and 11 min a seed on the point mass's renders (one core)
+probe_pixels() {
+  python docs/probe_pixels.py --task fourrooms_grid --seeds 5 --out docs/results/probe_pixels
+  python docs/probe_pixels.py --task fourrooms --steps 50000 --seeds 5 --out docs/results/probe_pixels
+}
+# The reduced-budget pixel runs with the CNN's input centred (--centre-pixels: the data's mean image
+# subtracted), seeds 0-4: about 1 min a run on the grid and 5 to 6 on the 64x64 renders (one core)
+pixels_centred() {
+  python -m eval.abstraction_sweep --group pixels_centred --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
+  export_sweep pixels_centred montage
+}
 # The 64x64 renders at the paper's budget, seed 0: the point mass about 40 min on one core, Arm2D about 60
 pixels_64_paper() {
   python -m eval.abstraction_sweep --group pixels_mujoco_paper --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
@@ -194,8 +207,8 @@ arm10_easy_seed1() {
 }
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
-       arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations pixels pixels_64_paper arm10_poses arm10_easy
-       arm10_easy_beta2 arm10_easy_beta2_seeds3_4 arm10_easy_beta2_seeds0_4 arm10_easy_seed1)
+       arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations pixels probe_pixels pixels_centred pixels_64_paper
+       arm10_poses arm10_easy arm10_easy_beta2 arm10_easy_beta2_seeds3_4 arm10_easy_beta2_seeds0_4 arm10_easy_seed1)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -87,6 +87,17 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     "arm2d_n8": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "8")),
     "arm2d_n8_beta2": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
     "arm10_n8_beta2": ("arm10_easy", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
+    # The reduced-budget pixel runs again with the CNN's input minus the data's mean image (this project's
+    # option, not the paper's): docs/probe_pixels.py found that the uncentred CNN cannot tell the point
+    # mass's positions apart in the renders, even when trained on the room labels
+    "pixels_grid_n4_centred": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels",
+                                                  "--updates", "2000", "--batch-size", "256", "--centre-pixels")),
+    "pixels_fourrooms_n4_centred": ("fourrooms", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels",
+                                                  "--steps", "50000", "--updates", "2000", "--batch-size", "256",
+                                                  "--centre-pixels")),
+    "pixels_arm2d_n16_centred": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "16", "--obs-type", "pixels",
+                                                "--steps", "50000", "--updates", "2000", "--batch-size", "256",
+                                                "--centre-pixels")),
     # The point mass's 64x64 renders at the paper's budget (200k steps, 5k updates of 1024): 37 min on one
     # core of the dev VM (0.44 s an update)
     "pixels_fourrooms_n4_paper": ("fourrooms", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
@@ -104,6 +115,7 @@ GROUPS = {
                           "pixels_grid_n8_paper_beta10"),
     "arm10": ("arm10_n8",),
     "pixels_mujoco": ("pixels_fourrooms_n4", "pixels_arm2d_n16"),
+    "pixels_centred": ("pixels_grid_n4_centred", "pixels_fourrooms_n4_centred", "pixels_arm2d_n16_centred"),
     "pixels_mujoco_paper": ("pixels_fourrooms_n4_paper",),
     "pixels_arm2d_paper": ("pixels_arm2d_n16_paper",),
     "figure5_beta2": ("uniform_n4_beta2", "expert_n8_beta2", "options_n16_beta2", "noisy_n16_beta2"),

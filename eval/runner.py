@@ -13,7 +13,7 @@ import platform
 import subprocess
 import time
 from contextlib import contextmanager
-from dataclasses import asdict, is_dataclass
+from dataclasses import asdict, fields, is_dataclass
 from importlib import metadata
 from pathlib import Path
 
@@ -38,7 +38,19 @@ PACKAGES = ("dsaa-bench", "mujoco", "torch", "dm-control", "gymnasium", "numpy")
 
 
 def config_json(config) -> dict:
-    return json.loads(json.dumps(asdict(config) if is_dataclass(config) else {}, default=str))
+    """The config as JSON: the payload its hash is taken of, and what a run records.
+
+    A field whose metadata says `omit_at_default` is left out while it keeps its default. Such fields were
+    added after results were stored: without them the hash of every earlier config is unchanged, so a store
+    filled before the field existed still resumes (and `eval.run` does not refuse it as another config).
+    """
+    def plain(value):
+        if is_dataclass(value):
+            return {f.name: plain(getattr(value, f.name)) for f in fields(value)
+                    if not (f.metadata.get("omit_at_default") and getattr(value, f.name) == f.default)}
+        return value
+
+    return json.loads(json.dumps(plain(config) if is_dataclass(config) else {}, default=str))
 
 
 def config_hash(payload: dict) -> str:

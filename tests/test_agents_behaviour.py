@@ -88,6 +88,37 @@ def test_pixel_input_learns_a_sensible_abstraction():
     assert metrics["adjusted_rand_index"] > 0.5 and metrics["balance"] > 0.5, metrics
 
 
+def test_a_centred_cnn_subtracts_the_data_mean_image_and_keeps_it_in_its_checkpoint(tmp_path, capsys):
+    from agents.abstraction import AbstractionModel, main
+    from agents.networks import CNNEncoder
+
+    data = collect("fourrooms", "uniform", n_steps=200, seed=0, obs_type="pixels")
+    config = AbstractionConfig.for_task("fourrooms", "pixels", n_updates=2, batch_size=16, centre_pixels=True)
+    model = train_abstraction(data.obs, data.next_obs, data.terminated, data.obs_space, config, seed=0).model
+    np.testing.assert_allclose(model.phi.mean_image.numpy(), data.obs.mean(axis=0), atol=1e-4)
+    plain = CNNEncoder(data.obs_space, config.phi_hidden, config.n_states)  # the same weights, no centring
+    plain.load_state_dict({k: v for k, v in model.phi.state_dict().items() if k != "mean_image"})
+    images = torch.as_tensor(data.obs[:8])
+    with torch.no_grad():
+        torch.testing.assert_close(model.phi(images), plain(images.float() - model.phi.mean_image))
+        assert not torch.allclose(model.phi(images), plain(images))
+    save_checkpoint(model, tmp_path / "centred")
+    loaded = load_checkpoint(tmp_path / "centred")
+    assert loaded.config.centre_pixels
+    np.testing.assert_array_equal(loaded.assign(data.obs), model.assign(data.obs))
+
+    with pytest.raises(ValueError, match="needs a CNNEncoder built with centred=True"):
+        plain.set_mean_image(data.obs)
+    with pytest.raises(ValueError, match=r"images of shape \(64, 64\) for an encoder of \(64, 64, 3\) inputs"):
+        model.phi.set_mean_image(data.obs[..., 0])
+    proprio = collect("fourrooms", "uniform", n_steps=10, seed=0).obs_space
+    with pytest.raises(ValueError, match="centred encoders are for images"):
+        AbstractionModel(proprio, config)
+    with pytest.raises(SystemExit):
+        main(["--task", "fourrooms", "--centre-pixels", "--out", str(tmp_path / "refused")])
+    assert "--centre-pixels needs --obs-type pixels, got --obs-type proprio" in capsys.readouterr().err
+
+
 @pytest.fixture(scope="module")
 def agent(uniform_data):
     config = DSAAConfig.for_task("fourrooms_grid")

@@ -18,7 +18,7 @@ import eval.run as eval_run
 from eval import leaderboard
 from eval.metrics import (bootstrap_mean_interval, diffusion_time, exact_diffusion_time, probability_of_improvement,
                           summarize)
-from eval.presets import Budget, goal_tasks, scaled_config
+from eval.presets import Budget, budget, goal_tasks, scaled_config
 from eval.store import ResultsStore, RunKey, StoreError
 
 TINY = Budget(reward_free_steps=3000, n_seeds=1, n_tasks=2, n_episodes=3, episode_steps=40, training_scale=0.01)
@@ -214,6 +214,23 @@ def test_a_bad_override_is_a_clear_error_before_any_run(text, message, capsys):
     with pytest.raises(SystemExit):
         eval_run.parse_args(["--task", "arm2d_hard", "--set", text])
     assert message in capsys.readouterr().err
+
+
+def test_a_field_added_at_its_default_keeps_the_config_hashes_of_stored_runs(tmp_path):
+    """DSAA's config hashes as computed before `centre_pixels` existed (commit e54e3b9): stores filled then
+    still resume. A default changed on purpose changes a hash too: then update these, and say so."""
+    from eval import overrides, runner
+
+    before = {"fourrooms_grid": "c9e6b0fdab3a", "arm2d_hard": "8771d3a17895"}
+    for task, digest in before.items():
+        spec, = runner.make_specs(task, ["dsaa"], [0], "fair", "paper", budget(task, "paper", "fair"), str(tmp_path),
+                                  False)
+        assert spec["config_hash"] == digest and "centre_pixels" not in spec["config"]["abstraction"], task
+    centred, = runner.make_specs("fourrooms_grid", ["dsaa"], [0], "fair", "paper",
+                                 budget("fourrooms_grid", "paper", "fair"), str(tmp_path), False,
+                                 [overrides.parse("dsaa.abstraction.centre_pixels=true", ("dsaa",))])
+    assert centred["config"]["abstraction"]["centre_pixels"] is True
+    assert centred["config_hash"] != before["fourrooms_grid"]
 
 
 def test_an_override_changes_the_config_hash_and_reaches_the_run(tmp_path, monkeypatch):

@@ -129,18 +129,49 @@ def test_arm_points_follow_the_links_from_the_base_to_the_fingertip(task):
         env.arm_points([0.0])
 
 
+def _docs_script(name: str):
+    """A script of docs/ (not a package) loaded as a module."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(name, ROOT / "docs" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_probe_pixels_tells_whether_the_cnn_can_see_the_rooms_and_which_abstraction_the_loss_prefers(tmp_path,
+                                                                                                      capsys):
+    """docs/probe_pixels.py on a small grid budget: the fresh CNN tells the cells apart, trained on the room
+    labels it finds the rooms exactly, and DSAA's loss still scores the constant abstraction (Gumbel noise,
+    a uniform marginal) below the rooms, whose SR error is higher."""
+    probe = _docs_script("probe_pixels")
+    assert probe.main(["--task", "fourrooms_grid", "--steps", "20000", "--updates", "300", "--seeds", "1",
+                       "--out", str(tmp_path)]) == 0
+    with open(tmp_path / "fourrooms_grid.csv") as handle:
+        rows = list(csv.DictReader(handle))
+    assert len(rows) == 1 and tuple(rows[0]) == probe.FIELDS
+    row = {k: float(v) for k, v in rows[0].items() if k != "task"}
+    assert row["seed"] == 0 and row["updates"] == 300 and row["beta"] == 2.0
+    assert row["init_feature_similarity"] < 0.5 and row["init_logit_std"] > 0.01
+    assert row["probe_ari"] == 1.0 and row["probe_balance"] > 0.95
+    assert abs(row["constant_negentropy"] + np.log(4)) < 0.01  # the noise's batch marginal is nearly uniform
+    assert row["rooms_sr_error"] > 2 * row["constant_sr_error"] and row["constant_loss"] < row["rooms_loss"]
+    for field in ("rooms", "constant"):
+        assert row[f"{field}_loss"] == pytest.approx(row[f"{field}_sr_error"] + 2.0 * row[f"{field}_negentropy"])
+    assert "| seed | init_feature_similarity |" in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        probe.main(["--seeds", "0"])
+    assert "--seeds must be at least 1, got 0" in capsys.readouterr().err
+
+
 @pytest.mark.slow
 def test_check_iterations_compares_a_rerun_with_the_committed_iterations(monkeypatch, capsys):
     """docs/check_iterations.py on a tiny budget: it cannot match the paper-budget run, and must say so."""
-    import importlib.util
-
     import agents.abstraction
     import agents.dsaa
     from eval import presets
 
-    spec = importlib.util.spec_from_file_location("check_iterations", ROOT / "docs" / "check_iterations.py")
-    check = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(check)
+    check = _docs_script("check_iterations")
     tiny = presets.Budget(2000, 1, 1, 1, 100, training_scale=0.01, exploration_iterations=2)
     monkeypatch.setattr(presets, "budget", lambda task, preset, protocol: tiny)
     entropy, train = agents.abstraction.negative_entropy, agents.dsaa.train_abstraction
@@ -380,6 +411,135 @@ def test_pixel_sentences_match_the_committed_per_seed_runs():
         assert len(seeds) == n, config
 
 
+def _per_seed_runs(group: str) -> list[dict]:
+    with open(ROOT / "docs" / "results" / group / f"{group}_per_seed.csv") as handle:
+        return [{k: (v if k == "config" else float(v) if v else None) for k, v in row.items()}
+                for row in csv.DictReader(handle)]
+
+
+def test_figure5_sentences_match_the_committed_per_seed_runs():
+    """Section 2's per-seed statements with the paper's beta 10: which seeds find the rooms, how many of the
+    N = 8 and 16 runs collapse, and which run is the best of those."""
+    report = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    runs = _per_seed_runs("figure5")
+    uniform = [run for run in runs if run["config"] == "uniform_n4"]
+    missed = [run for run in uniform if run["adjusted_rand_index"] < 0.999]
+    assert len(missed) == 1
+    assert (f"**(a) reproduces**: on {len(uniform) - 1} of {len(uniform)} seeds the abstraction is exactly the four "
+            f"rooms") in report
+    assert f"On seed {missed[0]['seed']:.0f}, two abstract states split" in report
+    assert f"(ARI {missed[0]['adjusted_rand_index']:.2f})" in report
+    larger = [run for run in runs if run["config"] != "uniform_n4"]
+    near_zero = sum(round(run["balance"], 2) <= 0.01 for run in larger)
+    assert (f"(balance 0.00 or 0.01 on {near_zero} of the {len(larger)} runs, and under 0.3 on "
+            f"{sum(run['balance'] < 0.3 for run in larger)})") in report
+    best = max(larger, key=lambda run: run["balance"])
+    assert (f"The best seed here, {best['config'].split('_')[0]} seed {best['seed']:.0f} (balance "
+            f"{best['balance']:.2f}, purity {best['room_purity']:.2f})") in report
+
+
+def test_figure5_beta2_sentences_match_the_committed_per_seed_runs():
+    """Section 2's per-seed statements with beta 2: (b) collapses on no seed, (d) refines the rooms on some
+    seeds and ignores the noise there, and the count of runs that give the paper's pictures."""
+    report = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    runs = _per_seed_runs("figure5_beta2")
+    of = lambda config: [run for run in runs if run["config"] == config]  # noqa: E731
+    expert = [run["balance"] for run in of("expert_n8_beta2")]
+    assert f"No seed collapses (balance {min(expert):.2f} to {max(expert):.2f})" in report
+    noisy = of("noisy_n16_beta2")
+    refine = [run for run in noisy if run["room_purity"] == 1.0]
+    invariance = [100 * run["noise_invariance"] for run in refine]
+    seeds = lambda kept: _listed(int(run["seed"]) for run in kept)  # noqa: E731
+    assert (f"Seeds {seeds(refine)} refine the rooms (purity 1.00) and give {min(invariance):.0f} to "
+            f"{max(invariance):.0f}% of the cells the same abstract state") in report
+    rest = [run for run in noisy if run not in refine]
+    balances = _listed(format(run["balance"], ".2f") for run in rest)
+    assert f"Seeds {seeds(rest)} still collapse, fully or in part (balance {balances})" in report
+    rooms = sum(run["adjusted_rand_index"] > 0.999 for run in of("uniform_n4_beta2"))
+    paper_like = rooms + len(of("expert_n8_beta2")) + len(of("options_n16_beta2")) + len(refine)
+    assert f"So Figure 5 reproduces with beta 2 on {paper_like} of its {len(runs)} runs" in report
+
+
+def test_centred_pixel_sentences_match_the_committed_per_seed_runs():
+    """Section 6's statements on DSAA with the mean image subtracted, against the runs without it."""
+    report = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    runs = _per_seed_runs("pixels_centred")
+    of = lambda config: [run for run in runs if run["config"] == config]  # noqa: E731
+    span = lambda values, digits=2: f"{min(values):.{digits}f} to {max(values):.{digits}f}"  # noqa: E731
+    mass = of("pixels_fourrooms_n4_centred")
+    assert all(run["balance"] >= COLLAPSED and run["adjusted_rand_index"] < 0.999 for run in mass)
+    assert (f"the point mass collapses on none of its {len(mass)} seeds (balance "
+            f"{span([run['balance'] for run in mass])}), but finds the rooms on none either (ARI "
+            f"{span([run['adjusted_rand_index'] for run in mass])}, purity "
+            f"{span([run['room_purity'] for run in mass])})") in report
+    grid = of("pixels_grid_n4_centred")
+    found, n = _kept_seeds("pixels_grid", "pixels_grid_n4", lambda run: run["adjusted_rand_index"] > 0.999)
+    assert (f"finds them on {sum(run['adjusted_rand_index'] > 0.999 for run in grid)} of {len(grid)} seeds (ARI "
+            f"{span([run['adjusted_rand_index'] for run in grid])}), against {len(found)} of {n} uncentred") in report
+    arm = of("pixels_arm2d_n16_centred")
+    collapsed = [int(run["seed"]) for run in arm if run["balance"] < COLLAPSED]
+    assert (f"the arm still collapses on {len(collapsed)} of {len(arm)} seeds ({_listed(collapsed)}; balance under "
+            f"{COLLAPSED})") in report
+    with open(ROOT / "docs" / "results" / "probe_pixels" / "fourrooms.csv") as handle:
+        probe = [{k: float(v) for k, v in row.items() if k != "task"} for row in csv.DictReader(handle)]
+    blind = sum(row["probe_ari"] < 0.005 for row in probe)
+    summary = next(line for line in report.split("| 6 | ")[1:] if line.startswith("Appendix A.5"))
+    assert (f"cannot tell the point mass's rooms apart (ARI 0 on {blind} of {len(probe)} seeds), and with the "
+            f"mean image subtracted it can (ARI 1)") in summary and all(row["centred_ari"] == 1 for row in probe)
+    assert (f"collapses on none of the point mass's {len(mass)} seeds but finds no rooms, and still collapses on "
+            f"the arm on {len(collapsed)} of {len(arm)}") in summary
+
+
+# section 6's probe table: (row label, the docs/probe_pixels.py field, digits)
+PROBE_TABLE = (
+    ("fresh phi: cosine similarity of two cells' features", "init_feature_similarity", 3),
+    ("fresh phi: std of its logits across cells", "init_logit_std", 3),
+    ("phi trained on the room labels: accuracy on its data", "probe_accuracy", 2),
+    ("phi trained on the room labels: ARI against the rooms", "probe_ari", 2),
+    ("minus the mean image, fresh phi: cosine similarity", "centred_feature_similarity", 3),
+    ("minus the mean image, trained on the room labels: accuracy", "centred_accuracy", 2),
+    ("minus the mean image, trained on the room labels: ARI", "centred_ari", 2),
+    ("DSAA's loss (beta 2), the true rooms: SR error", "rooms_sr_error", 2),
+    ("DSAA's loss (beta 2), the true rooms: loss", "rooms_loss", 2),
+    ("DSAA's loss (beta 2), constant (Gumbel noise): SR error", "constant_sr_error", 2),
+    ("DSAA's loss (beta 2), constant (Gumbel noise): loss", "constant_loss", 2),
+)
+
+
+def _probe_cell(task: str, field: str, digits: int) -> str:
+    """'mean ± std' over the seeds of docs/results/probe_pixels/TASK.csv, as the sweeps' tables print it."""
+    with open(ROOT / "docs" / "results" / "probe_pixels" / f"{task}.csv") as handle:
+        values = np.array([float(row[field]) for row in csv.DictReader(handle)])
+    return f"{round(values.mean(), digits) + 0.0:.{digits}f} ± {values.std():.{digits}f}"
+
+
+def test_probe_table_in_the_report_matches_the_committed_probe():
+    """Section 6's probe table: every cell is the mean ± std of the committed probe's seeds, grid then renders;
+    and the runs have the settings the report says (seeds 0-4; 200k grid steps and 50k renders; 2k x 256)."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    for label, field, digits in PROBE_TABLE:
+        cells = [_probe_cell(task, field, digits) for task in ("fourrooms_grid", "fourrooms")]
+        row = f"| {label} | {cells[0]} | {cells[1]} |"
+        assert row in report, row
+    runs = {}
+    for task, steps in (("fourrooms_grid", 200_000), ("fourrooms", 50_000)):
+        with open(ROOT / "docs" / "results" / "probe_pixels" / f"{task}.csv") as handle:
+            runs[task] = [{k: float(v) for k, v in row.items() if k != "task"} for row in csv.DictReader(handle)]
+        assert [row["seed"] for row in runs[task]] == list(range(5)), task
+        assert {(r["steps"], r["updates"], r["batch_size"], r["beta"]) for r in runs[task]} == {(steps, 2000, 256, 2)}
+    text = " ".join(report.split())
+    renders = runs["fourrooms"]
+    blind = [row for row in renders if row["probe_ari"] < 0.005]
+    accuracy = [row["probe_accuracy"] for row in renders]
+    assert (f"puts every cell in one room (ARI 0.00 on {len(blind)} of {len(renders)} seeds) and gets "
+            f"{min(accuracy):.2f} to {max(accuracy):.2f} of its own training samples right") in text
+    assert all(row["probe_balance"] == 0 for row in blind)  # "every cell in one room"
+    assert all(row["centred_ari"] == 1 for rows in runs.values() for row in rows)  # "exactly on every seed"
+    assert all(row["constant_loss"] < row["rooms_loss"] for rows in runs.values() for row in rows)
+    assert (f"(-{-np.mean([r['constant_loss'] for r in renders]):.2f} against "
+            f"-{-np.mean([r['rooms_loss'] for r in renders]):.2f})") in text
+
+
 # the exported columns of an abstraction sweep's table (eval.abstraction_sweep.write_tables)
 SWEEP_COLUMNS = ("config", "seeds", "ari", "recovered", "purity", "balance", "data_balance", "noise", "edges",
                  "seconds")
@@ -390,7 +550,8 @@ SWEEP_COLUMNS = ("config", "seeds", "ari", "recovered", "purity", "balance", "da
     ("figure5_beta2", 2, ("ari", "recovered", "purity", "balance", "noise", "edges")),
     ("arms_entropy_weight", 4, ("balance", "data_balance", "edges")),
     *[(group, 6, ("seeds", "ari", "recovered", "purity", "balance", "edges", "seconds"))
-      for group in ("pixels_grid", "pixels_grid_paper", "pixels_mujoco", "pixels_mujoco_paper", "pixels_arm2d_paper")],
+      for group in ("pixels_grid", "pixels_grid_paper", "pixels_mujoco", "pixels_mujoco_paper", "pixels_arm2d_paper",
+                    "pixels_centred")],
 ])
 def test_sweep_tables_in_the_report_match_the_committed_exports(group, section, columns):
     """The report section's rows for a sweep group end with the sweep's exported cells, one per configuration."""
