@@ -490,6 +490,30 @@ def test_centred_pixel_sentences_match_the_committed_per_seed_runs():
             f"the arm on {len(collapsed)} of {len(arm)}") in summary
 
 
+def test_ablation_sentences_match_the_committed_per_seed_runs():
+    """Section 4's per-seed statements: per-sample entropy's collapses, the D-VAE's one inexact seed,
+    softmax beta 100's vanishing SR error, and beta 2's refinements at N = 8 and 16."""
+    report = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    runs = _per_seed_runs("ablations")
+    of = lambda config, group=runs: [run for run in group if run["config"] == config]  # noqa: E731
+    one_state = sum(run["balance"] == 0 for run in of("per_sample_entropy"))
+    assert f"{one_state} of {len(of('per_sample_entropy'))} seeds end with one abstract state" in report
+    inexact = [run for run in of("reconstruction") if run["adjusted_rand_index"] < 0.999]
+    assert len(inexact) == 1
+    assert (f"(exactly on {len(of('reconstruction')) - 1} of {len(of('reconstruction'))} seeds; seed "
+            f"{inexact[0]['seed']:.0f} misses by ARI {inexact[0]['adjusted_rand_index']:.2f})") in report
+    assert all(round(run["final_sr_loss"], 2) == 0 for run in of("softmax_beta100"))  # "falls to 0.00"
+    assert "the SR error falls to 0.00" in report
+    weight = _per_seed_runs("entropy_weight")
+    refined = of("uniform_n8_beta2", weight) + of("uniform_n16_beta2", weight)
+    assert all(run["room_purity"] == 1 and run["empty_states"] == 0 for run in refined)
+    balances = [run["balance"] for run in refined]
+    assert (f"N=8 and N=16 use every abstract state (balance {min(balances):.2f} to {max(balances):.2f} on every "
+            f"seed) and refine the rooms on every seed") in report
+    errors = [run["final_sr_loss"] for run in of("uniform_n8_beta2", weight)]
+    assert f"these refinements' SR error ({min(errors):.1f} to {max(errors):.1f} at N=8)" in report
+
+
 # section 6's probe table: (row label, the docs/probe_pixels.py field, digits)
 PROBE_TABLE = (
     ("fresh phi: cosine similarity of two cells' features", "init_feature_similarity", 3),
