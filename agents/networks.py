@@ -66,7 +66,7 @@ class CNNEncoder(nn.Module):
         height, width, channels = space.shape
         # centred: subtract `mean_image` (set it from the data with `set_mean_image`) from every input first.
         # On a 64x64 render the walls and floor, the same in every frame, dominate the normalised features:
-        # the fresh CNN sees every position of the point mass alike (feature cosine 1.000), and even trained
+        # the fresh CNN sees every position of the point mass alike (feature cosine 0.999), and even trained
         # on the room labels it cannot tell them apart; minus the mean image, only what moves is left
         # (docs/probe_pixels.py, docs/results.md section 6). Off by default: the paper's CNN is not centred.
         self.centred = centred
