@@ -17,8 +17,9 @@ unless told otherwise), and:
    classify the room of each sample (doors left out) with a cross-entropy loss. Its accuracy on the
    training samples and the ARI of its argmax against the rooms on every free cell say whether this CNN
    can see the rooms at this budget when it is told them;
-3. does the same on the images minus the dataset's mean image (the same network, the same draws): the
-   walls and floor, identical in every render, are then zero, and only what moves is left;
+3. does the same with the images minus the dataset's mean image (the same network and draws, built as
+   `--centre-pixels` builds it): the walls and floor, identical in every render, are then zero, and
+   only what moves is left;
 4. scores two abstractions of the data under DSAA's loss, L = SR TD error + beta * marginal negentropy:
    the true rooms (each sample's room, a door counted in its first neighbouring room, as one-hot logits
    of 20) and constant logits (Gumbel noise alone, which is what a collapsed phi is). psi is trained as in
@@ -35,6 +36,7 @@ import argparse
 import csv
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -61,9 +63,9 @@ def feature_similarity(phi, images: torch.Tensor) -> float:
 
 
 def train_room_classifier(phi, images: torch.Tensor, rooms: torch.Tensor, updates: int, batch_size: int, lr: float,
-                          seed: int, offset: torch.Tensor | None = None) -> float:
-    """Cross-entropy training of phi's logits on the room labels, with DSAA's optimizer and batch draws;
-    `offset` (an image) is subtracted from every input first. Returns the training seconds."""
+                          seed: int) -> float:
+    """Cross-entropy training of phi's logits on the room labels, with DSAA's optimizer and batch draws.
+    Returns the training seconds."""
     from agents.networks import flush_denormals
 
     generator = torch.Generator().manual_seed(seed)
@@ -72,32 +74,20 @@ def train_room_classifier(phi, images: torch.Tensor, rooms: torch.Tensor, update
     with flush_denormals():  # as train_abstraction does for every CNN
         for _ in range(updates):
             index = torch.randint(len(images), (batch_size,), generator=generator)
-            logits = phi(_shifted(images[index], offset))
-            loss = nn.functional.cross_entropy(logits, rooms[index])
+            loss = nn.functional.cross_entropy(phi(images[index]), rooms[index])
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             optimizer.step()
     return time.perf_counter() - start
 
 
-def _shifted(images: torch.Tensor, offset: torch.Tensor | None) -> torch.Tensor:
-    # the CNN divides its input by 255 after a cast to float, so a float image minus the mean image goes in as is
-    return images if offset is None else images.float() - offset
-
-
-def _predict(phi, images: np.ndarray, offset: torch.Tensor | None, batch_size: int = 4096) -> torch.Tensor:
-    with torch.no_grad():
-        return torch.cat([phi(_shifted(torch.as_tensor(images[i:i + batch_size]), offset))
-                          for i in range(0, len(images), batch_size)])
-
-
-def classifier_scores(phi, data_images, data_rooms, points, offset, n_states: int) -> dict:
+def classifier_scores(phi, data_images: np.ndarray, data_rooms: np.ndarray, points, n_states: int) -> dict:
     """Accuracy on the training samples (doors left out) and the metrics of the argmax on every free cell."""
     from agents.abstraction import abstraction_metrics
+    from agents.networks import predict
 
-    accuracy = float((_predict(phi, data_images, offset).argmax(dim=-1).numpy() == data_rooms).mean())
-    labels = _predict(phi, points["obs"], offset).argmax(dim=-1).numpy()
-    metrics = abstraction_metrics(labels, n_states, points["rooms"])
+    accuracy = float((predict(phi, data_images).argmax(axis=-1) == data_rooms).mean())
+    metrics = abstraction_metrics(predict(phi, points["obs"]).argmax(axis=-1), n_states, points["rooms"])
     return {"accuracy": accuracy, "ari": metrics["adjusted_rand_index"], "balance": metrics["balance"]}
 
 
@@ -158,29 +148,30 @@ def probe_seed(task: str, seed: int, steps: int, updates: int, batch_size: int) 
     points = evaluation_points(env, task, "uniform")
     rooms = np.array([layout.room_of(tuple(cell)) for cell in data.cells])
     in_room = rooms >= 0
-    images, labels = torch.as_tensor(data.obs[in_room]), torch.as_tensor(rooms[in_room])
-    mean_image = torch.as_tensor(data.obs.mean(axis=0, dtype=np.float64), dtype=torch.float32)
+    room_obs, room_labels = data.obs[in_room], rooms[in_room]
+    images, labels = torch.as_tensor(room_obs), torch.as_tensor(room_labels)
     row = {"task": task, "seed": seed, "steps": steps, "updates": updates, "batch_size": batch_size,
            "beta": config.beta}
 
-    def fresh_phi():  # phi's initial weights exactly as in the sweep's DSAA run of this seed
+    def fresh_phi(centred: bool):  # phi's initial weights exactly as in the sweep's DSAA run of this seed
         with seeded(seed):
-            return AbstractionModel(data.obs_space, config).phi
+            return AbstractionModel(data.obs_space, replace(config, centre_pixels=centred)).phi
 
-    phi = fresh_phi()
+    phi = fresh_phi(centred=False)
     cells = torch.as_tensor(points["obs"])
     row["init_feature_similarity"] = feature_similarity(phi, cells)
     with torch.no_grad():
         row["init_logit_std"] = float(phi(cells).std(dim=0).mean())
     row["probe_seconds"] = train_room_classifier(phi, images, labels, updates, batch_size, config.lr, seed)
-    row.update({f"probe_{k}": v for k, v in
-                classifier_scores(phi, data.obs[in_room], rooms[in_room], points, None, config.n_states).items()})
+    row.update({f"probe_{k}": v for k, v in classifier_scores(phi, room_obs, room_labels, points,
+                                                               config.n_states).items()})
 
-    phi = fresh_phi()
-    row["centred_feature_similarity"] = feature_similarity(phi, cells.float() - mean_image)
-    train_room_classifier(phi, images, labels, updates, batch_size, config.lr, seed, offset=mean_image)
-    row.update({f"centred_{k}": v for k, v in
-                classifier_scores(phi, data.obs[in_room], rooms[in_room], points, mean_image, config.n_states).items()})
+    phi = fresh_phi(centred=True)  # the shipped --centre-pixels encoder: it subtracts the data's mean image
+    phi.set_mean_image(data.obs)
+    row["centred_feature_similarity"] = feature_similarity(phi, cells.float() - phi.mean_image)
+    train_room_classifier(phi, images, labels, updates, batch_size, config.lr, seed)
+    row.update({f"centred_{k}": v for k, v in classifier_scores(phi, room_obs, room_labels, points,
+                                                                 config.n_states).items()})
 
     terminated = torch.as_tensor(data.terminated, dtype=torch.float32)
     one_hot = torch.eye(config.n_states) * ONE_HOT_LOGIT
