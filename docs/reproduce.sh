@@ -205,10 +205,30 @@ arm10_easy_seed1() {
     --out $RUNS/arm10_easy_seed1 --workers "$WORKERS"
   export_leaderboard arm10_easy_seed1
 }
+# DSAA with the paper's beta 25 on arm10_easy, seeds 2-4: about 45 min a seed on one core; then the pool
+arm10_easy_seeds2_4() {
+  python -m eval.run --task arm10_easy --preset paper --first-seed 2 --seeds "${SEEDS:-3}" --methods dsaa \
+    --out $RUNS/arm10_easy_seeds2_4 --workers "$WORKERS"
+  export_leaderboard arm10_easy_seeds2_4
+  arm10_easy_seeds0_4
+}
+# The paper's DSAA (beta 25, seeds 0-4 from the three steps above) against soft Q's seeds 0-4, which ran in
+# the beta-2 steps (soft Q has no beta; `:soft_q` leaves out their beta-2 DSAA), from the committed exports
+arm10_easy_seeds0_4() {
+  local out=docs/results/arm10_easy_seeds0_4
+  python -m eval.leaderboard --exports docs/results/arm10_easy:dsaa docs/results/arm10_easy_seed1 \
+    docs/results/arm10_easy_seeds2_4 \
+    docs/results/arm10_easy_beta2:soft_q docs/results/arm10_easy_beta2_seeds3_4:soft_q \
+    --out $RUNS/arm10_easy_seeds0_4
+  mkdir -p $out
+  cp $RUNS/arm10_easy_seeds0_4/{leaderboard.md,leaderboard.csv,improvements.csv} $out/
+  cp $RUNS/arm10_easy_seeds0_4/returns.png docs/img/results/arm10_easy_seeds0_4_returns.png
+}
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
        arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations pixels probe_pixels pixels_centred pixels_64_paper
-       arm10_poses arm10_easy arm10_easy_beta2 arm10_easy_beta2_seeds3_4 arm10_easy_beta2_seeds0_4 arm10_easy_seed1)
+       arm10_poses arm10_easy arm10_easy_beta2 arm10_easy_beta2_seeds3_4 arm10_easy_beta2_seeds0_4 arm10_easy_seed1
+       arm10_easy_seeds2_4 arm10_easy_seeds0_4)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -27,7 +27,7 @@ import numpy as np
 
 from agents.registry import METHODS
 from eval.metrics import bootstrap_mean_interval, probability_of_improvement, summarize
-from eval.pooling import load_store, overrides_line, pooled_runs
+from eval.pooling import load_store, overrides_line, pooled_runs, split_source
 
 IMPROVEMENT_CAPTION = ("Probability that a DSAA run does better than a baseline run, ties counting half (rliable): "
                        "diffusion_time, in fewer episodes; mean_return, with a higher mean return per episode.")
@@ -342,9 +342,11 @@ def main(argv=None) -> int:
                                      description="Rebuild the leaderboard files from a results store, or from "
                                                  "several pooled (eval/pooling.py).")
     parser.add_argument("--runs", nargs="+", default=None, metavar="DIR",
-                        help="the --out folders of eval.run whose stores to export (default: runs)")
+                        help="the --out folders of eval.run whose stores to export (default: runs); "
+                             "DIR:METHOD[,METHOD...] takes only those methods' runs")
     parser.add_argument("--exports", nargs="+", default=[], metavar="DIR",
-                        help="export folders of a reward task (per_episode.csv, leaderboard.md) to pool with them")
+                        help="export folders of a reward task (per_episode.csv, leaderboard.md) to pool with them; "
+                             "DIR:METHOD[,METHOD...] takes only those methods' runs")
     parser.add_argument("--out", default=None,
                         help="where to write (default: the one --runs folder; required to pool several sources)")
     args = parser.parse_args(argv)
@@ -353,7 +355,11 @@ def main(argv=None) -> int:
         if len(stores) != 1 or args.exports:
             parser.error(f"--out is needed to pool {len(stores) + len(args.exports)} sources "
                          f"({', '.join(stores + args.exports)})")
-        args.out = stores[0]
+        folder, methods = split_source(stores[0])
+        if methods is not None:
+            parser.error(f"--out is needed to export a selection of methods ({stores[0]}): it would go "
+                         f"into {folder}, over the whole store's export")
+        args.out = folder
     try:
         runs = pooled_runs(stores, args.exports)
     except ValueError as error:

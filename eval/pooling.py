@@ -8,6 +8,10 @@ An export holds what the reward tasks' leaderboard is computed from, so pooling 
 files as pooling the store it came from (tests/test_eval.py checks this); goal tasks' exports hold only
 the per-goal scores, so they are refused: pool their stores.
 
+A source written `DIR:METHOD[,METHOD...]` gives only those methods' runs, for a source that also holds
+runs the pool must not take: e.g. the soft-Q seeds of a store whose DSAA ran with other `--set` overrides
+(`--exports docs/results/arm10_easy_beta2:soft_q`). A folder whose own name has a colon is taken whole.
+
 A pool must be one sweep: a run (task, protocol, preset, method, seed) found twice is an error, and so is
 a method whose runs differ in their `--set` overrides or, between stores, in their config hash. An export
 keeps the overrides (in its leaderboard.md) but not the config hash, so a change of the defaults between
@@ -125,8 +129,32 @@ def check_one_sweep(runs: list[dict]) -> None:
         seen[key] = run["source"]
 
 
+def split_source(source: str) -> tuple[str, list[str] | None]:
+    """`DIR` -> (DIR, None); `DIR:METHOD[,METHOD...]` -> (DIR, the methods), unless DIR:... is itself a folder."""
+    folder, _, names = source.rpartition(":")
+    if not folder or Path(source).exists():
+        return source, None
+    return folder, [name for name in names.split(",") if name]
+
+
+def _selected(source: str, load) -> list[dict]:
+    """The runs of one source, `DIR` or `DIR:METHOD[,METHOD...]` (see the module docstring)."""
+    folder, methods = split_source(source)
+    if methods is None:
+        return load(folder)
+    runs = load(folder)
+    held = sorted({run["method"] for run in runs})
+    if not methods:
+        raise ValueError(f"{source} names no method after the colon; {folder} holds {', '.join(held) or 'no runs'}")
+    missing = [name for name in methods if name not in held]
+    if missing:
+        raise ValueError(f"{source}: {folder} has no runs of {', '.join(map(repr, missing))}; it holds "
+                         f"{', '.join(held) or 'no runs'}")
+    return [run for run in runs if run["method"] in methods]
+
+
 def pooled_runs(stores=(), exports=()) -> list[dict]:
-    runs = [run for directory in stores for run in load_store(directory)]
-    runs += [run for folder in exports for run in load_export(folder)]
+    runs = [run for source in stores for run in _selected(source, load_store)]
+    runs += [run for source in exports for run in _selected(source, load_export)]
     check_one_sweep(runs)
     return runs

@@ -139,10 +139,16 @@ def main(argv=None) -> int:
     start = time.perf_counter()
     bar = tqdm(total=len(todo), desc="runs", unit="run", disable=None)
 
+    finished = []
+
     def on_result(spec, record):
         store.put(keys[id(spec)], record)
+        finished.append(spec)
         bar.update()
-        bar.set_postfix_str(f"{spec['method']} seed {spec['seed']} ({record['wall_seconds']:.0f} s)")
+        done = f"{spec['method']} seed {spec['seed']} ({record['wall_seconds']:.0f} s)"
+        bar.set_postfix_str(done)
+        if bar.disable:  # no terminal (a log file, CI): one line per finished run instead of the bar
+            print(f"  done {len(finished)} of {len(todo)}: {done}", flush=True)
 
     def run_bar(spec):
         total = len(spec["tasks"]) if is_goal_task(args.task) else 1

@@ -283,7 +283,9 @@ def test_first_seed_runs_the_seeds_from_k_and_the_pool_of_both_stores_equals_one
     run("first", "--seeds", "1")
     run("later", "--seeds", "2", "--first-seed", "1")
     run("whole", "--seeds", "3")
-    assert "seeds 1-2" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "seeds 1-2" in out
+    assert "  done 2 of 2: random seed 2 (" in out and "  done 3 of 3: random seed 2 (" in out  # no terminal: lines
     assert [r["seed"] for r in ResultsStore(tmp_path / "later").runs()] == [1, 2]
     assert leaderboard.main(["--runs", str(tmp_path / "first"), str(tmp_path / "later"),
                              "--out", str(tmp_path / "pool")]) == 0
@@ -382,13 +384,14 @@ def test_leaderboard_cli_rebuilds_from_the_store(tmp_path, capsys):
     assert "no results store" in capsys.readouterr().err
 
 
-def _put_arm_run(store, method: str, seed: int, returns: list[float]) -> None:
+def _put_arm_run(store, method: str, seed: int, returns: list[float], overrides=()) -> None:
     first = 2000 if any(returns) else None
     store.put(RunKey("arm2d_hard", "fair", "quick", method, seed, "h"),
               {**RECORD, "metrics": {"return": returns, "final_return": returns[-1], "steps_to_first_success": first},
                "episodes": [[{"env_steps": 1000 * (i + 1), "episode_return": r, "success": r > 0,
                               "options_run": 3 + i, "option_successes": i} for i, r in enumerate(returns)]],
-               "provenance": {"pretrain": {"iterations": [{"iteration": 1, "balance": 0.25},
+               "provenance": {"overrides": list(overrides),
+                              "pretrain": {"iterations": [{"iteration": 1, "balance": 0.25},
                                                           {"iteration": 0, "balance": 0.5}]}}})
 
 
@@ -480,6 +483,44 @@ def test_a_pool_refuses_a_run_twice_and_a_method_with_two_configs(tmp_path, caps
     assert "--out is needed to pool 2 sources" in capsys.readouterr().err
     assert leaderboard.main(["--exports", str(tmp_path / "a"), "--runs", str(tmp_path / "c"),
                              "--out", str(tmp_path / "ok")]) == 0  # one config hash: an export has none
+
+
+def test_a_source_can_give_only_some_methods_to_the_pool(tmp_path, capsys):
+    """`DIR:soft_q` takes a store's soft-Q runs without its DSAA runs of another config: the pool of DSAA from
+    one store and soft Q from another is the leaderboard of one store holding just those runs."""
+    beta2 = ResultsStore(tmp_path / "beta2")
+    _put_arm_run(beta2, "dsaa", 0, [0.0, 50.0, 0.0], overrides=["dsaa.abstraction.beta=2"])
+    _put_arm_run(beta2, "soft_q", 0, [0.0, 12.5, 0.0])
+    _put_arm_run(beta2, "soft_q", 1, [0.0, 0.0, 0.0])
+    beta2.close()
+    default, whole = ResultsStore(tmp_path / "default"), ResultsStore(tmp_path / "whole")
+    for store in (default, whole):
+        _put_arm_run(store, "dsaa", 0, [0.0, 300.0, 0.0])
+    for seed, returns in enumerate(([0.0, 12.5, 0.0], [0.0, 0.0, 0.0])):
+        _put_arm_run(whole, "soft_q", seed, returns)
+    default.close(), whole.close()
+    for folder in ("beta2", "default", "whole"):
+        leaderboard.build(tmp_path / folder)
+    with pytest.raises(SystemExit):  # the whole beta-2 store: its DSAA has other overrides
+        leaderboard.main(["--exports", str(tmp_path / "default"), str(tmp_path / "beta2"),
+                          "--out", str(tmp_path / "x")])
+    assert "different --set overrides" in capsys.readouterr().err
+    for sources in (["--exports", f"{tmp_path / 'default'}", f"{tmp_path / 'beta2'}:soft_q"],
+                    ["--runs", f"{tmp_path / 'beta2'}:soft_q", "--exports", f"{tmp_path / 'default'}:dsaa"],
+                    ["--exports", f"{tmp_path / 'whole'}:soft_q,dsaa"]):
+        assert leaderboard.main([*sources, "--out", str(tmp_path / "pool")]) == 0
+        for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv", "per_episode.csv"):
+            assert (tmp_path / "pool" / name).read_text() == (tmp_path / "whole" / name).read_text(), (sources, name)
+    for source, message in ((f"{tmp_path / 'beta2'}:soft_qq", "has no runs of 'soft_qq'; it holds dsaa, soft_q"),
+                            (f"{tmp_path / 'beta2'}:", "names no method after the colon")):
+        with pytest.raises(SystemExit):
+            leaderboard.main(["--exports", source, "--out", str(tmp_path / "y")])
+        assert message in capsys.readouterr().err
+    with pytest.raises(SystemExit):  # a selection is a pool: it needs its own --out
+        leaderboard.main(["--runs", f"{tmp_path / 'beta2'}:soft_q"])
+    assert "--out is needed to export a selection of methods" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists() and not (tmp_path / "y").exists()
+    assert not list(tmp_path.glob("beta2:*"))
 
 
 def test_goal_task_exports_are_not_pooled(tmp_path, capsys):

@@ -514,6 +514,28 @@ def test_ablation_sentences_match_the_committed_per_seed_runs():
     assert f"these refinements' SR error ({min(errors):.1f} to {max(errors):.1f} at N=8)" in report
 
 
+
+def test_arm_entropy_weight_sentences_match_the_committed_per_seed_runs():
+    """Section 4's statements on the arms with beta 25 and 2: the collapsed runs' edges, beta 2's per-seed
+    data balance and edges, the SR errors, and the wall time per run."""
+    report = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    runs = _per_seed_runs("arms_entropy_weight")
+    of = lambda config: [run for run in runs if run["config"] == config]  # noqa: E731
+    assert all(len(of(c)) == 5 for c in ("arm2d_n8", "arm2d_n8_beta2", "arm10_n8", "arm10_n8_beta2"))
+    edges = [int(run["edges"]) for run in of("arm2d_n8") + of("arm10_n8")]
+    assert f"the graph has {min(edges)} to {max(edges)} edges" in report
+    arm2d, arm10 = of("arm2d_n8_beta2"), of("arm10_n8_beta2")
+    assert min(run["dataset_balance"] for run in arm2d + arm10) > COLLAPSED  # "no seed collapses"
+    span = lambda group, key, digits=2: (f"{min(run[key] for run in group):.{digits}f} to "  # noqa: E731
+                                         f"{max(run[key] for run in group):.{digits}f}")
+    assert (f"With beta 2, no seed collapses: the data balance is {span(arm2d, 'dataset_balance')} on Arm2D, with "
+            f"{span(arm2d, 'edges', 0)} graph edges, and {span(arm10, 'dataset_balance')} on the 10-joint "
+            "arm") in report
+    collapsed_error = np.mean([run["final_sr_loss"] for run in of("arm2d_n8")])
+    assert (f"the collapsed solution keeps the lower SR error (about {collapsed_error:.2f}, against "
+            f"{span(arm2d, 'final_sr_loss', 1)} with beta 2 on Arm2D)") in report
+    assert f"{span(runs, 'wall_seconds', 0)} s a run" in report
+
 # section 6's probe table: (row label, the docs/probe_pixels.py field, digits)
 PROBE_TABLE = (
     ("fresh phi: cosine similarity of two cells' features", "init_feature_similarity", 3),
@@ -744,7 +766,9 @@ def test_section5_reward_sentences_match_the_committed_checks():
 
 
 ARM10_BETA2 = ("arm10_easy_beta2", "arm10_easy_beta2_seeds3_4")  # seeds 0-2, then 3-4 (--first-seed 3)
-ARM10_BETA25 = ("arm10_easy", "arm10_easy_seed1")  # DSAA seed 0 (and soft Q's), then DSAA seed 1
+ARM10_BETA25 = ("arm10_easy", "arm10_easy_seed1", "arm10_easy_seeds2_4")  # DSAA seed 0 (and soft Q's), 1, 2-4
+ARM10_BETA25_POOL = ("arm10_easy:dsaa", "arm10_easy_seed1", "arm10_easy_seeds2_4", "arm10_easy_beta2:soft_q",
+                     "arm10_easy_beta2_seeds3_4:soft_q")  # docs/results/arm10_easy_seeds0_4, as reproduce.sh pools it
 
 
 def _pooled_dsaa_by_seed(steps) -> dict[int, dict]:
@@ -768,9 +792,9 @@ def test_arm10_beta2_table_and_sentences_match_the_committed_runs():
             soft_q.setdefault(int(row["seed"]), []).extend([_rewarded_cell(row)] * (row["success"] == "True"))
     seeds = sorted(low)
     assert seeds == sorted(soft_q) == list(range(len(seeds))) and all(len(low[s]["balance"]) == 10 for s in seeds)
+    assert sorted(high) == seeds
     for seed in seeds:
-        beta25 = ([_balance_cell(high[seed]), _rewarded_episodes_cell(high[seed]["rewarded"])] if seed in high
-                  else ["not run", "not run"])
+        beta25 = [_balance_cell(high[seed]), _rewarded_episodes_cell(high[seed]["rewarded"])]
         cells = [beta25[0], _balance_cell(low[seed]), _rewarded_episodes_cell(soft_q[seed]), beta25[1],
                  _rewarded_episodes_cell(low[seed]["rewarded"]), _reached_cell(low[seed])]
         assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
@@ -780,8 +804,8 @@ def test_arm10_beta2_table_and_sentences_match_the_committed_runs():
             f"{len(balances)} iterations") in text
     high_balances = [b for s in sorted(high) for b in high[s]["balance"]]
     collapsed_high = sum(b < COLLAPSED for b in high_balances)
-    assert f"where beta 25 was in {collapsed_high} of {len(high_balances)}" in text
-    assert f"{collapsed_high} of DSAA's {len(high_balances)} iterations on the 10-joint arm (seeds 0 and 1)" in text
+    assert f"where beta 25 was in {collapsed_high} of {len(high_balances)}." in text
+    assert f"{collapsed_high} of DSAA's {len(high_balances)} iterations on the 10-joint arm ({len(high)} seeds)" in text
     options, reached = (sum(low[s][key] for s in seeds) for key in ("options", "reached"))
     rewarded = [s for s in seeds if low[s]["rewarded"]]
     episodes = sum(len(low[s]["rewarded"]) for s in seeds)
@@ -790,7 +814,9 @@ def test_arm10_beta2_table_and_sentences_match_the_committed_runs():
     assert (f"DSAA reached the reward on {len(rewarded)} of {len(seeds)} seeds ({episodes} of {20 * len(seeds)} "
             f"episodes), soft Q on {len(soft_q_rewarded)} (seed {_listed(soft_q_rewarded)}: {soft_q_episodes} of "
             f"{20 * len(seeds)})") in text
-    assert not any(high[s]["rewarded"] for s in high) and f"beta 25 on none of its {len(high)} seeds" in text
+    high_rewarded = [s for s in seeds if high[s]["rewarded"]]
+    assert (f"beta 25 on {len(high_rewarded)} (seed{'s' * (len(high_rewarded) > 1)} {_listed(high_rewarded)}: "
+            f"{sum(len(high[s]['rewarded']) for s in seeds)} of {20 * len(seeds)}, with random actions") in text
     share = f"{reached / options:.2f}"
     assert f"{reached:,} of the {options:,} options it ran online reached their target ({share})" in text
     p_better = [_committed_improvements(step)["soft_q"] for step in (*ARM10_BETA2, "arm10_easy_beta2_seeds0_4")]
@@ -814,6 +840,49 @@ def test_arm10_beta2_table_and_sentences_match_the_committed_runs():
     assert again == before and len(before) == 20
 
 
+def test_arm10_beta25_sentences_match_the_committed_runs():
+    """Section 6's paragraph on DSAA with beta 25, seeds 0-4: the collapsed iterations, the empty final
+    graphs, the two rewarded episodes that ran no option, and the pool's IQMs and P(DSAA better)."""
+    text = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    high = _pooled_dsaa_by_seed(ARM10_BETA25)
+    seeds = sorted(high)
+    assert seeds == list(range(5))
+    balances = [b for s in seeds for b in high[s]["balance"]]
+    assert (f"nearly collapsed in {sum(b < COLLAPSED for b in balances)} of the {len(balances)} iterations of "
+            f"seeds 0 to 4") in text
+    empty = []
+    for step in ARM10_BETA25:
+        last = {}
+        for row in _committed_iterations(step):
+            if row["method"] == "dsaa":
+                last[int(row["seed"])] = int(row["edges"])
+        empty += [s for s, edges in last.items() if edges == 0]
+    assert f"the final graph had no edges on seeds {_listed(sorted(empty))}" in text
+    rewarded = [s for s in seeds if high[s]["rewarded"]]
+    assert all(len(high[s]["rewarded"]) == 1 and high[s]["options"] == 0 and s in empty for s in rewarded)
+    cells = [high[s]["rewarded"][0].replace(" (", ", return ").rstrip(")") for s in rewarded]
+    assert (f"Yet seeds {_listed(rewarded)} got the ball below the line, once each (episode {cells[0]}; episode "
+            f"{cells[1]}). Those episodes ran no option") in text
+    rows = committed_rows("arm10_easy_seeds0_4", "mean_return")
+    p_better = _committed_improvements("arm10_easy_seeds0_4")["soft_q"]
+    assert (f"DSAA with beta 25 has IQM {iqm_with_ci(rows['dsaa'])} against soft Q's {iqm_with_ci(rows['soft_q'])}, "
+            f"and P(DSAA better than soft Q) = {p_better}") in text
+    assert f"did no better than soft Q (P = {p_better})" in text
+    assert f"did no better than soft Q (P = {p_better};" in " ".join((ROOT / "README.md").read_text().split())
+
+
+def test_the_committed_arm10_beta25_pool_is_the_pool_of_its_exports(tmp_path):
+    """docs/results/arm10_easy_seeds0_4 is `eval.leaderboard --exports` of the five sources reproduce.sh names."""
+    from eval import leaderboard
+
+    commands = " ".join((ROOT / "docs" / "reproduce.sh").read_text().replace("\\\n", " ").split())
+    assert " ".join(f"docs/results/{source}" for source in ARM10_BETA25_POOL) in commands
+    exports = [str(ROOT / "docs" / "results" / source) for source in ARM10_BETA25_POOL]
+    assert leaderboard.main(["--exports", *exports, "--out", str(tmp_path)]) == 0
+    for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv"):
+        assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / "arm10_easy_seeds0_4" /
+                                                  name).read_text(), name
+
 def test_the_committed_arm10_pool_is_the_pool_of_its_two_exports(tmp_path):
     """docs/results/arm10_easy_beta2_seeds0_4 is `eval.leaderboard --exports` of seeds 0-2 and 3-4, as committed."""
     from eval import leaderboard
@@ -825,7 +894,8 @@ def test_the_committed_arm10_pool_is_the_pool_of_its_two_exports(tmp_path):
                                                   name).read_text(), name
 
 
-@pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2"])
+@pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
+                                  "arm10_easy_seeds2_4"])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
