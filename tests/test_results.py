@@ -868,6 +868,9 @@ def test_arm10_beta25_sentences_match_the_committed_runs():
     assert (f"DSAA with beta 25 has IQM {iqm_with_ci(rows['dsaa'])} against soft Q's {iqm_with_ci(rows['soft_q'])}, "
             f"and P(DSAA better than soft Q) = {p_better}") in text
     assert f"did no better than soft Q (P = {p_better})" in text
+    episodes = sum(len(high[s]["rewarded"]) for s in seeds)
+    assert (f"DSAA with beta 25 on {len(rewarded)} ({episodes} of {20 * len(seeds)}, by the random actions of its "
+            f"self-loop: its graph is empty; P(DSAA better) = {p_better})") in text  # the summary's row 6
     assert f"did no better than soft Q (P = {p_better};" in " ".join((ROOT / "README.md").read_text().split())
 
 
