@@ -96,10 +96,13 @@ class CNNEncoder(nn.Module):
             raise ValueError(f"images of shape {mean.shape} for an encoder of {tuple(self.mean_image.shape)} inputs")
         self.mean_image.copy_(torch.as_tensor(mean, dtype=torch.float32))
 
-    def forward(self, x: torch.Tensor) -> torch.Tensor:
+    def features(self, x: torch.Tensor) -> torch.Tensor:
+        """The LayerNorm-ed conv features of images (N, H, W, C), centred first if the encoder is."""
         x = x.float() - self.mean_image if self.centred else x.float()
-        x = x.permute(0, 3, 1, 2) / 255.0
-        return self.head(self.norm(self.conv(x)))
+        return self.norm(self.conv(x.permute(0, 3, 1, 2) / 255.0))
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.head(self.features(x))
 
 
 def is_image_space(space: spaces.Space) -> bool:

@@ -55,7 +55,7 @@ ONE_HOT_LOGIT = 20.0  # the true rooms as logits: Gumbel noise (tau 0.75) almost
 def feature_similarity(phi, images: torch.Tensor) -> float:
     """Mean cosine similarity between two different images' LayerNorm-ed conv features (1: all alike)."""
     with torch.no_grad():
-        features = phi.norm(phi.conv(images.float().permute(0, 3, 1, 2) / 255.0))
+        features = phi.features(images)
     unit = features / features.norm(dim=1, keepdim=True)
     cosine = unit @ unit.T
     n = len(unit)
@@ -168,7 +168,7 @@ def probe_seed(task: str, seed: int, steps: int, updates: int, batch_size: int) 
 
     phi = fresh_phi(centred=True)  # the shipped --centre-pixels encoder: it subtracts the data's mean image
     phi.set_mean_image(data.obs)
-    row["centred_feature_similarity"] = feature_similarity(phi, cells.float() - phi.mean_image)
+    row["centred_feature_similarity"] = feature_similarity(phi, cells)
     train_room_classifier(phi, images, labels, updates, batch_size, config.lr, seed)
     row.update({f"centred_{k}": v for k, v in classifier_scores(phi, room_obs, room_labels, points,
                                                                  config.n_states).items()})

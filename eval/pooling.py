@@ -140,9 +140,9 @@ def split_source(source: str) -> tuple[str, list[str] | None]:
 def _selected(source: str, load) -> list[dict]:
     """The runs of one source, `DIR` or `DIR:METHOD[,METHOD...]` (see the module docstring)."""
     folder, methods = split_source(source)
-    if methods is None:
-        return load(folder)
     runs = load(folder)
+    if methods is None:
+        return runs
     held = sorted({run["method"] for run in runs})
     if not methods:
         raise ValueError(f"{source} names no method after the colon; {folder} holds {', '.join(held) or 'no runs'}")

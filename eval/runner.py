@@ -44,10 +44,14 @@ def config_json(config) -> dict:
     added after results were stored: without them the hash of every earlier config is unchanged, so a store
     filled before the field existed still resumes (and `eval.run` does not refuse it as another config).
     """
-    def plain(value):
+    def plain(value):  # dataclasses.asdict, less the omitted fields
         if is_dataclass(value):
             return {f.name: plain(getattr(value, f.name)) for f in fields(value)
                     if not (f.metadata.get("omit_at_default") and getattr(value, f.name) == f.default)}
+        if isinstance(value, (list, tuple)):
+            return [plain(item) for item in value]
+        if isinstance(value, dict):
+            return {plain(k): plain(v) for k, v in value.items()}
         return value
 
     return json.loads(json.dumps(plain(config) if is_dataclass(config) else {}, default=str))

@@ -514,7 +514,6 @@ def test_ablation_sentences_match_the_committed_per_seed_runs():
     assert f"these refinements' SR error ({min(errors):.1f} to {max(errors):.1f} at N=8)" in report
 
 
-
 def test_arm_entropy_weight_sentences_match_the_committed_per_seed_runs():
     """Section 4's statements on the arms with beta 25 and 2: the collapsed runs' edges, beta 2's per-seed
     data balance and edges, the SR errors, and the wall time per run."""
@@ -535,6 +534,7 @@ def test_arm_entropy_weight_sentences_match_the_committed_per_seed_runs():
     assert (f"the collapsed solution keeps the lower SR error (about {collapsed_error:.2f}, against "
             f"{span(arm2d, 'final_sr_loss', 1)} with beta 2 on Arm2D)") in report
     assert f"{span(runs, 'wall_seconds', 0)} s a run" in report
+
 
 # section 6's probe table: (row label, the docs/probe_pixels.py field, digits)
 PROBE_TABLE = (
@@ -616,15 +616,16 @@ COLLAPSED = 0.15  # section 5 calls an iteration's abstraction nearly collapsed 
 
 
 def _dsaa_by_seed(step: str) -> dict[int, dict]:
-    """Per DSAA seed of a committed step: the data balance of each exploration iteration, the rewarded
-    episodes as 'episode (return)', the return averaged over the online episodes, and the options run online
-    and how many of them reached their target abstract state."""
+    """Per DSAA seed of a committed step: the data balance and graph edges of each exploration iteration, the
+    rewarded episodes as 'episode (return)', the return averaged over the online episodes, and the options run
+    online and how many of them reached their target abstract state."""
     seeds: dict[int, dict] = {}
     for row in _committed_iterations(step):
         if row["method"] == "dsaa":
-            seeds.setdefault(int(row["seed"]), {"balance": [], "rewarded": [], "returns": [], "options": 0,
-                                                "reached": 0})
-            seeds[int(row["seed"])]["balance"].append(float(row["balance"]))
+            seed = seeds.setdefault(int(row["seed"]), {"balance": [], "edges": [], "rewarded": [], "returns": [],
+                                                       "options": 0, "reached": 0})
+            seed["balance"].append(float(row["balance"]))
+            seed["edges"].append(int(row["edges"]))
     for row in _committed_episodes(step):
         if row["method"] == "dsaa":
             seed = seeds[int(row["seed"])]
@@ -850,14 +851,8 @@ def test_arm10_beta25_sentences_match_the_committed_runs():
     balances = [b for s in seeds for b in high[s]["balance"]]
     assert (f"nearly collapsed in {sum(b < COLLAPSED for b in balances)} of the {len(balances)} iterations of "
             f"seeds 0 to 4") in text
-    empty = []
-    for step in ARM10_BETA25:
-        last = {}
-        for row in _committed_iterations(step):
-            if row["method"] == "dsaa":
-                last[int(row["seed"])] = int(row["edges"])
-        empty += [s for s, edges in last.items() if edges == 0]
-    assert f"the final graph had no edges on seeds {_listed(sorted(empty))}" in text
+    empty = [s for s in seeds if high[s]["edges"][-1] == 0]
+    assert f"the final graph had no edges on seeds {_listed(empty)}" in text
     rewarded = [s for s in seeds if high[s]["rewarded"]]
     assert all(len(high[s]["rewarded"]) == 1 and high[s]["options"] == 0 and s in empty for s in rewarded)
     cells = [high[s]["rewarded"][0].replace(" (", ", return ").rstrip(")") for s in rewarded]
@@ -874,27 +869,19 @@ def test_arm10_beta25_sentences_match_the_committed_runs():
     assert f"did no better than soft Q (P = {p_better};" in " ".join((ROOT / "README.md").read_text().split())
 
 
-def test_the_committed_arm10_beta25_pool_is_the_pool_of_its_exports(tmp_path):
-    """docs/results/arm10_easy_seeds0_4 is `eval.leaderboard --exports` of the five sources reproduce.sh names."""
+@pytest.mark.parametrize("pool, sources", [("arm10_easy_beta2_seeds0_4", ARM10_BETA2),
+                                           ("arm10_easy_seeds0_4", ARM10_BETA25_POOL)])
+def test_a_committed_arm10_pool_is_the_pool_of_the_exports_reproduce_sh_names(pool, sources, tmp_path):
+    """docs/results/POOL is `eval.leaderboard --exports` of its sources, in the order docs/reproduce.sh gives
+    them: seeds 0-2 and 3-4 with beta 2; beta 25's DSAA seeds with soft Q's seeds from the beta-2 steps."""
     from eval import leaderboard
 
     commands = " ".join((ROOT / "docs" / "reproduce.sh").read_text().replace("\\\n", " ").split())
-    assert " ".join(f"docs/results/{source}" for source in ARM10_BETA25_POOL) in commands
-    exports = [str(ROOT / "docs" / "results" / source) for source in ARM10_BETA25_POOL]
+    assert " ".join(f"docs/results/{source}" for source in sources) in commands
+    exports = [str(ROOT / "docs" / "results" / source) for source in sources]
     assert leaderboard.main(["--exports", *exports, "--out", str(tmp_path)]) == 0
     for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv"):
-        assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / "arm10_easy_seeds0_4" /
-                                                  name).read_text(), name
-
-def test_the_committed_arm10_pool_is_the_pool_of_its_two_exports(tmp_path):
-    """docs/results/arm10_easy_beta2_seeds0_4 is `eval.leaderboard --exports` of seeds 0-2 and 3-4, as committed."""
-    from eval import leaderboard
-
-    exports = [str(ROOT / "docs" / "results" / step) for step in ARM10_BETA2]
-    assert leaderboard.main(["--exports", *exports, "--out", str(tmp_path)]) == 0
-    for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv"):
-        assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / "arm10_easy_beta2_seeds0_4" /
-                                                  name).read_text(), name
+        assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / pool / name).read_text(), name
 
 
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
