@@ -41,6 +41,16 @@ export_sweep() {  # GROUP [montage]: the eval.abstraction_sweep exports of runs/
   if [ "${2:-}" = montage ]; then cp "$RUNS/abstractions/$group.png" "docs/img/results/$group.png"; fi
 }
 
+pool_exports() {  # NAME SOURCE...: the leaderboard of committed exports pooled (eval/pooling.py; a SOURCE
+  # DIR:METHOD[,METHOD...] takes only those methods' runs), into docs/results/NAME
+  local name=$1 out=docs/results/$1
+  shift
+  python -m eval.leaderboard --exports "$@" --out $RUNS/$name
+  mkdir -p $out docs/img/results
+  cp $RUNS/$name/{leaderboard.md,leaderboard.csv,improvements.csv} $out/
+  cp $RUNS/$name/returns.png docs/img/results/${name}_returns.png
+}
+
 # Table 1 on fourrooms_grid, the authors' protocol: start (2, 2), 30 goals from a 200k-step walk, 1 seed
 table1_grid_paper() {
   python -m eval.run --task fourrooms_grid --preset paper --protocol paper --out $RUNS/table1_grid_paper \
@@ -192,12 +202,7 @@ arm10_easy_beta2_seeds3_4() {
 # Seeds 0-4 pooled from the two committed exports (seconds; eval/pooling.py): the same files as one
 # store holding seeds 0-4 (SEEDS=5 bash docs/reproduce.sh arm10_easy_beta2) would export
 arm10_easy_beta2_seeds0_4() {
-  local out=docs/results/arm10_easy_beta2_seeds0_4
-  python -m eval.leaderboard --exports docs/results/arm10_easy_beta2 docs/results/arm10_easy_beta2_seeds3_4 \
-    --out $RUNS/arm10_easy_beta2_seeds0_4
-  mkdir -p $out
-  cp $RUNS/arm10_easy_beta2_seeds0_4/{leaderboard.md,leaderboard.csv,improvements.csv} $out/
-  cp $RUNS/arm10_easy_beta2_seeds0_4/returns.png docs/img/results/arm10_easy_beta2_seeds0_4_returns.png
+  pool_exports arm10_easy_beta2_seeds0_4 docs/results/arm10_easy_beta2 docs/results/arm10_easy_beta2_seeds3_4
 }
 # DSAA with the paper's beta 25 on arm10_easy, seed 1 (the arm10_easy step ran seed 0): about 45 min
 arm10_easy_seed1() {
@@ -215,20 +220,41 @@ arm10_easy_seeds2_4() {
 # The paper's DSAA (beta 25, seeds 0-4 from the three steps above) against soft Q's seeds 0-4, which ran in
 # the beta-2 steps (soft Q has no beta; `:soft_q` leaves out their beta-2 DSAA), from the committed exports
 arm10_easy_seeds0_4() {
-  local out=docs/results/arm10_easy_seeds0_4
-  python -m eval.leaderboard --exports docs/results/arm10_easy:dsaa docs/results/arm10_easy_seed1 \
-    docs/results/arm10_easy_seeds2_4 \
-    docs/results/arm10_easy_beta2:soft_q docs/results/arm10_easy_beta2_seeds3_4:soft_q \
-    --out $RUNS/arm10_easy_seeds0_4
-  mkdir -p $out
-  cp $RUNS/arm10_easy_seeds0_4/{leaderboard.md,leaderboard.csv,improvements.csv} $out/
-  cp $RUNS/arm10_easy_seeds0_4/returns.png docs/img/results/arm10_easy_seeds0_4_returns.png
+  pool_exports arm10_easy_seeds0_4 docs/results/arm10_easy:dsaa docs/results/arm10_easy_seed1 \
+    docs/results/arm10_easy_seeds2_4 docs/results/arm10_easy_beta2:soft_q docs/results/arm10_easy_beta2_seeds3_4:soft_q
+}
+
+# The floor on the arms: uniform random primitive actions (agents/random_agent.py) for the same 20 online
+# episodes of 5000 steps, on the seeds the other methods ran (Arm2D 0-9, arm10_easy 0-4); about 1 min a seed
+arms_random() {
+  local task seeds
+  for task in arm2d_easy arm2d_hard arm10_easy; do
+    seeds=10
+    [ $task = arm10_easy ] && seeds=5
+    python -m eval.run --task $task --preset paper --seeds "${SEEDS:-$seeds}" --methods random \
+      --out $RUNS/${task}_random --workers "$WORKERS" --no-video
+    export_leaderboard ${task}_random
+  done
+  arms_random_pools
+}
+# Each DSAA-soft Q comparison of sections 5 and 6 pooled with random's runs (seconds, from the committed
+# exports): the leaderboards with the floor and P(DSAA better than random). One pool per DSAA beta, since a
+# pool holds one config per method
+arms_random_pools() {
+  pool_exports arm2d_easy_and_random docs/results/arm2d_easy docs/results/arm2d_easy_random
+  pool_exports arm2d_hard_and_random docs/results/arm2d_hard docs/results/arm2d_hard_random
+  pool_exports arm2d_hard_beta2_and_random docs/results/arm2d_hard_beta2 docs/results/arm2d_hard_random
+  pool_exports arm10_easy_seeds0_4_and_random docs/results/arm10_easy:dsaa docs/results/arm10_easy_seed1 \
+    docs/results/arm10_easy_seeds2_4 docs/results/arm10_easy_beta2:soft_q docs/results/arm10_easy_beta2_seeds3_4:soft_q \
+    docs/results/arm10_easy_random
+  pool_exports arm10_easy_beta2_seeds0_4_and_random docs/results/arm10_easy_beta2 \
+    docs/results/arm10_easy_beta2_seeds3_4 docs/results/arm10_easy_random
 }
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
        arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations pixels probe_pixels pixels_centred pixels_64_paper
        arm10_poses arm10_easy arm10_easy_beta2 arm10_easy_beta2_seeds3_4 arm10_easy_beta2_seeds0_4 arm10_easy_seed1
-       arm10_easy_seeds2_4 arm10_easy_seeds0_4)
+       arm10_easy_seeds2_4 arm10_easy_seeds0_4 arms_random arms_random_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -316,6 +316,11 @@ def _committed_improvements(step: str) -> dict[str, str]:
         return {row["baseline"]: f"{float(row['p_dsaa_better']):.2f}" for row in csv.DictReader(handle)}
 
 
+def _rounded_iqm(row: dict[str, str]) -> str:
+    """A leaderboard row's IQM and 95% CI as section 5's tables show returns: '48 [7, 154]'."""
+    return f"{round(float(row['iqm'])):,} [{round(float(row['ci_low'])):,}, {round(float(row['ci_high'])):,}]"
+
+
 def test_arm2d_summary_table_matches_the_committed_leaderboards():
     """Section 5's summary rows (seeds rewarded, mean_return IQM [CI], P(DSAA better)) are the exports' numbers."""
     report = (ROOT / "docs" / "results.md").read_text()
@@ -328,7 +333,7 @@ def test_arm2d_summary_table_matches_the_committed_leaderboards():
                          and f" | {shown} | " in line), None)
             assert line, f"no summary row for {task}, {shown}"
             n, rewarded = int(row["n"]), int(row["n"]) - int(row["unsolved"])
-            iqm = f"{round(float(row['iqm'])):,} [{round(float(row['ci_low'])):,}, {round(float(row['ci_high'])):,}]"
+            iqm = _rounded_iqm(row)
             assert f"| {rewarded} of {n}" in line, (task, method, rewarded, n)
             assert f"| {iqm} |" in line, (task, method, iqm)
             assert f"| {p_better if method == 'dsaa' else '-'} |" in line, (task, method, p_better)
@@ -869,11 +874,100 @@ def test_arm10_beta25_sentences_match_the_committed_runs():
     assert f"did no better than soft Q (P = {p_better};" in " ".join((ROOT / "README.md").read_text().split())
 
 
+# The floor: random's runs on the arms, and each DSAA-soft Q comparison pooled with them (docs/reproduce.sh
+# arms_random; sections 5 and 6)
+RANDOM_POOLS = {"arm2d_easy_and_random": ("arm2d_easy", "arm2d_easy_random"),
+                "arm2d_hard_and_random": ("arm2d_hard", "arm2d_hard_random"),
+                "arm2d_hard_beta2_and_random": ("arm2d_hard_beta2", "arm2d_hard_random"),
+                "arm10_easy_seeds0_4_and_random": (*ARM10_BETA25_POOL, "arm10_easy_random"),
+                "arm10_easy_beta2_seeds0_4_and_random": (*ARM10_BETA2, "arm10_easy_random")}
+
+
+def _random_rewarded(step: str) -> tuple[dict[int, list[str]], int]:
+    """Random's rewarded episodes per seed ('episode (return)') in docs/results/STEP, and its seed count."""
+    rows = _committed_episodes(step)
+    assert {row["method"] for row in rows} == {"random"}
+    rewarded: dict[int, list[str]] = {}
+    for row in rows:
+        if row["success"] == "True":
+            rewarded.setdefault(int(row["seed"]), []).append(_rewarded_cell(row))
+    return rewarded, len({row["seed"] for row in rows})
+
+
+def test_arm2d_random_floor_table_and_sentences_match_the_committed_runs():
+    """Section 5's table of random actions on Arm2D (seeds rewarded, episodes, mean_return IQM [CI], P(DSAA
+    better than random) with beta 25 and 2) and its sentences are read off the committed runs and pools."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    seeds_rewarded, episodes_rewarded, p_beta25 = {}, {}, {}
+    beta2 = _committed_improvements("arm2d_hard_beta2_and_random")["random"]
+    for task in ARM2D_TASKS:
+        rewarded, n = _random_rewarded(f"{task}_random")
+        row = committed_rows(f"{task}_and_random", "mean_return")["random"]
+        assert int(row["n"]) == n == 10 and int(row["n"]) - int(row["unsolved"]) == len(rewarded)
+        iqm = _rounded_iqm(row)
+        improvements = _committed_improvements(f"{task}_and_random")
+        assert improvements["soft_q"] == _committed_improvements(task)["soft_q"]  # the pool changes no old number
+        p_beta25[task] = improvements["random"]
+        p_beta2 = beta2 if task == "arm2d_hard" else "not run"
+        episodes = sum(len(cells) for cells in rewarded.values())
+        line = (f"| random | {len(rewarded)} of {n} ({', '.join(map(str, sorted(rewarded)))}) | {episodes} of {20 * n} "
+                f"| {iqm} | {p_beta25[task]} | {p_beta2} |")
+        assert line in report, line
+        listed = ", ".join(f"seed {seed}: {', '.join(rewarded[seed])}" for seed in sorted(rewarded))
+        assert f"on `{task}`, {listed}" in text, listed
+        seeds_rewarded[task], episodes_rewarded[task] = len(rewarded), episodes
+    assert (f"P(DSAA better than random) is {p_beta25['arm2d_easy']} on `arm2d_easy` and {p_beta25['arm2d_hard']} on "
+            f"`arm2d_hard` ({beta2} with beta 2)") in text
+    summary = (f"easy {seeds_rewarded['arm2d_easy']} of 10 seeds ({episodes_rewarded['arm2d_easy']} episodes), hard "
+               f"{seeds_rewarded['arm2d_hard']} of 10 ({episodes_rewarded['arm2d_hard']}); P(DSAA better than "
+               f"random) = {p_beta25['arm2d_easy']} (easy) and {p_beta25['arm2d_hard']} (hard)")
+    assert summary in text  # the summary's row 5
+    soft_q = {task: committed_rows(task, "mean_return")["soft_q"] for task in ARM2D_TASKS}
+    soft_q_seeds = {task: int(row["n"]) - int(row["unsolved"]) for task, row in soft_q.items()}
+    soft_q_episodes = sum(row["method"] == "soft_q" and row["success"] == "True"
+                          for row in _committed_episodes("arm2d_easy"))
+    easy = committed_rows("arm2d_easy_and_random", "mean_return")["random"]
+    assert (f"On `arm2d_easy` random actions reached the reward on {seeds_rewarded['arm2d_easy']} seeds "
+            f"({episodes_rewarded['arm2d_easy']} episodes) and soft Q on {soft_q_seeds['arm2d_easy']} "
+            f"({soft_q_episodes} episodes), with IQMs of {_rounded_iqm(easy)} and "
+            f"{_rounded_iqm(soft_q['arm2d_easy'])}") in text
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"they reached the reward on {seeds_rewarded['arm2d_easy']} of 10 seeds of `arm2d_easy` (soft Q "
+            f"{soft_q_seeds['arm2d_easy']}), {seeds_rewarded['arm2d_hard']} of 10 of `arm2d_hard` (soft Q "
+            f"{soft_q_seeds['arm2d_hard']})") in readme
+
+
+def test_arm10_random_floor_sentences_match_the_committed_runs():
+    """Section 6's paragraph on random actions on arm10_easy, the summary's row 6 and the README's sentence."""
+    text = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    rewarded, n = _random_rewarded("arm10_easy_random")
+    assert n == 5 and len(rewarded) == 2 and all(len(cells) == 1 for cells in rewarded.values())
+    (first, a), (second, b) = sorted(rewarded.items())
+    cell = lambda c: c[0].replace(" (", ", return ").rstrip(")")  # noqa: E731
+    assert (f"Random actions got the ball below the line on {len(rewarded)} of the {n} seeds (seed {first}: episode "
+            f"{cell(a)}; seed {second}: episode {cell(b)})") in text
+    row = committed_rows("arm10_easy_seeds0_4_and_random", "mean_return")["random"]
+    assert f"Their IQM of the mean return is {iqm_with_ci(row)}." in text
+    beta25 = _committed_improvements("arm10_easy_seeds0_4_and_random")
+    beta2 = _committed_improvements("arm10_easy_beta2_seeds0_4_and_random")
+    assert beta25["soft_q"] == _committed_improvements("arm10_easy_seeds0_4")["soft_q"]
+    assert beta2["soft_q"] == _committed_improvements("arm10_easy_beta2_seeds0_4")["soft_q"]
+    assert (f"P(DSAA better than random) is {beta25['random']} with beta 25 and {beta2['random']} with beta 2") in text
+    assert (f"random actions on {len(rewarded)} ({len(rewarded)} of {20 * n}; P(DSAA better than random) = "
+            f"{beta25['random']} with beta 25, {beta2['random']} with beta 2)") in text  # the summary's row 6
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    hard = _committed_improvements("arm2d_hard_and_random")["random"]
+    assert (f"{len(rewarded)} of {n} of `arm10_easy` (soft Q 1), so DSAA's margin over them is the same (P(DSAA "
+            f"better than random) = {hard} on `arm2d_hard`, {beta2['random']} with beta 2 on `arm10_easy`") in readme
+
+
 @pytest.mark.parametrize("pool, sources", [("arm10_easy_beta2_seeds0_4", ARM10_BETA2),
-                                           ("arm10_easy_seeds0_4", ARM10_BETA25_POOL)])
-def test_a_committed_arm10_pool_is_the_pool_of_the_exports_reproduce_sh_names(pool, sources, tmp_path):
+                                           ("arm10_easy_seeds0_4", ARM10_BETA25_POOL), *RANDOM_POOLS.items()])
+def test_a_committed_pool_is_the_pool_of_the_exports_reproduce_sh_names(pool, sources, tmp_path):
     """docs/results/POOL is `eval.leaderboard --exports` of its sources, in the order docs/reproduce.sh gives
-    them: seeds 0-2 and 3-4 with beta 2; beta 25's DSAA seeds with soft Q's seeds from the beta-2 steps."""
+    them: seeds 0-2 and 3-4 with beta 2; beta 25's DSAA seeds with soft Q's seeds from the beta-2 steps; each
+    comparison with random's runs."""
     from eval import leaderboard
 
     commands = " ".join((ROOT / "docs" / "reproduce.sh").read_text().replace("\\\n", " ").split())
@@ -885,7 +979,7 @@ def test_a_committed_arm10_pool_is_the_pool_of_the_exports_reproduce_sh_names(po
 
 
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
-                                  "arm10_easy_seeds2_4"])
+                                  "arm10_easy_seeds2_4", "arm2d_easy_random", "arm2d_hard_random", "arm10_easy_random"])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
