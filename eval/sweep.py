@@ -9,12 +9,31 @@ Ray task of one CPU; `ray.init(address)` joins a cluster, no address starts a lo
 from __future__ import annotations
 
 import multiprocessing
+import os
+import threading
+import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import Callable, Iterable
 
 from eval.runner import execute
 
 BACKENDS = ("local", "ray")
+ORPHAN_POLL_SECONDS = 1.0
+
+
+def _exit_with_driver(driver_pid: int) -> None:
+    """Pool-worker initializer: end this worker once its driver is gone.
+
+    A driver killed outright (SIGKILL, SIGTERM, a closed terminal) cannot tell its workers to stop, and
+    they would run their hour-long runs to the end for nobody. When the parent dies the worker is
+    re-parented, so a daemon thread polls the parent's pid and exits the worker on a change.
+    """
+    def watch() -> None:
+        while os.getppid() == driver_pid:
+            time.sleep(ORPHAN_POLL_SECONDS)
+        os._exit(1)  # its run is unfinished and unrecorded, so a rerun of the sweep redoes it
+
+    threading.Thread(target=watch, name="exit-with-driver", daemon=True).start()
 
 
 def run_local(specs: list[dict], workers: int, on_result: Callable[[dict, dict], None], run_bar=None,
@@ -29,7 +48,8 @@ def run_local(specs: list[dict], workers: int, on_result: Callable[[dict, dict],
             on_result(spec, record)
         return
     context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_exit_with_driver,
+                             initargs=(os.getpid(),)) as pool:
         pending = {pool.submit(job, spec): spec for spec in specs}
         try:
             while pending:

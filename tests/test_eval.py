@@ -8,6 +8,7 @@ import subprocess
 import sys
 import textwrap
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -21,6 +22,7 @@ from eval.metrics import (bootstrap_mean_interval, diffusion_time, exact_diffusi
 from eval.presets import Budget, budget, goal_tasks, scaled_config
 from eval.store import ResultsStore, RunKey, StoreError
 
+ROOT = Path(__file__).resolve().parents[1]
 TINY = Budget(reward_free_steps=3000, n_seeds=1, n_tasks=2, n_episodes=3, episode_steps=40, training_scale=0.01)
 
 
@@ -367,6 +369,55 @@ def test_a_sweep_killed_midway_resumes_to_the_same_table(tmp_path):
     _run_tiny(tmp_path / "killed", methods)
     assert len(ResultsStore(tmp_path / "killed").runs()) == 6  # no duplicates
     assert (tmp_path / "killed" / "leaderboard.csv").read_text() == (tmp_path / "whole" / "leaderboard.csv").read_text()
+
+
+def _children(pid: int) -> set[int]:
+    """The live processes whose parent is `pid` (Linux /proc)."""
+    children = set()
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:  # the process ended while we looked
+            continue
+        if int(fields[1]) == pid and fields[0] != "Z":
+            children.add(int(stat.parent.name))
+    return children
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads the process table from /proc")
+def test_a_killed_sweep_driver_leaves_no_worker_running(tmp_path):
+    """kill -9 of `eval.run --workers 2` (or of an abstraction sweep) used to leave its pool's workers
+    running their runs to the end; they now exit within seconds (eval.sweep._exit_with_driver)."""
+    code = ("import time\nfrom eval.sweep import run_local\n"
+            "run_local([600, 600], 2, lambda spec, record: None, job=time.sleep)\n")
+    driver = subprocess.Popen([sys.executable, "-c", code], cwd=ROOT)
+    try:
+        deadline = time.time() + 120
+        workers: set[int] = set()
+        while time.time() < deadline and len(workers) < 2:  # both workers spawned and sleeping in their job
+            workers = {pid for pid in _children(driver.pid) if "spawn" in Path(f"/proc/{pid}/cmdline").read_text()}
+            time.sleep(0.2)
+        assert len(workers) == 2, workers
+        time.sleep(1.0)
+    finally:
+        driver.kill()
+        driver.wait()
+    deadline = time.time() + 30
+    while time.time() < deadline and any(_alive(pid) for pid in workers):
+        time.sleep(0.2)
+    left = [pid for pid in workers if _alive(pid)]
+    for pid in left:
+        os.kill(pid, signal.SIGKILL)
+    assert left == []
 
 
 def test_leaderboard_cli_rebuilds_from_the_store(tmp_path, capsys):
