@@ -106,15 +106,18 @@ ablations() {
   cp $RUNS/abstractions/arm10_n8_beta2/seed0/poses.png docs/img/results/arm10_n8_beta2_poses.png
 }
 
-# Arm2D return curves: DSAA (iterative, 10 x 100k exploration steps) against soft Q, the paper's budgets.
+# Arm2D return curves: DSAA (iterative, 10 x 100k exploration steps) against soft Q, the paper's budgets
+# (random, a default method on the arms since these ran, has its own step: arms_random).
 # The paper's 10 seeds on each task, what docs/results.md reports (SEEDS=N for another count; the store
 # skips the seeds it already holds).
 arm2d_easy() {
-  python -m eval.run --task arm2d_easy --preset paper --seeds "${SEEDS:-10}" --out $RUNS/arm2d_easy --workers "$WORKERS"
+  python -m eval.run --task arm2d_easy --preset paper --seeds "${SEEDS:-10}" --methods soft_q,dsaa --out $RUNS/arm2d_easy \
+    --workers "$WORKERS"
   export_leaderboard arm2d_easy
 }
 arm2d_hard() {
-  python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-10}" --out $RUNS/arm2d_hard --workers "$WORKERS"
+  python -m eval.run --task arm2d_hard --preset paper --seeds "${SEEDS:-10}" --methods soft_q,dsaa --out $RUNS/arm2d_hard \
+    --workers "$WORKERS"
   export_leaderboard arm2d_hard
 }
 # DSAA on arm2d_hard with the entropy weight beta 2 instead of the paper's 25: the paper's 10 seeds, what
@@ -181,7 +184,8 @@ arm10_poses() {
   cp $RUNS/abstractions/arm10_n8/seed0/poses.png docs/img/results/arm10_n8_poses.png
 }
 arm10_easy() {
-  python -m eval.run --task arm10_easy --preset paper --seeds "${SEEDS:-1}" --out $RUNS/arm10_easy --workers "$WORKERS"
+  python -m eval.run --task arm10_easy --preset paper --seeds "${SEEDS:-1}" --methods soft_q,dsaa --out $RUNS/arm10_easy \
+    --workers "$WORKERS"
   export_leaderboard arm10_easy
 }
 # DSAA with beta 2 instead of 25 (with beta 25 its abstraction collapsed in every iteration) against

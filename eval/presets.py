@@ -39,7 +39,9 @@ def is_goal_task(task: str) -> bool:
 def default_methods(task: str) -> tuple[str, ...]:
     if is_goal_task(task):
         return ("random", "eigenoptions", "successor_options", "contrastive", "dsaa")
-    return ("soft_q", "dsaa")
+    # the paper compares DSAA with soft Q only; random actions are the floor both must beat, and on the arms
+    # at the paper's budgets soft Q does no better than them (docs/results.md, sections 5 and 6)
+    return ("random", "soft_q", "dsaa")
 
 
 def budget(task: str, preset: str, protocol: str) -> Budget:

@@ -148,6 +148,15 @@ def test_protocols_fix_the_tasks_for_every_method_and_seed():
     assert all(start != goal for start, goal in fair)
 
 
+def test_every_task_runs_random_the_floor_by_default():
+    """The README's Methods list: random beside the paper's comparisons on both kinds of task."""
+    from eval.presets import default_methods
+
+    assert default_methods("fourrooms_grid") == ("random", "eigenoptions", "successor_options", "contrastive", "dsaa")
+    for task in ("arm2d_easy", "arm2d_hard", "arm10_easy", "arm10_hard"):
+        assert default_methods(task) == ("random", "soft_q", "dsaa")
+
+
 def test_quick_preset_scales_every_training_budget():
     full, quick = scaled_config("dsaa", "fourrooms_grid", 1.0), scaled_config("dsaa", "fourrooms_grid", 0.3)
     assert quick.abstraction.n_updates == int(full.abstraction.n_updates * 0.3)
@@ -204,7 +213,8 @@ def test_an_override_sets_one_nested_field_and_keeps_the_rest():
 @pytest.mark.parametrize("text, message", [
     ("beta=2", "expected METHOD.FIELD=VALUE"),
     ("dsaa.abstraction.beta", "expected METHOD.FIELD=VALUE"),
-    ("random.x=1", "the methods run are: soft_q, dsaa"),
+    ("eigenoptions.x=1", "the methods run are: random, soft_q, dsaa"),
+    ("random.x=1", "random has no config to set"),
     ("dsaa.abstraction.bta=2", "AbstractionConfig has no field 'bta'; its fields: n_states, tau"),
     ("dsaa.abstraction=2", "is a group of settings; name one of its fields: n_states"),
     ("dsaa.abstraction.beta.x=2", "dsaa.abstraction.beta is a single setting"),
