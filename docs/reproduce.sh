@@ -166,12 +166,12 @@ pixels_centred() {
   python -m eval.abstraction_sweep --group pixels_centred --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep pixels_centred montage
 }
-# The 64x64 renders at the paper's budget, seed 0: the point mass about 40 min on one core, Arm2D about 60
+# The 64x64 renders at the paper's budget: the point mass seeds 0-3, 31 to 44 min a run on one core (two side by
+# side, about 1 h 30 min), Arm2D seed 0, about 60 min
 pixels_64_paper() {
-  python -m eval.abstraction_sweep --group pixels_mujoco_paper --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
-  export_sweep pixels_mujoco_paper
-  cp $RUNS/abstractions/pixels_fourrooms_n4_paper/seed0/abstraction.png \
-    docs/img/results/pixels_fourrooms_n4_paper_abstraction.png
+  python -m eval.abstraction_sweep --group pixels_mujoco_paper --seeds "${SEEDS:-4}" --workers "$WORKERS" \
+    --out $RUNS/abstractions
+  export_sweep pixels_mujoco_paper montage
   python -m eval.abstraction_sweep --group pixels_arm2d_paper --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep pixels_arm2d_paper
   cp $RUNS/abstractions/pixels_arm2d_n16_paper/seed0/abstraction.png \

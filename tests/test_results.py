@@ -391,7 +391,8 @@ def test_pixel_sentences_match_the_committed_per_seed_runs():
         ("pixels_grid", "pixels_grid_n4", "rooms", rooms),
         ("pixels_grid", "pixels_grid_n8", "refines", refines),
         ("pixels_mujoco", "pixels_fourrooms_n4", "collapsed", collapsed),
-        ("pixels_mujoco", "pixels_arm2d_n16", "collapsed", collapsed)]}
+        ("pixels_mujoco", "pixels_arm2d_n16", "collapsed", collapsed),
+        ("pixels_mujoco_paper", "pixels_fourrooms_n4_paper", "collapsed", collapsed)]}
     said = {key: f"{len(seeds)} of {n} seeds ({_listed(seeds)})" for key, (seeds, n) in kept.items()}
     expected = [
         f"the four rooms exactly, on {said['pixels_grid_n4_paper', 'rooms']} with beta 2 and on "
@@ -403,6 +404,7 @@ def test_pixel_sentences_match_the_committed_per_seed_runs():
         f"N=8 refines the rooms on {said['pixels_grid_n8', 'refines']}",
         f"the point mass collapses on {said['pixels_fourrooms_n4', 'collapsed']}",
         f"So does the arm, at N=16, on {said['pixels_arm2d_n16', 'collapsed']}",
+        f"At the paper's budget the point mass still collapses, on {said['pixels_fourrooms_n4_paper', 'collapsed']}",
     ]
     assert [sentence for sentence in expected if sentence not in report] == []
     readme = " ".join((ROOT / "README.md").read_text().split())
@@ -411,7 +413,8 @@ def test_pixel_sentences_match_the_committed_per_seed_runs():
     found, n = kept["pixels_grid_n4_paper_beta10", "rooms"]
     assert (f"beta 10, the CNN finds the grid's four rooms on {len(found)} of {n} seeds (the MLP on "
             f"{mlp['rooms_recovered']} of {mlp['n_seeds']})") in readme
-    for config in ("pixels_fourrooms_n4", "pixels_arm2d_n16"):  # the README's "collapses ... on every seed tried"
+    # the README's "collapses ... on every seed tried"
+    for config in ("pixels_fourrooms_n4", "pixels_arm2d_n16", "pixels_fourrooms_n4_paper"):
         seeds, n = kept[config, "collapsed"]
         assert len(seeds) == n, config
 
