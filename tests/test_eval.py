@@ -381,30 +381,41 @@ def test_a_sweep_killed_midway_resumes_to_the_same_table(tmp_path):
     assert (tmp_path / "killed" / "leaderboard.csv").read_text() == (tmp_path / "whole" / "leaderboard.csv").read_text()
 
 
-def _children(pid: int) -> set[int]:
-    """The live processes whose parent is `pid` (Linux /proc)."""
-    children = set()
-    for stat in Path("/proc").glob("[0-9]*/stat"):
-        try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
-        except OSError:  # the process ended while we looked
-            continue
-        if int(fields[1]) == pid and fields[0] != "Z":
-            children.add(int(stat.parent.name))
-    return children
+def _proc(pid: int, name: str) -> str | None:
+    """/proc/PID/NAME, or None once the process is gone."""
+    try:
+        return Path(f"/proc/{pid}/{name}").read_text()
+    except OSError:
+        return None
+
+
+def _state_and_parent(pid: int) -> tuple[str, int] | None:
+    """A process's state letter ('Z': a zombie) and parent pid, from /proc/PID/stat."""
+    stat = _proc(pid, "stat")
+    if stat is None:
+        return None
+    state, parent = stat.rsplit(")", 1)[1].split()[:2]  # after the command name, which may hold spaces
+    return state, int(parent)
 
 
 def _alive(pid: int) -> bool:
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
-    except OSError:
-        return False
-    return state != "Z"
+    status = _state_and_parent(pid)
+    return status is not None and status[0] != "Z"
+
+
+def _pool_workers(driver: int) -> set[int]:
+    """The live multiprocessing spawn workers whose parent is `driver`."""
+    workers = set()
+    for pid in (int(path.name) for path in Path("/proc").iterdir() if path.name.isdigit()):
+        status = _state_and_parent(pid)
+        if status and status[0] != "Z" and status[1] == driver and "spawn" in (_proc(pid, "cmdline") or ""):
+            workers.add(pid)
+    return workers
 
 
 @pytest.mark.slow
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads the process table from /proc")
-def test_a_killed_sweep_driver_leaves_no_worker_running(tmp_path):
+def test_a_killed_sweep_driver_leaves_no_worker_running():
     """kill -9 of `eval.run --workers 2` (or of an abstraction sweep) used to leave its pool's workers
     running their runs to the end; they now exit within seconds (eval.sweep._exit_with_driver)."""
     code = ("import time\nfrom eval.sweep import run_local\n"
@@ -414,7 +425,7 @@ def test_a_killed_sweep_driver_leaves_no_worker_running(tmp_path):
         deadline = time.time() + 120
         workers: set[int] = set()
         while time.time() < deadline and len(workers) < 2:  # both workers spawned and sleeping in their job
-            workers = {pid for pid in _children(driver.pid) if "spawn" in Path(f"/proc/{pid}/cmdline").read_text()}
+            workers = _pool_workers(driver.pid)
             time.sleep(0.2)
         assert len(workers) == 2, workers
         time.sleep(1.0)

@@ -959,6 +959,8 @@ def test_arm10_random_floor_sentences_match_the_committed_runs():
     assert (f"P(DSAA better than random) is {beta25['random']} with beta 25 and {beta2['random']} with beta 2") in text
     assert (f"random actions on {len(rewarded)} ({len(rewarded)} of {20 * n}; P(DSAA better than random) = "
             f"{beta25['random']} with beta 25, {beta2['random']} with beta 2)") in text  # the summary's row 6
+    hard_beta2 = _committed_improvements("arm2d_hard_beta2_and_random")["random"]
+    assert f"which on `arm2d_hard` it was not (P = {hard_beta2})" in text
     readme = " ".join((ROOT / "README.md").read_text().split())
     hard = _committed_improvements("arm2d_hard_and_random")["random"]
     assert (f"{len(rewarded)} of {n} of `arm10_easy` (soft Q 1), so DSAA's margin over them is the same (P(DSAA "
