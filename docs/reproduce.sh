@@ -166,10 +166,10 @@ pixels_centred() {
   python -m eval.abstraction_sweep --group pixels_centred --seeds 5 --workers "$WORKERS" --out $RUNS/abstractions
   export_sweep pixels_centred montage
 }
-# The 64x64 renders at the paper's budget: the point mass seeds 0-3, 31 to 44 min a run on one core (two side by
-# side, about 1 h 30 min), Arm2D seed 0, about 60 min
+# The 64x64 renders at the paper's budget: the point mass seeds 0-4, 32 to 44 min a run on one core (about
+# 2 h on 2 cores), Arm2D seed 0, about 60 min
 pixels_64_paper() {
-  python -m eval.abstraction_sweep --group pixels_mujoco_paper --seeds "${SEEDS:-4}" --workers "$WORKERS" \
+  python -m eval.abstraction_sweep --group pixels_mujoco_paper --seeds "${SEEDS:-5}" --workers "$WORKERS" \
     --out $RUNS/abstractions
   export_sweep pixels_mujoco_paper montage
   python -m eval.abstraction_sweep --group pixels_arm2d_paper --seeds 1 --workers "$WORKERS" --out $RUNS/abstractions
