@@ -3,6 +3,7 @@
 import csv
 import json
 import re
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -282,6 +283,11 @@ def _rewarded_cell(row: dict[str, str]) -> str:
     return f"{row['episode']} ({int(float(row['episode_return'])):,})"
 
 
+def _rewarded_in_words(cell: str) -> str:
+    """A rewarded-episode cell as the report's sentences give it: '11 (1,476)' -> '11, return 1,476'."""
+    return cell.replace(" (", ", return ").rstrip(")")
+
+
 def _rewarded_episodes_cell(cells: list[str]) -> str:
     """A seed's rewarded episodes as the report's tables list them: 'a, b', or '-' for none."""
     return ", ".join(cells) or "-"
@@ -419,6 +425,11 @@ def test_pixel_sentences_match_the_committed_per_seed_runs():
         assert len(seeds) == n, config
 
 
+def _runs_of(runs: list[dict], config: str) -> list[dict]:
+    """The per-seed runs of one configuration of a sweep group."""
+    return [run for run in runs if run["config"] == config]
+
+
 def _per_seed_runs(group: str) -> list[dict]:
     with open(ROOT / "docs" / "results" / group / f"{group}_per_seed.csv") as handle:
         return [{k: (v if k == "config" else float(v) if v else None) for k, v in row.items()}
@@ -451,7 +462,7 @@ def test_figure5_beta2_sentences_match_the_committed_per_seed_runs():
     seeds and ignores the noise there, and the count of runs that give the paper's pictures."""
     report = " ".join((ROOT / "docs" / "results.md").read_text().split())
     runs = _per_seed_runs("figure5_beta2")
-    of = lambda config: [run for run in runs if run["config"] == config]  # noqa: E731
+    of = partial(_runs_of, runs)
     expert = [run["balance"] for run in of("expert_n8_beta2")]
     assert f"No seed collapses (balance {min(expert):.2f} to {max(expert):.2f})" in report
     noisy = of("noisy_n16_beta2")
@@ -472,7 +483,7 @@ def test_centred_pixel_sentences_match_the_committed_per_seed_runs():
     """Section 6's statements on DSAA with the mean image subtracted, against the runs without it."""
     report = " ".join((ROOT / "docs" / "results.md").read_text().split())
     runs = _per_seed_runs("pixels_centred")
-    of = lambda config: [run for run in runs if run["config"] == config]  # noqa: E731
+    of = partial(_runs_of, runs)
     span = lambda values, digits=2: f"{min(values):.{digits}f} to {max(values):.{digits}f}"  # noqa: E731
     mass = of("pixels_fourrooms_n4_centred")
     assert all(run["balance"] >= COLLAPSED and run["adjusted_rand_index"] < 0.999 for run in mass)
@@ -503,7 +514,7 @@ def test_ablation_sentences_match_the_committed_per_seed_runs():
     softmax beta 100's vanishing SR error, and beta 2's refinements at N = 8 and 16."""
     report = " ".join((ROOT / "docs" / "results.md").read_text().split())
     runs = _per_seed_runs("ablations")
-    of = lambda config, group=runs: [run for run in group if run["config"] == config]  # noqa: E731
+    of = partial(_runs_of, runs)
     one_state = sum(run["balance"] == 0 for run in of("per_sample_entropy"))
     assert f"{one_state} of {len(of('per_sample_entropy'))} seeds end with one abstract state" in report
     inexact = [run for run in of("reconstruction") if run["adjusted_rand_index"] < 0.999]
@@ -513,12 +524,12 @@ def test_ablation_sentences_match_the_committed_per_seed_runs():
     assert all(round(run["final_sr_loss"], 2) == 0 for run in of("softmax_beta100"))  # "falls to 0.00"
     assert "the SR error falls to 0.00" in report
     weight = _per_seed_runs("entropy_weight")
-    refined = of("uniform_n8_beta2", weight) + of("uniform_n16_beta2", weight)
+    refined = _runs_of(weight, "uniform_n8_beta2") + _runs_of(weight, "uniform_n16_beta2")
     assert all(run["room_purity"] == 1 and run["empty_states"] == 0 for run in refined)
     balances = [run["balance"] for run in refined]
     assert (f"N=8 and N=16 use every abstract state (balance {min(balances):.2f} to {max(balances):.2f} on every "
             f"seed) and refine the rooms on every seed") in report
-    errors = [run["final_sr_loss"] for run in of("uniform_n8_beta2", weight)]
+    errors = [run["final_sr_loss"] for run in _runs_of(weight, "uniform_n8_beta2")]
     assert f"these refinements' SR error ({min(errors):.1f} to {max(errors):.1f} at N=8)" in report
 
 
@@ -527,7 +538,7 @@ def test_arm_entropy_weight_sentences_match_the_committed_per_seed_runs():
     data balance and edges, the SR errors, and the wall time per run."""
     report = " ".join((ROOT / "docs" / "results.md").read_text().split())
     runs = _per_seed_runs("arms_entropy_weight")
-    of = lambda config: [run for run in runs if run["config"] == config]  # noqa: E731
+    of = partial(_runs_of, runs)
     assert all(len(of(c)) == 5 for c in ("arm2d_n8", "arm2d_n8_beta2", "arm10_n8", "arm10_n8_beta2"))
     edges = [int(run["edges"]) for run in of("arm2d_n8") + of("arm10_n8")]
     assert f"the graph has {min(edges)} to {max(edges)} edges" in report
@@ -863,7 +874,7 @@ def test_arm10_beta25_sentences_match_the_committed_runs():
     assert f"the final graph had no edges on seeds {_listed(empty)}" in text
     rewarded = [s for s in seeds if high[s]["rewarded"]]
     assert all(len(high[s]["rewarded"]) == 1 and high[s]["options"] == 0 and s in empty for s in rewarded)
-    cells = [high[s]["rewarded"][0].replace(" (", ", return ").rstrip(")") for s in rewarded]
+    cells = [_rewarded_in_words(high[s]["rewarded"][0]) for s in rewarded]
     assert (f"Yet seeds {_listed(rewarded)} got the ball below the line, once each (episode {cells[0]}; episode "
             f"{cells[1]}). Those episodes ran no option") in text
     rows = committed_rows("arm10_easy_seeds0_4", "mean_return")
@@ -947,9 +958,8 @@ def test_arm10_random_floor_sentences_match_the_committed_runs():
     rewarded, n = _random_rewarded("arm10_easy_random")
     assert n == 5 and len(rewarded) == 2 and all(len(cells) == 1 for cells in rewarded.values())
     (first, a), (second, b) = sorted(rewarded.items())
-    cell = lambda c: c[0].replace(" (", ", return ").rstrip(")")  # noqa: E731
     assert (f"Random actions got the ball below the line on {len(rewarded)} of the {n} seeds (seed {first}: episode "
-            f"{cell(a)}; seed {second}: episode {cell(b)})") in text
+            f"{_rewarded_in_words(a[0])}; seed {second}: episode {_rewarded_in_words(b[0])})") in text
     row = committed_rows("arm10_easy_seeds0_4_and_random", "mean_return")["random"]
     assert f"Their IQM of the mean return is {iqm_with_ci(row)}." in text
     beta25 = _committed_improvements("arm10_easy_seeds0_4_and_random")
