@@ -57,28 +57,29 @@ def _convert(text: str, current, where: str):
 
 def apply(config, override: Override):
     """A copy of `config` with the override's field set (its type checked, nested dataclasses rebuilt)."""
+    where = f"--set {str(override)!r}"  # quoted as parse() quotes what was typed
     if not is_dataclass(config):
-        raise ValueError(f"--set {override}: {override.method} has no config to set")
+        raise ValueError(f"{where}: {override.method} has no config to set")
 
     def set_in(obj, path: tuple[str, ...], walked: str):
         names = [f.name for f in fields(obj)]
         if path[0] not in names:
-            raise ValueError(f"--set {override}: {type(obj).__name__} has no field {path[0]!r}; its fields: "
+            raise ValueError(f"{where}: {type(obj).__name__} has no field {path[0]!r}; its fields: "
                              f"{', '.join(names)}")
         current, here = getattr(obj, path[0]), f"{walked}{path[0]}"
         if len(path) == 1:
             if is_dataclass(current):
-                raise ValueError(f"--set {override}: {here} is a group of settings; name one of its fields: "
+                raise ValueError(f"{where}: {here} is a group of settings; name one of its fields: "
                                  f"{', '.join(f.name for f in fields(current))}")
-            value = _convert(override.value, current, f"--set {override}")
+            value = _convert(override.value, current, where)
         elif is_dataclass(current):
             value = set_in(current, path[1:], here + ".")
         else:
-            raise ValueError(f"--set {override}: {here} is a single setting, it has no field {path[1]!r}")
+            raise ValueError(f"{where}: {here} is a single setting, it has no field {path[1]!r}")
         try:
             return replace(obj, **{path[0]: value})
         except ValueError as error:  # the config's own checks (e.g. an invalid choice)
-            raise ValueError(f"--set {override}: {error}") from None
+            raise ValueError(f"{where}: {error}") from None
 
     return set_in(config, override.path, f"{override.method}.")
 

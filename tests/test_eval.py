@@ -225,7 +225,8 @@ def test_an_override_sets_one_nested_field_and_keeps_the_rest():
 def test_a_bad_override_is_a_clear_error_before_any_run(text, message, capsys):
     with pytest.raises(SystemExit):
         eval_run.parse_args(["--task", "arm2d_hard", "--set", text])
-    assert message in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert message in err and f"--set {text!r}: " in err  # every error quotes the override as it was typed
 
 
 def test_a_field_added_at_its_default_keeps_the_config_hashes_of_stored_runs(tmp_path):
