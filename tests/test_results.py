@@ -888,13 +888,96 @@ def test_arm10_beta25_sentences_match_the_committed_runs():
     assert f"did no better than soft Q (P = {p_better};" in " ".join((ROOT / "README.md").read_text().split())
 
 
+ARM10_BETA2_SEEDS5_7 = ("arm10_easy_beta2_seeds5_7", "arm10_easy_random_seeds5_7")  # the check on seeds 5-7
+ARM10_BETA2_SEEDS0_7_POOL = (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7[0], "arm10_easy_random", ARM10_BETA2_SEEDS5_7[1])
+
+
+def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
+    """Section 6's check of the 5-seed beta-2 result on seeds 5-7 (DSAA with beta 2, soft Q and random): its
+    per-seed table, its sentences on those seeds and on the pool of seeds 0-7, the summary's row 6 and the
+    README's sentence are read off the committed CSVs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    low = _dsaa_by_seed(ARM10_BETA2_SEEDS5_7[0])
+    seeds = sorted(low)
+    assert seeds == [5, 6, 7] and all(len(low[s]["balance"]) == 10 for s in seeds)
+    soft_q: dict[int, list[str]] = {seed: [] for seed in seeds}
+    for row in _committed_episodes(ARM10_BETA2_SEEDS5_7[0]):
+        if row["method"] == "soft_q" and row["success"] == "True":
+            soft_q[int(row["seed"])].append(_rewarded_cell(row))
+    random, n = _random_rewarded(ARM10_BETA2_SEEDS5_7[1])
+    assert n == len(seeds) and set(random) <= set(seeds)
+    for seed in seeds:
+        cells = [_balance_cell(low[seed]), _rewarded_episodes_cell(soft_q[seed]),
+                 _rewarded_episodes_cell(random.get(seed, [])), _rewarded_episodes_cell(low[seed]["rewarded"]),
+                 _reached_cell(low[seed])]
+        assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
+
+    def counted(runs: dict[int, list[str]]) -> tuple[int, int]:  # (seeds rewarded, episodes rewarded)
+        return sum(bool(cells) for cells in runs.values()), sum(len(cells) for cells in runs.values())
+
+    dsaa_new = counted({s: low[s]["rewarded"] for s in seeds})
+    assert (f"On seeds 5 to 7, DSAA with beta 2 reached the reward on {dsaa_new[0]} of 3 ({dsaa_new[1]} of 60 "
+            f"episodes), soft Q on {counted(soft_q)[0]} ({counted(soft_q)[1]} of 60) and random actions on "
+            f"{counted(random)[0]} ({counted(random)[1]} of 60)") in text
+    balances = [b for s in seeds for b in low[s]["balance"]]
+    assert f"nearly collapsed in {sum(b < COLLAPSED for b in balances)} of these seeds' 30 iterations" in text
+    options, reached = (sum(low[s][key] for s in seeds) for key in ("options", "reached"))
+    share = f"{reached / options:.2f}"
+    assert f"{reached:,} of the {options:,} options it ran online reached their target ({share})" in text
+
+    pool = "arm10_easy_beta2_seeds0_7_and_random"
+    rows = committed_rows(pool, "mean_return")
+    assert all(int(rows[m]["n"]) == 8 for m in ("dsaa", "soft_q", "random"))
+    solved = {m: int(rows[m]["n"]) - int(rows[m]["unsolved"]) for m in ("dsaa", "soft_q", "random")}
+    p_better = _committed_improvements(pool)
+    pooled = (f"Over seeds 0 to 7, DSAA with beta 2 reached the reward on {solved['dsaa']} of 8 seeds, soft Q on "
+              f"{solved['soft_q']} and random actions on {solved['random']}; the IQM of the mean return per "
+              f"episode is {iqm_with_ci(rows['dsaa'])} against {iqm_with_ci(rows['soft_q'])} (soft Q) and "
+              f"{iqm_with_ci(rows['random'])} (random), and P(DSAA better) = {p_better['soft_q']} against soft Q "
+              f"and {p_better['random']} against random")
+    assert pooled in text, pooled
+    summary = (f"on seeds 5 to 7, a check run after the 5-seed result was written, DSAA with beta 2 on "
+               f"{dsaa_new[0]} of 3, soft Q on {counted(soft_q)[0]}, random on {counted(random)[0]}; over seeds 0-7, "
+               f"P(DSAA with beta 2 better) = {p_better['soft_q']} against soft Q and {p_better['random']} "
+               "against random")
+    assert summary in text, summary  # the summary's row 6
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"On `arm10_easy` seeds 5 to 7, run afterwards as a check, DSAA with beta 2 reached the reward on "
+            f"{dsaa_new[0]} of 3 (soft Q {counted(soft_q)[0]}, random {counted(random)[0]}; over the 8 seeds P(DSAA "
+            f"better) = {p_better['soft_q']} against soft Q, {p_better['random']} against random;") in readme
+    assert (f"(DSAA {dsaa_new[0]} of 3, soft Q {counted(soft_q)[0]}, random {counted(random)[0]}; over seeds 0-7 "
+            f"P(DSAA better) = {p_better['soft_q']} against soft Q, {p_better['random']} against random)") in text
+    assert f"held it: DSAA with beta 2 on {solved['dsaa']} of 8 seeds, soft Q on {solved['soft_q']}." in text
+
+    # the two ways seeds 5-7 differ: one run ends rewarded, the first on this arm; one final abstraction collapsed
+    finals = {(step, r["method"], int(r["seed"])): float(r["episode_return"])
+              for step in (*ARM10_BETA25, *ARM10_BETA2, "arm10_easy_random", *ARM10_BETA2_SEEDS5_7)
+              for r in _committed_episodes(step) if r["episode"] == "20"}
+    ended_rewarded = [key for key, value in finals.items() if value > 0]
+    assert ended_rewarded == [(ARM10_BETA2_SEEDS5_7[0], "dsaa", 6)]
+    assert (f"Seed 6's last episode got the ball below the line (return {int(finals[ended_rewarded[0]]):,}), the "
+            "first final return above 0 of any method on this arm") in text
+    assert "only one run (seed 6) ended on a rewarded episode" in text
+    seed7 = low[7]
+    assert seed7["balance"][-1] < COLLAPSED and seed7["reached"] < seed7["options"] / 2
+    assert (f"seed 7's final abstraction was nearly collapsed (data balance {seed7['balance'][-1]:.2f}, after "
+            f"{np.mean(seed7['balance']):.2f} on average): fewer than half of its options reached their target, yet "
+            f"it earned {len(seed7['rewarded'])} rewarded episodes") in text
+    seed7_rewarded = [r for r in _committed_episodes(ARM10_BETA2_SEEDS5_7[0])
+                      if r["method"] == "dsaa" and r["seed"] == "7" and r["success"] == "True"]
+    run, reached_there = (sum(int(r[key]) for r in seed7_rewarded) for key in ("options_run", "option_successes"))
+    assert f"In those episodes {reached_there} of the {run} options run reached their target" in text
+
+
 # The floor: random's runs on the arms, and each DSAA-soft Q comparison pooled with them (docs/reproduce.sh
 # arms_random; sections 5 and 6)
 RANDOM_POOLS = {"arm2d_easy_and_random": ("arm2d_easy", "arm2d_easy_random"),
                 "arm2d_hard_and_random": ("arm2d_hard", "arm2d_hard_random"),
                 "arm2d_hard_beta2_and_random": ("arm2d_hard_beta2", "arm2d_hard_random"),
                 "arm10_easy_seeds0_4_and_random": (*ARM10_BETA25_POOL, "arm10_easy_random"),
-                "arm10_easy_beta2_seeds0_4_and_random": (*ARM10_BETA2, "arm10_easy_random")}
+                "arm10_easy_beta2_seeds0_4_and_random": (*ARM10_BETA2, "arm10_easy_random"),
+                "arm10_easy_beta2_seeds0_7_and_random": ARM10_BETA2_SEEDS0_7_POOL}
 
 
 def _random_rewarded(step: str) -> tuple[dict[int, list[str]], int]:
@@ -994,7 +1077,8 @@ def test_a_committed_pool_is_the_pool_of_the_exports_reproduce_sh_names(pool, so
 
 
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
-                                  "arm10_easy_seeds2_4", "arm2d_easy_random", "arm2d_hard_random", "arm10_easy_random"])
+                                  "arm10_easy_seeds2_4", "arm2d_easy_random", "arm2d_hard_random", "arm10_easy_random",
+                                  *ARM10_BETA2_SEEDS5_7])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
