@@ -283,6 +283,16 @@ def _rewarded_cell(row: dict[str, str]) -> str:
     return f"{row['episode']} ({int(float(row['episode_return'])):,})"
 
 
+def _rewarded_by_seed(rows: list[dict[str, str]], method: str) -> dict[int, list[str]]:
+    """Every seed of `method` in these committed episodes, with its rewarded episodes as 'episode (return)'
+    ([] for a seed never rewarded)."""
+    seeds: dict[int, list[str]] = {}
+    for row in rows:
+        if row["method"] == method:
+            seeds.setdefault(int(row["seed"]), []).extend([_rewarded_cell(row)] * (row["success"] == "True"))
+    return seeds
+
+
 def _rewarded_in_words(cell: str) -> str:
     """A rewarded-episode cell as the report's sentences give it: '11 (1,476)' -> '11, return 1,476'."""
     return cell.replace(" (", ", return ").rstrip(")")
@@ -806,10 +816,7 @@ def test_arm10_beta2_table_and_sentences_match_the_committed_runs():
     seed 0, run again in this step, gave the episodes of the arm10_easy step."""
     report = (ROOT / "docs" / "results.md").read_text()
     low, high = _pooled_dsaa_by_seed(ARM10_BETA2), _pooled_dsaa_by_seed(ARM10_BETA25)
-    soft_q: dict[int, list[str]] = {}
-    for row in (row for step in ARM10_BETA2 for row in _committed_episodes(step)):
-        if row["method"] == "soft_q":
-            soft_q.setdefault(int(row["seed"]), []).extend([_rewarded_cell(row)] * (row["success"] == "True"))
+    soft_q = _rewarded_by_seed([row for step in ARM10_BETA2 for row in _committed_episodes(step)], "soft_q")
     seeds = sorted(low)
     assert seeds == sorted(soft_q) == list(range(len(seeds))) and all(len(low[s]["balance"]) == 10 for s in seeds)
     assert sorted(high) == seeds
@@ -888,8 +895,9 @@ def test_arm10_beta25_sentences_match_the_committed_runs():
     assert f"did no better than soft Q (P = {p_better};" in " ".join((ROOT / "README.md").read_text().split())
 
 
-ARM10_BETA2_SEEDS5_7 = ("arm10_easy_beta2_seeds5_7", "arm10_easy_random_seeds5_7")  # the check on seeds 5-7
-ARM10_BETA2_SEEDS0_7_POOL = (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7[0], "arm10_easy_random", ARM10_BETA2_SEEDS5_7[1])
+# the check on seeds 5-7: soft Q and DSAA with beta 2 in one step, random in another
+ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7 = "arm10_easy_beta2_seeds5_7", "arm10_easy_random_seeds5_7"
+ARM10_BETA2_SEEDS0_7_POOL = (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7, "arm10_easy_random", ARM10_RANDOM_SEEDS5_7)
 
 
 def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
@@ -898,14 +906,12 @@ def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
     README's sentence are read off the committed CSVs."""
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
-    low = _dsaa_by_seed(ARM10_BETA2_SEEDS5_7[0])
+    low = _dsaa_by_seed(ARM10_BETA2_SEEDS5_7)
     seeds = sorted(low)
     assert seeds == [5, 6, 7] and all(len(low[s]["balance"]) == 10 for s in seeds)
-    soft_q: dict[int, list[str]] = {seed: [] for seed in seeds}
-    for row in _committed_episodes(ARM10_BETA2_SEEDS5_7[0]):
-        if row["method"] == "soft_q" and row["success"] == "True":
-            soft_q[int(row["seed"])].append(_rewarded_cell(row))
-    random, n = _random_rewarded(ARM10_BETA2_SEEDS5_7[1])
+    soft_q = _rewarded_by_seed(_committed_episodes(ARM10_BETA2_SEEDS5_7), "soft_q")
+    assert sorted(soft_q) == seeds
+    random, n = _random_rewarded(ARM10_RANDOM_SEEDS5_7)
     assert n == len(seeds) and set(random) <= set(seeds)
     for seed in seeds:
         cells = [_balance_cell(low[seed]), _rewarded_episodes_cell(soft_q[seed]),
@@ -952,10 +958,10 @@ def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
 
     # the two ways seeds 5-7 differ: one run ends rewarded, the first on this arm; one final abstraction collapsed
     finals = {(step, r["method"], int(r["seed"])): float(r["episode_return"])
-              for step in (*ARM10_BETA25, *ARM10_BETA2, "arm10_easy_random", *ARM10_BETA2_SEEDS5_7)
+              for step in (*ARM10_BETA25, *ARM10_BETA2_SEEDS0_7_POOL)
               for r in _committed_episodes(step) if r["episode"] == "20"}
     ended_rewarded = [key for key, value in finals.items() if value > 0]
-    assert ended_rewarded == [(ARM10_BETA2_SEEDS5_7[0], "dsaa", 6)]
+    assert ended_rewarded == [(ARM10_BETA2_SEEDS5_7, "dsaa", 6)]
     assert (f"Seed 6's last episode got the ball below the line (return {int(finals[ended_rewarded[0]]):,}), the "
             "first final return above 0 of any method on this arm") in text
     assert "only one run (seed 6) ended on a rewarded episode" in text
@@ -964,7 +970,7 @@ def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
     assert (f"seed 7's final abstraction was nearly collapsed (data balance {seed7['balance'][-1]:.2f}, after "
             f"{np.mean(seed7['balance']):.2f} on average): fewer than half of its options reached their target, yet "
             f"it earned {len(seed7['rewarded'])} rewarded episodes") in text
-    seed7_rewarded = [r for r in _committed_episodes(ARM10_BETA2_SEEDS5_7[0])
+    seed7_rewarded = [r for r in _committed_episodes(ARM10_BETA2_SEEDS5_7)
                       if r["method"] == "dsaa" and r["seed"] == "7" and r["success"] == "True"]
     run, reached_there = (sum(int(r[key]) for r in seed7_rewarded) for key in ("options_run", "option_successes"))
     assert f"In those episodes {reached_there} of the {run} options run reached their target" in text
@@ -984,11 +990,8 @@ def _random_rewarded(step: str) -> tuple[dict[int, list[str]], int]:
     """Random's rewarded episodes per seed ('episode (return)') in docs/results/STEP, and its seed count."""
     rows = _committed_episodes(step)
     assert {row["method"] for row in rows} == {"random"}
-    rewarded: dict[int, list[str]] = {}
-    for row in rows:
-        if row["success"] == "True":
-            rewarded.setdefault(int(row["seed"]), []).append(_rewarded_cell(row))
-    return rewarded, len({row["seed"] for row in rows})
+    seeds = _rewarded_by_seed(rows, "random")
+    return {seed: cells for seed, cells in seeds.items() if cells}, len(seeds)
 
 
 def test_arm2d_random_floor_table_and_sentences_match_the_committed_runs():
@@ -1078,7 +1081,7 @@ def test_a_committed_pool_is_the_pool_of_the_exports_reproduce_sh_names(pool, so
 
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
                                   "arm10_easy_seeds2_4", "arm2d_easy_random", "arm2d_hard_random", "arm10_easy_random",
-                                  *ARM10_BETA2_SEEDS5_7])
+                                  ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
