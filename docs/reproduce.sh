@@ -255,15 +255,21 @@ arms_random_pools() {
     docs/results/arm10_easy_beta2_seeds3_4 docs/results/arm10_easy_random
 }
 
-# DSAA with beta 2, soft Q and random on arm10_easy, seeds 5-7: a check, on seeds not yet run, of the 5-seed
-# result of arm10_easy_beta2_seeds0_4_and_random (about 105 min on 2 workers); then the pool of seeds 0-7
+# A check of the 5-seed result on arm10_easy on seeds not yet run, for soft Q with DSAA with beta 2, and random,
+# with the same budgets: arm10_beta2_check FIRST N writes runs/results/arm10_easy_beta2_seedsFIRST_LAST and
+# runs/results/arm10_easy_random_seedsFIRST_LAST and their exports (LAST = FIRST + N - 1)
+arm10_beta2_check() {
+  local first=$1 n=$2 seeds=seeds$1_$(($1 + $2 - 1))
+  python -m eval.run --task arm10_easy --preset paper --first-seed "$first" --seeds "$n" --methods soft_q,dsaa \
+    --set dsaa.abstraction.beta=2 --out $RUNS/arm10_easy_beta2_$seeds --workers "$WORKERS"
+  export_leaderboard arm10_easy_beta2_$seeds
+  python -m eval.run --task arm10_easy --preset paper --first-seed "$first" --seeds "$n" --methods random \
+    --out $RUNS/arm10_easy_random_$seeds --workers "$WORKERS" --no-video
+  export_leaderboard arm10_easy_random_$seeds
+}
+# Seeds 5-7 (about 105 min on 2 workers), then the pool of seeds 0-7
 arm10_easy_beta2_seeds5_7() {
-  python -m eval.run --task arm10_easy --preset paper --first-seed 5 --seeds "${SEEDS:-3}" --methods soft_q,dsaa \
-    --set dsaa.abstraction.beta=2 --out $RUNS/arm10_easy_beta2_seeds5_7 --workers "$WORKERS"
-  export_leaderboard arm10_easy_beta2_seeds5_7
-  python -m eval.run --task arm10_easy --preset paper --first-seed 5 --seeds "${SEEDS:-3}" --methods random \
-    --out $RUNS/arm10_easy_random_seeds5_7 --workers "$WORKERS" --no-video
-  export_leaderboard arm10_easy_random_seeds5_7
+  arm10_beta2_check 5 3
   arm10_easy_beta2_seeds0_7
 }
 # The pool of seeds 0-7 with the floor (seconds, from the committed exports)
@@ -272,11 +278,24 @@ arm10_easy_beta2_seeds0_7() {
     docs/results/arm10_easy_beta2_seeds5_7 docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds5_7
 }
 
+# Seeds 8-9, the last of the paper's ten (about 60 min on 2 workers), then the pool of seeds 0-9
+arm10_easy_beta2_seeds8_9() {
+  arm10_beta2_check 8 2
+  arm10_easy_beta2_seeds0_9
+}
+# The pool of seeds 0-9 with the floor (seconds, from the committed exports)
+arm10_easy_beta2_seeds0_9() {
+  pool_exports arm10_easy_beta2_seeds0_9_and_random docs/results/arm10_easy_beta2 docs/results/arm10_easy_beta2_seeds3_4 \
+    docs/results/arm10_easy_beta2_seeds5_7 docs/results/arm10_easy_beta2_seeds8_9 docs/results/arm10_easy_random \
+    docs/results/arm10_easy_random_seeds5_7 docs/results/arm10_easy_random_seeds8_9
+}
+
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
        arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations pixels probe_pixels pixels_centred pixels_64_paper
        arm10_poses arm10_easy arm10_easy_beta2 arm10_easy_beta2_seeds3_4 arm10_easy_beta2_seeds0_4 arm10_easy_seed1
        arm10_easy_seeds2_4 arm10_easy_seeds0_4 arms_random arms_random_pools
-       arm10_easy_beta2_seeds5_7 arm10_easy_beta2_seeds0_7)
+       arm10_easy_beta2_seeds5_7 arm10_easy_beta2_seeds0_7
+       arm10_easy_beta2_seeds8_9 arm10_easy_beta2_seeds0_9)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -898,6 +898,49 @@ def test_arm10_beta25_sentences_match_the_committed_runs():
 # the check on seeds 5-7: soft Q and DSAA with beta 2 in one step, random in another
 ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7 = "arm10_easy_beta2_seeds5_7", "arm10_easy_random_seeds5_7"
 ARM10_BETA2_SEEDS0_7_POOL = (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7, "arm10_easy_random", ARM10_RANDOM_SEEDS5_7)
+# and on seeds 8-9, the last two of the paper's ten
+ARM10_BETA2_SEEDS8_9, ARM10_RANDOM_SEEDS8_9 = "arm10_easy_beta2_seeds8_9", "arm10_easy_random_seeds8_9"
+ARM10_BETA2_SEEDS0_9_POOL = (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7, ARM10_BETA2_SEEDS8_9, "arm10_easy_random",
+                             ARM10_RANDOM_SEEDS5_7, ARM10_RANDOM_SEEDS8_9)
+
+
+def _arm10_check_table(step: str, random_step: str, seeds: list[int], report: str) -> tuple[dict, dict, dict]:
+    """A check on new arm10_easy seeds (soft Q and DSAA with beta 2 in `step`, random in `random_step`): asserts
+    that both ran exactly `seeds` and that the report's per-seed table row of each seed is read off them. Returns
+    DSAA's seeds (_dsaa_by_seed), soft Q's rewarded episodes per seed and random's (rewarded seeds only)."""
+    low = _dsaa_by_seed(step)
+    assert sorted(low) == seeds and all(len(low[s]["balance"]) == 10 for s in seeds)
+    soft_q = _rewarded_by_seed(_committed_episodes(step), "soft_q")
+    assert sorted(soft_q) == seeds
+    random, n = _random_rewarded(random_step)
+    assert n == len(seeds) and set(random) <= set(seeds)
+    for seed in seeds:
+        cells = [_balance_cell(low[seed]), _rewarded_episodes_cell(soft_q[seed]),
+                 _rewarded_episodes_cell(random.get(seed, [])), _rewarded_episodes_cell(low[seed]["rewarded"]),
+                 _reached_cell(low[seed])]
+        assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
+    return low, soft_q, random
+
+
+def _rewarded_seeds_and_episodes(runs: dict[int, list[str]]) -> tuple[int, int]:
+    """(seeds rewarded, episodes rewarded) of rewarded episodes per seed."""
+    return sum(bool(cells) for cells in runs.values()), sum(len(cells) for cells in runs.values())
+
+
+def _pooled_arm10_beta2(text: str, pool: str, n_seeds: int, over: str) -> tuple[dict[str, int], dict[str, str]]:
+    """Asserts the report's sentence on a committed pool of arm10_easy seeds (DSAA with beta 2, soft Q, random):
+    seeds rewarded, IQM [CI] of the mean return and P(DSAA better). Returns the seeds rewarded and P by method."""
+    rows = committed_rows(pool, "mean_return")
+    assert all(int(rows[m]["n"]) == n_seeds for m in ("dsaa", "soft_q", "random"))
+    solved = {m: int(rows[m]["n"]) - int(rows[m]["unsolved"]) for m in ("dsaa", "soft_q", "random")}
+    p_better = _committed_improvements(pool)
+    pooled = (f"{over}, DSAA with beta 2 reached the reward on {solved['dsaa']} of {n_seeds} seeds, soft Q on "
+              f"{solved['soft_q']} and random actions on {solved['random']}; the IQM of the mean return per "
+              f"episode is {iqm_with_ci(rows['dsaa'])} against {iqm_with_ci(rows['soft_q'])} (soft Q) and "
+              f"{iqm_with_ci(rows['random'])} (random), and P(DSAA better) = {p_better['soft_q']} against soft Q "
+              f"and {p_better['random']} against random")
+    assert pooled in text, pooled
+    return solved, p_better
 
 
 def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
@@ -906,22 +949,9 @@ def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
     README's sentence are read off the committed CSVs."""
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
-    low = _dsaa_by_seed(ARM10_BETA2_SEEDS5_7)
-    seeds = sorted(low)
-    assert seeds == [5, 6, 7] and all(len(low[s]["balance"]) == 10 for s in seeds)
-    soft_q = _rewarded_by_seed(_committed_episodes(ARM10_BETA2_SEEDS5_7), "soft_q")
-    assert sorted(soft_q) == seeds
-    random, n = _random_rewarded(ARM10_RANDOM_SEEDS5_7)
-    assert n == len(seeds) and set(random) <= set(seeds)
-    for seed in seeds:
-        cells = [_balance_cell(low[seed]), _rewarded_episodes_cell(soft_q[seed]),
-                 _rewarded_episodes_cell(random.get(seed, [])), _rewarded_episodes_cell(low[seed]["rewarded"]),
-                 _reached_cell(low[seed])]
-        assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
-
-    def counted(runs: dict[int, list[str]]) -> tuple[int, int]:  # (seeds rewarded, episodes rewarded)
-        return sum(bool(cells) for cells in runs.values()), sum(len(cells) for cells in runs.values())
-
+    seeds = [5, 6, 7]
+    low, soft_q, random = _arm10_check_table(ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7, seeds, report)
+    counted = _rewarded_seeds_and_episodes
     dsaa_new = counted({s: low[s]["rewarded"] for s in seeds})
     assert (f"On seeds 5 to 7, DSAA with beta 2 reached the reward on {dsaa_new[0]} of 3 ({dsaa_new[1]} of 60 "
             f"episodes), soft Q on {counted(soft_q)[0]} ({counted(soft_q)[1]} of 60) and random actions on "
@@ -932,39 +962,17 @@ def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
     share = f"{reached / options:.2f}"
     assert f"{reached:,} of the {options:,} options it ran online reached their target ({share})" in text
 
-    pool = "arm10_easy_beta2_seeds0_7_and_random"
-    rows = committed_rows(pool, "mean_return")
-    assert all(int(rows[m]["n"]) == 8 for m in ("dsaa", "soft_q", "random"))
-    solved = {m: int(rows[m]["n"]) - int(rows[m]["unsolved"]) for m in ("dsaa", "soft_q", "random")}
-    p_better = _committed_improvements(pool)
-    pooled = (f"Over seeds 0 to 7, DSAA with beta 2 reached the reward on {solved['dsaa']} of 8 seeds, soft Q on "
-              f"{solved['soft_q']} and random actions on {solved['random']}; the IQM of the mean return per "
-              f"episode is {iqm_with_ci(rows['dsaa'])} against {iqm_with_ci(rows['soft_q'])} (soft Q) and "
-              f"{iqm_with_ci(rows['random'])} (random), and P(DSAA better) = {p_better['soft_q']} against soft Q "
-              f"and {p_better['random']} against random")
-    assert pooled in text, pooled
-    summary = (f"on seeds 5 to 7, a check run after the 5-seed result was written, DSAA with beta 2 on "
-               f"{dsaa_new[0]} of 3, soft Q on {counted(soft_q)[0]}, random on {counted(random)[0]}; over seeds 0-7, "
-               f"P(DSAA with beta 2 better) = {p_better['soft_q']} against soft Q and {p_better['random']} "
-               "against random")
-    assert summary in text, summary  # the summary's row 6
-    readme = " ".join((ROOT / "README.md").read_text().split())
-    assert (f"On `arm10_easy` seeds 5 to 7, run afterwards as a check, DSAA with beta 2 reached the reward on "
-            f"{dsaa_new[0]} of 3 (soft Q {counted(soft_q)[0]}, random {counted(random)[0]}; over the 8 seeds P(DSAA "
-            f"better) = {p_better['soft_q']} against soft Q, {p_better['random']} against random;") in readme
-    assert (f"(DSAA {dsaa_new[0]} of 3, soft Q {counted(soft_q)[0]}, random {counted(random)[0]}; over seeds 0-7 "
-            f"P(DSAA better) = {p_better['soft_q']} against soft Q, {p_better['random']} against random)") in text
-    assert f"held it: DSAA with beta 2 on {solved['dsaa']} of 8 seeds, soft Q on {solved['soft_q']}." in text
+    _pooled_arm10_beta2(text, "arm10_easy_beta2_seeds0_7_and_random", 8, "Over seeds 0 to 7")
 
     # the two ways seeds 5-7 differ: one run ends rewarded, the first on this arm; one final abstraction collapsed
     finals = {(step, r["method"], int(r["seed"])): float(r["episode_return"])
-              for step in (*ARM10_BETA25, *ARM10_BETA2_SEEDS0_7_POOL)
+              for step in (*ARM10_BETA25, *ARM10_BETA2_SEEDS0_9_POOL)
               for r in _committed_episodes(step) if r["episode"] == "20"}
     ended_rewarded = [key for key, value in finals.items() if value > 0]
     assert ended_rewarded == [(ARM10_BETA2_SEEDS5_7, "dsaa", 6)]
     assert (f"Seed 6's last episode got the ball below the line (return {int(finals[ended_rewarded[0]]):,}), the "
             "first final return above 0 of any method on this arm") in text
-    assert "only one run (seed 6) ended on a rewarded episode" in text
+    assert "Only one run (seed 6) ended on a rewarded episode" in text  # the discussion
     seed7 = low[7]
     assert seed7["balance"][-1] < COLLAPSED and seed7["reached"] < seed7["options"] / 2
     assert (f"seed 7's final abstraction was nearly collapsed (data balance {seed7['balance'][-1]:.2f}, after "
@@ -976,6 +984,70 @@ def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
     assert f"In those episodes {reached_there} of the {run} options run reached their target" in text
 
 
+def test_arm10_beta2_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed_runs():
+    """Section 6's last two seeds (DSAA with beta 2, soft Q and random on seeds 8-9): their per-seed table and
+    sentences, the pool of the paper's 10 seeds, the option counts of rewarded and other episodes, and what the
+    summary's row 6, its prose, the discussion and the README say of seeds 5-9, read off the committed CSVs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    seeds = [8, 9]
+    low, soft_q, random = _arm10_check_table(ARM10_BETA2_SEEDS8_9, ARM10_RANDOM_SEEDS8_9, seeds, report)
+    counted = _rewarded_seeds_and_episodes
+    dsaa = counted({s: low[s]["rewarded"] for s in seeds})
+    soft_q_returns = [cell.split(" (")[1].rstrip(")") for cells in soft_q.values() for cell in cells]
+    assert (f"On seeds 8 and 9, DSAA with beta 2 reached the reward on {dsaa[0]} of 2 ({dsaa[1]} of 40 episodes), "
+            f"soft Q on {counted(soft_q)[0]} ({counted(soft_q)[1]} of 40, a return of {soft_q_returns[0]}) and random "
+            f"actions on {counted(random)[0]} ({counted(random)[1]} of 40)") in text
+    first_five = [cell.split(" ")[0] for cell in low[8]["rewarded"][:5]]
+    assert first_five == ["1", "2", "3", "4", "5"]
+    assert (f"Seed 8 got the ball below the line in each of its first 5 episodes, and {low[8]['reached']:,} of its "
+            f"{low[8]['options']:,} options reached their target") in text
+    finals = [float(r["episode_return"]) for step in (ARM10_BETA2_SEEDS8_9, ARM10_RANDOM_SEEDS8_9)
+              for r in _committed_episodes(step) if r["episode"] == "20"]
+    assert len(finals) == 6 and max(finals) == 0 and "No run ended on a rewarded episode." in text
+
+    solved, p_better = _pooled_arm10_beta2(text, "arm10_easy_beta2_seeds0_9_and_random", 10,
+                                           "Over the paper's 10 seeds")
+
+    # the options of DSAA's rewarded episodes against those of its other episodes, over the 10 seeds
+    episodes = [r for step in ARM10_BETA2_SEEDS0_9_POOL for r in _committed_episodes(step) if r["method"] == "dsaa"]
+    assert len(episodes) == 10 * 20
+
+    def options(rows):  # (episodes, options run, options that reached their target, that share)
+        run, reached = (sum(int(r[key]) for r in rows) for key in ("options_run", "option_successes"))
+        return len(rows), run, reached, f"{reached / run:.2f}"
+
+    rewarded = options([r for r in episodes if r["success"] == "True"])
+    other = options([r for r in episodes if r["success"] != "True"])
+    assert abs(rewarded[2] / rewarded[1] - other[2] / other[1]) < 0.05  # "as often"
+    assert (f"the options of DSAA's {rewarded[0]} rewarded episodes reached their target as often as those of its "
+            f"{other[0]} other episodes ({rewarded[2]:,} of {rewarded[1]:,}, {rewarded[3]}, against {other[2]:,} of "
+            f"{other[1]:,}, {other[3]};") in text
+
+    # seeds 5-9 in the summary's row 6 and prose, the discussion and the README
+    checked = {}
+    for step, random_step in ((ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7), (ARM10_BETA2_SEEDS8_9,
+                                                                            ARM10_RANDOM_SEEDS8_9)):
+        checked.setdefault("dsaa", {}).update({s: v["rewarded"] for s, v in _dsaa_by_seed(step).items()})
+        checked.setdefault("soft_q", {}).update(_rewarded_by_seed(_committed_episodes(step), "soft_q"))
+        checked.setdefault("random", {}).update(_random_rewarded(random_step)[0])
+    assert sorted(checked["dsaa"]) == sorted(checked["soft_q"]) == [5, 6, 7, 8, 9]
+    n = {method: counted(runs)[0] for method, runs in checked.items()}
+    summary = (f"on seeds 5 to 9, a check run after the 5-seed result was written, DSAA with beta 2 on {n['dsaa']} "
+               f"of 5, soft Q on {n['soft_q']}, random on {n['random']}; over the paper's 10 seeds, P(DSAA with beta "
+               f"2 better) = {p_better['soft_q']} against soft Q and {p_better['random']} against random")
+    assert summary in text, summary  # the summary's row 6
+    assert (f"held it: over the paper's 10 seeds, DSAA with beta 2 on {solved['dsaa']} of 10, soft Q on "
+            f"{solved['soft_q']}.") in text
+    assert (f"so did seeds 5 to 9 (DSAA {n['dsaa']} of 5, soft Q {n['soft_q']}, random {n['random']}; over the "
+            f"paper's 10 seeds P(DSAA better) = {p_better['soft_q']} against soft Q, {p_better['random']} against "
+            "random)") in text  # the discussion
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"On `arm10_easy` seeds 5 to 9, run afterwards as a check, DSAA with beta 2 reached the reward on "
+            f"{n['dsaa']} of 5 (soft Q {n['soft_q']}, random {n['random']}; over the paper's 10 seeds P(DSAA better) "
+            f"= {p_better['soft_q']} against soft Q, {p_better['random']} against random;") in readme
+
+
 # The floor: random's runs on the arms, and each DSAA-soft Q comparison pooled with them (docs/reproduce.sh
 # arms_random; sections 5 and 6)
 RANDOM_POOLS = {"arm2d_easy_and_random": ("arm2d_easy", "arm2d_easy_random"),
@@ -983,7 +1055,8 @@ RANDOM_POOLS = {"arm2d_easy_and_random": ("arm2d_easy", "arm2d_easy_random"),
                 "arm2d_hard_beta2_and_random": ("arm2d_hard_beta2", "arm2d_hard_random"),
                 "arm10_easy_seeds0_4_and_random": (*ARM10_BETA25_POOL, "arm10_easy_random"),
                 "arm10_easy_beta2_seeds0_4_and_random": (*ARM10_BETA2, "arm10_easy_random"),
-                "arm10_easy_beta2_seeds0_7_and_random": ARM10_BETA2_SEEDS0_7_POOL}
+                "arm10_easy_beta2_seeds0_7_and_random": ARM10_BETA2_SEEDS0_7_POOL,
+                "arm10_easy_beta2_seeds0_9_and_random": ARM10_BETA2_SEEDS0_9_POOL}
 
 
 def _random_rewarded(step: str) -> tuple[dict[int, list[str]], int]:
@@ -1081,7 +1154,8 @@ def test_a_committed_pool_is_the_pool_of_the_exports_reproduce_sh_names(pool, so
 
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
                                   "arm10_easy_seeds2_4", "arm2d_easy_random", "arm2d_hard_random", "arm10_easy_random",
-                                  ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7])
+                                  ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7, ARM10_BETA2_SEEDS8_9,
+                                  ARM10_RANDOM_SEEDS8_9])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
