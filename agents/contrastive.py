@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 
+from agents.config_checks import check_ranges
 from agents.networks import make_encoder, predict, seeded
 from agents.soft_q_agent import SoftQAgent, SoftQAgentConfig
 
@@ -33,6 +34,10 @@ class ContrastiveConfig:
     lr: float = 1e-3
     shaping_weight: float = 1.0  # this project: of the order of the goal reward
     agent: SoftQAgentConfig = field(default_factory=SoftQAgentConfig)
+
+    def __post_init__(self):
+        check_ranges(self, count=("latent_dim", "batch_size"), layers=("hidden",), non_negative_count=("n_updates",),
+                     positive=("lr",), non_negative=("shaping_weight",))
 
 
 def contrastive_loss(z: torch.Tensor, z_next: torch.Tensor, z_i: torch.Tensor, z_j: torch.Tensor) -> torch.Tensor:

@@ -36,6 +36,7 @@ from agents.abstraction import (AbstractionConfig, AbstractionModel, balance, lo
                                 train_abstraction)
 from agents.base import EpisodeRecord, Method, run_episodes
 from agents.checkpoint import load, save
+from agents.config_checks import check_ranges, check_sum_at_most_one
 from agents.explore import TransitionDataset, collect, dataset_meta
 from agents.graph import AbstractGraph
 from agents.options import OptionConfig, Options
@@ -78,6 +79,14 @@ class WalkConfig:
     explore_steps: int = 100  # the self-loop: random actions until leaving, at most this many (authors' cap)
     option_updates_per_step: float = 0.1  # online option training while acting (this project)
     explore_p_least_visited: float = 0.5  # iterative DSAA's walk prefers rarely visited states more
+
+    def __post_init__(self):
+        check_ranges(self, probability=("p_stay", "p_least_visited", "epsilon", "explore_p_least_visited"),
+                     step_size=("smdp_lr",), discount=("smdp_gamma",), count=("explore_steps",),
+                     non_negative=("option_updates_per_step",))
+        # the lazy walk draws one number: stay, else the least visited neighbour, else a random one
+        check_sum_at_most_one(self, "p_stay", "p_least_visited")
+        check_sum_at_most_one(self, "p_stay", "explore_p_least_visited")
 
 
 class DSAA(Method):

@@ -28,6 +28,7 @@ import networkx as nx
 import numpy as np
 import torch
 
+from agents.config_checks import check_ranges
 from agents.networks import make_encoder, predict, seeded
 from agents.option_agent import OptionAgentConfig, PotentialOptionsMethod
 
@@ -42,12 +43,19 @@ class LaplacianConfig:
     lr: float = 1e-3
     hidden: tuple[int, ...] = (256, 256)
 
+    def __post_init__(self):
+        check_ranges(self, non_negative=("beta",), non_negative_count=("n_updates",), count=("batch_size",),
+                     positive=("lr",), layers=("hidden",))
+
 
 @dataclass(frozen=True)
 class EigenoptionsConfig:
     n_eigenvectors: int = 4  # 4 eigenvectors, both signs: 8 options (the paper's Figure 9)
     agent: OptionAgentConfig = field(default_factory=OptionAgentConfig)
     laplacian: LaplacianConfig = field(default_factory=LaplacianConfig)
+
+    def __post_init__(self):
+        check_ranges(self, count=("n_eigenvectors",))
 
 
 def state_graph(states, next_states, n_states: int) -> nx.Graph:

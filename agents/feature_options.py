@@ -24,6 +24,7 @@ from typing import Callable
 import numpy as np
 import torch
 
+from agents.config_checks import check_ranges
 from agents.networks import make_encoder, seeded
 from agents.replay import ReplayBuffer
 from agents.soft_q import SoftQConfig, sample_action, soft_value, td_target
@@ -36,6 +37,9 @@ class FeatureOptionConfig:
     soft_q: SoftQConfig = field(default_factory=lambda: SoftQConfig(gamma=0.9, alpha=0.1, hidden=(256, 256)))
     n_updates: int = 2000  # as DSAA's Arm2D options (authors' config)
     patience: int = 3  # stop when the potential has not risen over this many steps (this project)
+
+    def __post_init__(self):
+        check_ranges(self, non_negative_count=("n_updates",), count=("patience",))
 
 
 class FeatureOptions:

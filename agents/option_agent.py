@@ -26,6 +26,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from agents.base import EpisodeRecord, Method, run_episodes
+from agents.config_checks import check_ranges
 from agents.dsaa import DSAAConfig
 from agents.feature_options import FeatureOptionConfig, FeatureOptions
 from agents.smdp import run_option
@@ -52,6 +53,8 @@ class OptionAgentConfig:
     def __post_init__(self):
         if self.representation not in REPRESENTATIONS:
             raise ValueError(f"unknown representation {self.representation!r}; valid: {', '.join(REPRESENTATIONS)}")
+        check_ranges(self, step_size=("lr",), discount=("gamma", "option_gamma"), probability=("epsilon",),
+                     count=("max_option_steps",))
 
 
 class TabularOptionSet:

@@ -21,6 +21,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
+from agents.config_checks import check_ranges
 from agents.networks import CNNEncoder, Normalize, is_image_space, mlp, seeded
 from agents.replay import ReplayBuffer
 from agents.soft_q import SoftQConfig, sample_action, soft_value, td_target
@@ -37,6 +38,9 @@ class OptionConfig:
     n_updates: int = 2000  # option updates after each abstraction; authors' config (Arm2D)
     max_steps: int = 100  # steps an option may spend in its source abstract state; authors' config
     rewarded: bool = False  # add the task reward to every head (the rewarded setting)
+
+    def __post_init__(self):
+        check_ranges(self, non_negative=("success_reward",), non_negative_count=("n_updates",), count=("max_steps",))
 
 
 class OptionNetwork(nn.Module):

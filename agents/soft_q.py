@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from agents.config_checks import check_ranges
 from agents.networks import make_encoder, seeded
 from agents.replay import ReplayBuffer
 
@@ -52,6 +53,11 @@ class SoftQConfig:
     buffer_size: int = 100_000  # option replay size; authors' config
     hidden: tuple[int, ...] = (64, 128, 256, 512)  # the appendix's option trunk
     learning_starts: int = 64  # transitions before the first update
+
+    def __post_init__(self):
+        check_ranges(self, discount=("gamma",), positive=("alpha", "lr"),
+                     count=("batch_size", "target_every", "buffer_size"), non_negative_count=("learning_starts",),
+                     layers=("hidden",))
 
 
 class SoftQLearner:

@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from agents.base import EpisodeRecord, Method, run_episodes
+from agents.config_checks import check_ranges
 from agents.dsaa import DSAAConfig
 from agents.soft_q import SoftQConfig, SoftQLearner
 
@@ -20,6 +21,9 @@ class SoftQAgentConfig:
     # updates, lr 1e-3: the authors' Arm2D config (agents.soft_q.SoftQConfig defaults)
     learner: SoftQConfig = field(default_factory=SoftQConfig)
     updates_per_step: int = 1  # this project
+
+    def __post_init__(self):
+        check_ranges(self, non_negative_count=("updates_per_step",))
 
     @classmethod
     def for_task(cls, task: str) -> "SoftQAgentConfig":

@@ -25,6 +25,7 @@ import numpy as np
 import torch
 from sklearn.cluster import KMeans
 
+from agents.config_checks import check_ranges
 from agents.networks import Normalize, make_encoder, predict, seeded
 from agents.option_agent import OptionAgentConfig, PotentialOptionsMethod
 
@@ -41,6 +42,11 @@ class SuccessorOptionsConfig:
     sf_target_every: int = 20  # as the soft-Q learners (authors' config)
     kmeans_sample: int = 5000  # continuous: data points clustered (this project)
     agent: OptionAgentConfig = field(default_factory=OptionAgentConfig)
+
+    def __post_init__(self):
+        check_ranges(self, count=("n_subgoals", "sr_passes", "n_features", "sf_batch_size", "sf_target_every",
+                                  "kmeans_sample"),
+                     discount=("sr_gamma",), step_size=("sr_lr",), non_negative_count=("sf_updates",))
 
 
 def successor_representation_td(states, next_states, terminated, n_states: int, gamma: float, lr: float,
