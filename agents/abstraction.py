@@ -30,6 +30,7 @@ from gymnasium import spaces
 from torch import nn
 
 import suite
+from agents.config_checks import check_ranges
 from agents.networks import flush_denormals, is_image_space, make_encoder, mlp, predict, seeded
 
 ENTROPY_MODES = ("marginal", "per_sample")
@@ -61,13 +62,10 @@ class AbstractionConfig:
         for name, valid in (("entropy", ENTROPY_MODES), ("relaxation", RELAXATIONS), ("decoder", DECODERS)):
             if getattr(self, name) not in valid:
                 raise ValueError(f"unknown {name} {getattr(self, name)!r}; valid values: {', '.join(valid)}")
-        if not (isinstance(self.n_states, int) and self.n_states >= 2):
-            raise ValueError(f"n_states must be an integer >= 2, got {self.n_states!r}")
-        for name in ("tau", "batch_size", "n_updates", "lr"):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"{name} must be positive, got {getattr(self, name)!r}")
-        if not 0 <= self.gamma < 1:
-            raise ValueError(f"gamma must be in [0, 1), got {self.gamma!r}")
+        if not (isinstance(self.n_states, int) and not isinstance(self.n_states, bool) and self.n_states >= 2):
+            raise ValueError(f"AbstractionConfig.n_states must be an integer >= 2, got {self.n_states!r}")
+        check_ranges(self, positive=("tau", "lr"), discount=("gamma",), non_negative=("beta",),
+                     count=("batch_size", "n_updates"), layers=("phi_hidden", "psi_hidden"))
 
     @classmethod
     def for_task(cls, task: str, obs_type: str = "proprio", **overrides) -> "AbstractionConfig":

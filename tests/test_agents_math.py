@@ -124,10 +124,12 @@ def test_assign_is_the_argmax_of_phi():
 def test_config_rejects_bad_values():
     with pytest.raises(ValueError, match=r"unknown entropy 'joint'; valid values: marginal, per_sample"):
         AbstractionConfig(entropy="joint")
-    with pytest.raises(ValueError, match=r"gamma must be in \[0, 1\)"):
+    with pytest.raises(ValueError, match=r"AbstractionConfig.gamma must be a discount in \[0, 1\), got 1.0"):
         AbstractionConfig(gamma=1.0)
-    with pytest.raises(ValueError, match="n_states must be an integer >= 2"):
+    with pytest.raises(ValueError, match="AbstractionConfig.n_states must be an integer >= 2, got 1"):
         AbstractionConfig(n_states=1)
+    with pytest.raises(ValueError, match="AbstractionConfig.beta must be a number >= 0, got -2.0"):
+        AbstractionConfig(beta=-2.0)
 
 
 def test_paper_presets():
