@@ -81,8 +81,8 @@ class AbstractGraph:
         if source == target:
             return [source]
         try:
-            return nx.shortest_path(
-                self.graph, source, target, weight=lambda s, t, _: -math.log(self.success_rate(s, t)) if s != t else None
-            )
+            # most probable = least total -log(success rate); a self-loop is no step of a path
+            return nx.shortest_path(self.graph, source, target,
+                                    weight=lambda s, t, _: -math.log(self.success_rate(s, t)) if s != t else None)
         except nx.NetworkXNoPath:
             return None

@@ -56,9 +56,9 @@ class CNNEncoder(nn.Module):
     """Pixel input (H, W, C) uint8, scaled to [0, 1]; then
 
     conv 3x3 (16, stride 2) - conv 3x3 (32, stride 2) - conv 3x3 (32, stride 2) - flatten - MLP(hidden) - out,
-    LeakyReLU throughout, padding 1, no biases, then LayerNorm. Three strided layers take 19x19 to 3x3 and 64x64 to 8x8, so that the
-    MLP sees a few hundred features on either; small enough to train at hundreds of updates per minute on
-    a CPU. The paper does not give its image architecture.
+    LeakyReLU throughout, padding 1, no biases, then LayerNorm. Three strided layers take 19x19 to 3x3 and
+    64x64 to 8x8, so that the MLP sees a few hundred features on either; small enough to train at hundreds of
+    updates per minute on a CPU. The paper does not give its image architecture.
     """
 
     def __init__(self, space: spaces.Box, hidden: tuple[int, ...], out_dim: int, centred: bool = False):

@@ -31,7 +31,8 @@ import suite  # noqa: E402  (chooses the GL backend before mujoco is imported)
 import mujoco  # noqa: E402
 
 
-REPEATS = 5  # default --repeats: each figure is the best of this many runs, alternating env and raw: this VM's timings are noisy
+# default --repeats: each figure is the best of this many runs, alternating env and raw: this VM's timings are noisy
+REPEATS = 5
 
 
 def _timed(fn) -> float:

@@ -250,8 +250,9 @@ def test_checkpoint_round_trip_and_bad_checkpoints(tmp_path, uniform_data, grid_
 
 def test_abstraction_cli_writes_its_outputs(tmp_path, capsys):
     out = tmp_path / "run"
-    code = abstraction_module.main(["--task", "fourrooms_grid", "--n-states", "4", "--dataset", "uniform", "--seed",
-                                    "0", "--steps", "5000", "--updates", "30", "--batch-size", "128", "--out", str(out)])
+    code = abstraction_module.main(["--task", "fourrooms_grid", "--n-states", "4", "--dataset", "uniform",
+                                    "--seed", "0", "--steps", "5000", "--updates", "30", "--batch-size", "128",
+                                    "--out", str(out)])
     assert code == 0
     for name in ("abstraction.png", "graph.png", "metrics.json", "abstraction.pt", "abstraction.json"):
         assert (out / name).is_file(), name
@@ -264,7 +265,8 @@ def test_abstraction_cli_writes_its_outputs(tmp_path, capsys):
 
 def test_abstraction_cli_on_an_arm(tmp_path):
     out = tmp_path / "arm"
-    assert abstraction_module.main(["--task", "arm2d_easy", "--steps", "2000", "--updates", "20", "--out", str(out)]) == 0
+    argv = ["--task", "arm2d_easy", "--steps", "2000", "--updates", "20", "--out", str(out)]
+    assert abstraction_module.main(argv) == 0
     metrics = json.loads((out / "metrics.json").read_text())
     assert "adjusted_rand_index" not in metrics and 0 <= metrics["balance"] <= 1
 

@@ -137,7 +137,8 @@ def test_paper_presets():
     assert (fourrooms.n_states, fourrooms.tau, fourrooms.gamma, fourrooms.batch_size, fourrooms.n_updates,
             fourrooms.beta, fourrooms.lr) == (4, 0.75, 0.9, 1024, 5000, 10.0, 1e-3)
     arm = AbstractionConfig.for_task("arm2d_hard")
-    assert (arm.n_states, arm.tau, arm.gamma, arm.batch_size, arm.n_updates, arm.beta) == (8, 0.5, 0.95, 512, 20000, 25.0)
+    assert (arm.n_states, arm.tau, arm.gamma, arm.batch_size, arm.n_updates, arm.beta) == \
+        (8, 0.5, 0.95, 512, 20000, 25.0)
 
 
 def test_balance():
