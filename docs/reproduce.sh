@@ -290,12 +290,21 @@ arm10_easy_beta2_seeds0_9() {
     docs/results/arm10_easy_random_seeds5_7 docs/results/arm10_easy_random_seeds8_9
 }
 
+# The ablation of DSAA's SMDP choice on arm10_easy: with epsilon 1 every online abstract action is the lazy
+# walk's (stay, least visited or random neighbour), never the greedy SMDP one; the pretraining is beta 2's of
+# the same seeds (about 45 min on 2 workers, seeds 0-1)
+arm10_easy_beta2_walk() {
+  python -m eval.run --task arm10_easy --preset paper --seeds "${SEEDS:-2}" --methods dsaa --set dsaa.abstraction.beta=2 \
+    --set dsaa.walk.epsilon=1 --out $RUNS/arm10_easy_beta2_walk --workers "$WORKERS" --no-video
+  export_leaderboard arm10_easy_beta2_walk
+}
+
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
        arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations pixels probe_pixels pixels_centred pixels_64_paper
        arm10_poses arm10_easy arm10_easy_beta2 arm10_easy_beta2_seeds3_4 arm10_easy_beta2_seeds0_4 arm10_easy_seed1
        arm10_easy_seeds2_4 arm10_easy_seeds0_4 arms_random arms_random_pools
        arm10_easy_beta2_seeds5_7 arm10_easy_beta2_seeds0_7
-       arm10_easy_beta2_seeds8_9 arm10_easy_beta2_seeds0_9)
+       arm10_easy_beta2_seeds8_9 arm10_easy_beta2_seeds0_9 arm10_easy_beta2_walk)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -972,7 +972,7 @@ def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
     assert ended_rewarded == [(ARM10_BETA2_SEEDS5_7, "dsaa", 6)]
     assert (f"Seed 6's last episode got the ball below the line (return {int(finals[ended_rewarded[0]]):,}), the "
             "first final return above 0 of any method on this arm") in text
-    assert "Only one run (seed 6) ended on a rewarded episode" in text  # the discussion
+    assert "Only one of these runs (seed 6) ended on a rewarded episode" in text  # the discussion
     seed7 = low[7]
     assert seed7["balance"][-1] < COLLAPSED and seed7["reached"] < seed7["options"] / 2
     assert (f"seed 7's final abstraction was nearly collapsed (data balance {seed7['balance'][-1]:.2f}, after "
@@ -1046,6 +1046,70 @@ def test_arm10_beta2_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed_
     assert (f"On `arm10_easy` seeds 5 to 9, run afterwards as a check, DSAA with beta 2 reached the reward on "
             f"{n['dsaa']} of 5 (soft Q {n['soft_q']}, random {n['random']}; over the paper's 10 seeds P(DSAA better) "
             f"= {p_better['soft_q']} against soft Q, {p_better['random']} against random;") in readme
+
+
+ARM10_BETA2_WALK = "arm10_easy_beta2_walk"  # seeds 0-1 of arm10_easy_beta2 with dsaa.walk.epsilon=1
+
+
+def test_arm10_smdp_choice_ablation_matches_the_committed_runs():
+    """Section 6's ablation of DSAA's SMDP choice (the lazy walk alone, epsilon 1, against seeds 0-1 of
+    arm10_easy_beta2): the same pretraining and the same episodes up to the first reward, its table, what
+    follows the first reward, the discussion's and the README's sentences, read off the committed CSVs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    smdp, walk = _dsaa_by_seed("arm10_easy_beta2"), _dsaa_by_seed(ARM10_BETA2_WALK)
+    seeds = sorted(walk)
+    assert seeds == [0, 1]
+    iterations = {step: [r for r in _committed_iterations(step) if r["method"] == "dsaa" and int(r["seed"]) in seeds]
+                  for step in ("arm10_easy_beta2", ARM10_BETA2_WALK)}
+    assert iterations["arm10_easy_beta2"] == iterations[ARM10_BETA2_WALK]  # the same pretraining, row for row
+
+    def episodes(step, seed):
+        return [r for r in _committed_episodes(step) if r["method"] == "dsaa" and int(r["seed"]) == seed]
+
+    after, per_seed = {"smdp": [], "walk": []}, []
+    for seed in seeds:
+        cells = [_balance_cell(smdp[seed]), *(_rewarded_episodes_cell(runs[seed]["rewarded"]) for runs in (smdp, walk)),
+                 *(_reached_cell(runs[seed]) for runs in (smdp, walk))]
+        assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
+        both = {name: episodes(step, seed) for name, step in (("smdp", "arm10_easy_beta2"), ("walk", ARM10_BETA2_WALK))}
+        first = min(int(r["episode"]) for r in both["smdp"] if r["success"] == "True")
+        assert first == min(int(r["episode"]) for r in both["walk"] if r["success"] == "True")
+        before = [[(r["episode_return"], r["options_run"], r["option_successes"]) for r in rows[:first - 1]]
+                  for rows in both.values()]
+        assert before[0] == before[1]  # the same episodes before the first reward
+        assert both["smdp"][first - 1]["episode_return"] == both["walk"][first - 1]["episode_return"]
+        for name, rows in both.items():
+            after[name] += rows[first:]
+        per_seed.append(f"{len(rows) - first} on seed {seed}")
+    n_after = len(after["smdp"])
+    assert n_after == len(after["walk"])
+
+    def steered(rows):  # options run, options that reached their target, that share, rewarded episodes
+        run, reached = (sum(int(r[key]) for r in rows) for key in ("options_run", "option_successes"))
+        return run, reached, f"{reached / run:.2f}", sum(r["success"] == "True" for r in rows)
+
+    values, alone = steered(after["smdp"]), steered(after["walk"])
+    assert (f"in the {n_after} episodes that follow ({', '.join(per_seed)}), DSAA with them ran {values[0]:,} "
+            f"options, of which {values[1]:,} reached their target ({values[2]}), and with the walk alone "
+            f"{alone[0]:,}, of which {alone[1]:,} ({alone[2]})") in text
+    assert (f"the SMDP choice reached it in {values[3]} of those {n_after} episodes, the walk alone in "
+            f"{alone[3]}") in text
+    means = [f"{np.mean(runs[s]['returns']):,.2f}" for runs in (smdp, walk) for s in seeds]
+    assert (f"the mean return per episode was {means[0]} and {means[1]} with the values against {means[2]} and "
+            f"{means[3]} without") in text
+    final = episodes(ARM10_BETA2_WALK, 1)[-1]
+    assert final["episode"] == "20" and final["success"] == "True"
+    assert f"seed 1's walk ended on a rewarded episode, {int(float(final['episode_return'])):,}" in text
+    rewarded = [sum(len(runs[s]["rewarded"]) for s in seeds) for runs in (walk, smdp)]
+    assert rewarded[0] > rewarded[1]
+    assert (f"on seeds 0 and 1, the walk alone, without the values, reached the reward in {rewarded[0]} episodes "
+            f"against {rewarded[1]} with them") in text  # the discussion
+    assert (f"on seeds 0 and 1, the walk alone, without the SMDP values, reached the reward in {rewarded[0]} "
+            f"episodes against {rewarded[1]} with them.") in text  # the summary's prose
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"without its SMDP values, reached the reward in {rewarded[0]} episodes against {rewarded[1]} with "
+            "them") in readme
 
 
 # The floor: random's runs on the arms, and each DSAA-soft Q comparison pooled with them (docs/reproduce.sh
@@ -1155,7 +1219,7 @@ def test_a_committed_pool_is_the_pool_of_the_exports_reproduce_sh_names(pool, so
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
                                   "arm10_easy_seeds2_4", "arm2d_easy_random", "arm2d_hard_random", "arm10_easy_random",
                                   ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7, ARM10_BETA2_SEEDS8_9,
-                                  ARM10_RANDOM_SEEDS8_9])
+                                  ARM10_RANDOM_SEEDS8_9, ARM10_BETA2_WALK])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
