@@ -50,6 +50,6 @@ def check_ranges(config, **fields_by_kind: tuple[str, ...]) -> None:
 def check_sum_at_most_one(config, *names: str) -> None:
     """Raise ValueError when probabilities of one draw (e.g. the lazy walk's branches) sum above 1."""
     total = sum(getattr(config, name) for name in names)
-    if total > 1:
+    if total > 1 + 1e-12:  # the tolerance: 0.7 + 0.3 and the like may round above 1
         parts = " + ".join(f"{name} ({getattr(config, name)!r})" for name in names)
         raise ValueError(f"{type(config).__name__}: {parts} must sum to at most 1, got {total!r}")
