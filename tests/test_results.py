@@ -922,6 +922,11 @@ def _arm10_check_table(step: str, random_step: str, seeds: list[int], report: st
     return low, soft_q, random
 
 
+def _options_run_and_reached(rows: list[dict[str, str]]) -> tuple[int, int]:
+    """(options run, options that reached their target abstract state) over these committed episodes."""
+    return sum(int(r["options_run"]) for r in rows), sum(int(r["option_successes"]) for r in rows)
+
+
 def _rewarded_seeds_and_episodes(runs: dict[int, list[str]]) -> tuple[int, int]:
     """(seeds rewarded, episodes rewarded) of rewarded episodes per seed."""
     return sum(bool(cells) for cells in runs.values()), sum(len(cells) for cells in runs.values())
@@ -980,7 +985,7 @@ def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
             f"it earned {len(seed7['rewarded'])} rewarded episodes") in text
     seed7_rewarded = [r for r in _committed_episodes(ARM10_BETA2_SEEDS5_7)
                       if r["method"] == "dsaa" and r["seed"] == "7" and r["success"] == "True"]
-    run, reached_there = (sum(int(r[key]) for r in seed7_rewarded) for key in ("options_run", "option_successes"))
+    run, reached_there = _options_run_and_reached(seed7_rewarded)
     assert f"In those episodes {reached_there} of the {run} options run reached their target" in text
 
 
@@ -1014,7 +1019,7 @@ def test_arm10_beta2_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed_
     assert len(episodes) == 10 * 20
 
     def options(rows):  # (episodes, options run, options that reached their target, that share)
-        run, reached = (sum(int(r[key]) for r in rows) for key in ("options_run", "option_successes"))
+        run, reached = _options_run_and_reached(rows)
         return len(rows), run, reached, f"{reached / run:.2f}"
 
     rewarded = options([r for r in episodes if r["success"] == "True"])
@@ -1081,12 +1086,12 @@ def test_arm10_smdp_choice_ablation_matches_the_committed_runs():
         assert both["smdp"][first - 1]["episode_return"] == both["walk"][first - 1]["episode_return"]
         for name, rows in both.items():
             after[name] += rows[first:]
-        per_seed.append(f"{len(rows) - first} on seed {seed}")
+        per_seed.append(f"{len(both['smdp']) - first} on seed {seed}")
     n_after = len(after["smdp"])
     assert n_after == len(after["walk"])
 
     def steered(rows):  # options run, options that reached their target, that share, rewarded episodes
-        run, reached = (sum(int(r[key]) for r in rows) for key in ("options_run", "option_successes"))
+        run, reached = _options_run_and_reached(rows)
         return run, reached, f"{reached / run:.2f}", sum(r["success"] == "True" for r in rows)
 
     values, alone = steered(after["smdp"]), steered(after["walk"])
