@@ -343,10 +343,13 @@ def main(argv=None) -> int:
                                                  "several pooled (eval/pooling.py).")
     parser.add_argument("--runs", nargs="+", default=None, metavar="DIR",
                         help="the --out folders of eval.run whose stores to export (default: runs); "
-                             "DIR:METHOD[,METHOD...] takes only those methods' runs")
+                             "DIR:METHOD[,METHOD...] takes only those methods' runs, METHOD=LABEL renames one "
+                             "(to compare two configs of a method)")
     parser.add_argument("--exports", nargs="+", default=[], metavar="DIR",
                         help="export folders of a reward task (per_episode.csv, leaderboard.md) to pool with them; "
                              "DIR:METHOD[,METHOD...] takes only those methods' runs")
+    parser.add_argument("--seeds", nargs="+", type=int, default=None, metavar="SEED",
+                        help="only these seeds' runs, each of which every method must have (a paired comparison)")
     parser.add_argument("--out", default=None,
                         help="where to write (default: the one --runs folder; required to pool several sources)")
     args = parser.parse_args(argv)
@@ -359,9 +362,12 @@ def main(argv=None) -> int:
         if methods is not None:
             parser.error(f"--out is needed to export a selection of methods ({stores[0]}): it would go "
                          f"into {folder}, over the whole store's export")
+        if args.seeds is not None:
+            parser.error(f"--out is needed to export a selection of seeds ({' '.join(map(str, args.seeds))}): it "
+                         f"would go into {folder}, over the whole store's export")
         args.out = folder
     try:
-        runs = pooled_runs(stores, args.exports)
+        runs = pooled_runs(stores, args.exports, args.seeds)
     except ValueError as error:
         parser.error(str(error))
     result = export(runs, args.out)

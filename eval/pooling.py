@@ -11,6 +11,14 @@ the per-goal scores, so they are refused: pool their stores.
 A source written `DIR:METHOD[,METHOD...]` gives only those methods' runs, for a source that also holds
 runs the pool must not take: e.g. the soft-Q seeds of a store whose DSAA ran with other `--set` overrides
 (`--exports docs/results/arm10_easy_beta2:soft_q`). A folder whose own name has a colon is taken whole.
+`METHOD=LABEL` in that list renames the method's runs to LABEL in the pool, and their overrides with it
+(`dsaa.walk.epsilon=1` becomes `LABEL.walk.epsilon=1`), so that two configs of one method, an ablation,
+stand side by side in one leaderboard: `--exports A:dsaa B:dsaa=dsaa_walk_only` compares A's DSAA with B's,
+and the probability of improvement is then A's DSAA's against B's.
+
+`seeds` (`eval.leaderboard --seeds`) keeps only those seeds' runs, and every method of the pool must have
+each of them: a paired comparison, seed for seed, where the sources hold more seeds of one method than of
+another.
 
 A pool must be one sweep: a run (task, protocol, preset, method, seed) found twice is an error, and so is
 a method whose runs differ in their `--set` overrides or, between stores, in their config hash. An export
@@ -130,31 +138,66 @@ def check_one_sweep(runs: list[dict]) -> None:
 
 
 def split_source(source: str) -> tuple[str, list[str] | None]:
-    """`DIR` -> (DIR, None); `DIR:METHOD[,METHOD...]` -> (DIR, the methods), unless DIR:... is itself a folder."""
+    """`DIR` -> (DIR, None); `DIR:METHOD[,METHOD...]` -> (DIR, the methods), unless DIR:... is itself a folder.
+    A method may be written METHOD=LABEL (see the module docstring)."""
     folder, _, names = source.rpartition(":")
     if not folder or Path(source).exists():
         return source, None
     return folder, [name for name in names.split(",") if name]
 
 
+def _method_and_label(source: str, name: str) -> tuple[str, str]:
+    method, equals, label = name.partition("=")
+    if equals and not (label.replace("_", "").isalnum() and label.isascii()):
+        raise ValueError(f"{source}: the label {label!r} of {method!r} must be letters, digits and underscores")
+    return method, label or method
+
+
+def _relabelled(run: dict, label: str) -> dict:
+    """The run under another method name, its overrides with it (METHOD.FIELD=V -> LABEL.FIELD=V)."""
+    provenance = dict(run["provenance"])
+    provenance["overrides"] = [label + text[len(run["method"]):] for text in provenance.get("overrides", [])]
+    return {**run, "method": label, "provenance": provenance}
+
+
 def _selected(source: str, load) -> list[dict]:
-    """The runs of one source, `DIR` or `DIR:METHOD[,METHOD...]` (see the module docstring)."""
-    folder, methods = split_source(source)
+    """The runs of one source, `DIR` or `DIR:METHOD[=LABEL][,...]` (see the module docstring)."""
+    folder, names = split_source(source)
     runs = load(folder)
-    if methods is None:
+    if names is None:
         return runs
     held = sorted({run["method"] for run in runs})
-    if not methods:
+    if not names:
         raise ValueError(f"{source} names no method after the colon; {folder} holds {', '.join(held) or 'no runs'}")
-    missing = [name for name in methods if name not in held]
+    pairs = [_method_and_label(source, name) for name in names]
+    labels = dict(pairs)
+    if len(labels) < len(pairs):
+        raise ValueError(f"{source} names a method twice; a method's runs go into the pool under one name")
+    missing = [name for name in labels if name not in held]
     if missing:
         raise ValueError(f"{source}: {folder} has no runs of {', '.join(map(repr, missing))}; it holds "
                          f"{', '.join(held) or 'no runs'}")
-    return [run for run in runs if run["method"] in methods]
+    return [_relabelled(run, labels[run["method"]]) if labels[run["method"]] != run["method"] else run
+            for run in runs if run["method"] in labels]
 
 
-def pooled_runs(stores=(), exports=()) -> list[dict]:
+def _of_seeds(runs: list[dict], seeds) -> list[dict]:
+    """Only the runs of these seeds; every method (of each task, protocol and preset) must have each one."""
+    wanted = sorted(set(seeds))
+    held = defaultdict(set)
+    for run in runs:
+        held[tuple(run[f] for f in RUN_FIELDS[:4])].add(run["seed"])
+    for key, found in sorted(held.items()):
+        missing = [seed for seed in wanted if seed not in found]
+        if missing:
+            raise ValueError(f"{key[3]} of {key[0]} has no run of seed {', '.join(map(str, missing))} in the pool "
+                             f"(it has seeds {', '.join(map(str, sorted(found)))}); --seeds asks every method for "
+                             f"each of {', '.join(map(str, wanted))}")
+    return [run for run in runs if run["seed"] in wanted]
+
+
+def pooled_runs(stores=(), exports=(), seeds=None) -> list[dict]:
     runs = [run for source in stores for run in _selected(source, load_store)]
     runs += [run for source in exports for run in _selected(source, load_export)]
     check_one_sweep(runs)
-    return runs
+    return runs if seeds is None else _of_seeds(runs, seeds)

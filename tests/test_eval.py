@@ -599,6 +599,48 @@ def test_a_source_can_give_only_some_methods_to_the_pool(tmp_path, capsys):
     assert not list(tmp_path.glob("beta2:*"))
 
 
+def test_a_relabelled_method_is_compared_with_the_method_seed_for_seed(tmp_path, capsys):
+    """`DIR:dsaa=LABEL` puts a second config of DSAA (an ablation) beside DSAA in one pool, its overrides
+    renamed with it, and `--seeds` keeps only the seeds that both have, refusing a seed one of them lacks."""
+    full, ablated = ResultsStore(tmp_path / "full"), ResultsStore(tmp_path / "ablated")
+    for seed, returns in enumerate(([0.0, 300.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 500.0])):
+        _put_arm_run(full, "dsaa", seed, returns, overrides=["dsaa.abstraction.beta=2"])
+    for seed, returns in enumerate(([0.0, 100.0, 0.0], [0.0, 0.0, 0.0])):
+        _put_arm_run(ablated, "dsaa", seed, returns, overrides=["dsaa.abstraction.beta=2", "dsaa.walk.epsilon=1"])
+    full.close(), ablated.close()
+    for folder in ("full", "ablated"):
+        leaderboard.build(tmp_path / folder)
+    sources = ["--exports", str(tmp_path / "full"), f"{tmp_path / 'ablated'}:dsaa=dsaa_walk_only"]
+    with pytest.raises(SystemExit):  # seed 2 of DSAA has no ablated twin
+        leaderboard.main([*sources, "--seeds", "0", "1", "2", "--out", str(tmp_path / "pool")])
+    err = capsys.readouterr().err
+    assert "dsaa_walk_only of arm2d_hard has no run of seed 2 in the pool (it has seeds 0, 1)" in err
+    assert not (tmp_path / "pool").exists()
+    assert leaderboard.main([*sources, "--seeds", "0", "1", "--out", str(tmp_path / "pool")]) == 0
+    with (tmp_path / "pool" / "per_episode.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    assert sorted({(row["method"], int(row["seed"])) for row in rows}) == [
+        ("dsaa", 0), ("dsaa", 1), ("dsaa_walk_only", 0), ("dsaa_walk_only", 1)]
+    assert [float(row["episode_return"]) for row in rows if row["method"] == "dsaa_walk_only"] == [
+        0.0, 100.0, 0.0, 0.0, 0.0, 0.0]
+    with (tmp_path / "pool" / "improvements.csv").open() as handle:
+        [improvement] = list(csv.DictReader(handle))
+    # DSAA's mean returns 100 and 0 against 33.3 and 0: of the 4 pairs, 2 wins, a loss and a tie
+    assert improvement["baseline"] == "dsaa_walk_only"
+    assert float(improvement["p_dsaa_better"]) == pytest.approx((1 + 1 + 0 + 0.5) / 4)
+    markdown = (tmp_path / "pool" / "leaderboard.md").read_text()
+    assert ("`--set dsaa.abstraction.beta=2 --set dsaa_walk_only.abstraction.beta=2 "
+            "--set dsaa_walk_only.walk.epsilon=1`") in markdown
+    for source, message in ((f"{tmp_path / 'ablated'}:dsaa=walk only", "the label 'walk only' of 'dsaa' must be"),
+                            (f"{tmp_path / 'ablated'}:dsaa,dsaa=x", "names a method twice")):
+        with pytest.raises(SystemExit):
+            leaderboard.main(["--exports", source, "--out", str(tmp_path / "y")])
+        assert message in capsys.readouterr().err
+    with pytest.raises(SystemExit):  # a selection of seeds is a pool: it needs its own --out
+        leaderboard.main(["--runs", str(tmp_path / "full"), "--seeds", "0"])
+    assert "--out is needed to export a selection of seeds (0)" in capsys.readouterr().err
+
+
 def test_goal_task_exports_are_not_pooled(tmp_path, capsys):
     store = ResultsStore(tmp_path)
     store.put(RunKey("fourrooms_grid", "fair", "quick", "random", 0, "h"),
