@@ -5,7 +5,8 @@ Writes, under the runs folder: leaderboard.md, leaderboard.csv, leaderboard.html
 the plots), diffusion_time.png (IQM and 95% CI per method), per_goal.csv and diffusion_per_goal.png
 (every goal's score) for goal-reaching tasks, per_episode.csv (every online episode) and returns.png
 (return against environment steps, mean and 95% bootstrap CI over seeds) for reward maximization, and
-per_iteration.csv (iterative DSAA's exploration iterations, from the runs' provenance).
+per_iteration.csv (iterative DSAA's exploration iterations, from the runs' provenance). leaderboard.md
+names, under its table, the `--set` overrides and each method's config hash, which pooling reads back.
 Every number comes from the store; rebuilding from the same store gives the same files. The metric rows
 are diffusion_time and, for methods whose options are tables (random's are none), Machado's
 exact_diffusion_time in primitive steps; on the arms, final_return (the last episode's) and mean_return
@@ -27,7 +28,7 @@ import numpy as np
 
 from agents.registry import METHODS
 from eval.metrics import bootstrap_mean_interval, probability_of_improvement, summarize
-from eval.pooling import load_store, overrides_line, pooled_runs, split_source
+from eval.pooling import hashes_line, load_store, overrides_line, pooled_runs, split_source
 
 IMPROVEMENT_CAPTION = ("Probability that a DSAA run does better than a baseline run, ties counting half (rliable): "
                        "diffusion_time, in fewer episodes; mean_return, with a higher mean return per episode.")
@@ -128,11 +129,19 @@ def overrides_in(runs: list[dict]) -> list[str]:
     return sorted({text for run in runs for text in run["provenance"].get("overrides", [])})
 
 
-def write_markdown(rows, improvement_rows, path: Path, overrides=()) -> None:
+def hashes_in(runs: list[dict]) -> dict:
+    """{(task, protocol, preset, method): config hash} of the runs that have one (a pool holds one each)."""
+    return {tuple(run[f] for f in ("task", "protocol", "preset", "method")): run["config_hash"]
+            for run in runs if run.get("config_hash")}
+
+
+def write_markdown(rows, improvement_rows, path: Path, overrides=(), hashes=None) -> None:
     lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     lines += ["| " + " | ".join(_fmt(row[c]) for c in COLUMNS) + " |" for row in rows]
     if overrides:
         lines += ["", overrides_line(overrides)]
+    if hashes:
+        lines += ["", hashes_line(hashes)]
     if improvement_rows:
         lines += ["", IMPROVEMENT_CAPTION, "",
                   "| task | protocol | preset | metric | baseline | P(DSAA better) |", "|---|---|---|---|---|---|"]
@@ -317,7 +326,7 @@ def export(runs: list[dict], out_dir) -> dict:
     runs_dir.mkdir(parents=True, exist_ok=True)
     rows = table_rows(runs) if runs else []
     improvement_rows = improvements(runs) if runs else []
-    write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md", overrides_in(runs))
+    write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md", overrides_in(runs), hashes_in(runs))
     write_csv(rows, runs_dir / "leaderboard.csv")
     if improvement_rows:
         write_rows(improvement_rows, runs_dir / "improvements.csv")

@@ -22,13 +22,15 @@ another.
 
 A pool must be one sweep: a run (task, protocol, preset, method, seed) found twice is an error, and so is
 a method whose runs differ in their `--set` overrides or, between stores, in their config hash. An export
-keeps the overrides (in its leaderboard.md) but not the config hash, so a change of the defaults between
-two versions of dsaa-bench is not caught when an export is pooled: pool exports of one version.
+keeps the overrides and the config hashes (in its leaderboard.md), so a change of the defaults between two
+versions of dsaa-bench is caught when exports are pooled, except for exports written before 2026-12-16,
+whose leaderboard.md names no hashes: pool those only with exports of their own version.
 """
 
 from __future__ import annotations
 
 import csv
+import re
 from collections import defaultdict
 from pathlib import Path
 
@@ -38,8 +40,18 @@ RUN_FIELDS = ("task", "protocol", "preset", "method", "seed")
 OVERRIDES_PREFIX = "Not the defaults: these runs were made with `--set "  # eval.leaderboard.write_markdown's line
 
 
+HASHES_PREFIX = "Config hashes (eval.run's, one config per method): "  # and its line of the hashes
+HASH_ENTRY = re.compile(r"(\S+) on (\S+) \((\S+), (\S+)\) `([^`]+)`")
+
+
 def overrides_line(overrides) -> str:
     return OVERRIDES_PREFIX + " --set ".join(overrides) + "`."
+
+
+def hashes_line(hashes: dict) -> str:
+    """{(task, protocol, preset, method): config hash} as one line of leaderboard.md, which load_export reads."""
+    return HASHES_PREFIX + "; ".join(f"{method} on {task} ({protocol}, {preset}) `{digest}`"
+                                     for (task, protocol, preset, method), digest in sorted(hashes.items())) + "."
 
 
 def load_store(directory) -> list[dict]:
@@ -78,6 +90,15 @@ def _export_overrides(folder: Path) -> list[str]:
     return lines[0][len(OVERRIDES_PREFIX):-len("`.")].split(" --set ")
 
 
+def _export_hashes(folder: Path) -> dict:
+    """The config hashes an export's leaderboard.md names ({} for exports written before it named them)."""
+    lines = [line for line in (folder / "leaderboard.md").read_text().splitlines() if line.startswith(HASHES_PREFIX)]
+    if not lines:
+        return {}
+    return {(task, protocol, preset, method): digest
+            for method, task, protocol, preset, digest in HASH_ENTRY.findall(lines[0][len(HASHES_PREFIX):])}
+
+
 def load_export(folder) -> list[dict]:
     """The runs of an export folder of a reward task, rebuilt as the store holds them (the fields the
     leaderboard reads: the episodes, the metrics computed from them, the iterations and the overrides)."""
@@ -94,7 +115,7 @@ def load_export(folder) -> list[dict]:
     if (folder / "per_iteration.csv").exists():
         for row in _read_rows(folder / "per_iteration.csv"):
             iterations[tuple(row[f] for f in RUN_FIELDS)].append({k: v for k, v in row.items() if k not in RUN_FIELDS})
-    overrides = _export_overrides(folder)
+    overrides, hashes = _export_overrides(folder), _export_hashes(folder)
     runs = []
     for key, rows in episodes.items():
         if [row["episode"] for row in rows] != list(range(1, len(rows) + 1)):
@@ -105,7 +126,7 @@ def load_export(folder) -> list[dict]:
         returns = [float(record["episode_return"]) for record in records]
         first = next((record["env_steps"] for record in records if record["success"]), None)
         method = key[3]
-        runs.append({**dict(zip(RUN_FIELDS, key)), "config_hash": None, "source": str(folder),
+        runs.append({**dict(zip(RUN_FIELDS, key)), "config_hash": hashes.get(key[:4]), "source": str(folder),
                      "metrics": {"return": returns, "final_return": returns[-1], "steps_to_first_success": first},
                      "episodes": [records],
                      "provenance": {"overrides": [o for o in overrides if o.startswith(method + ".")],

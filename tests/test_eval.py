@@ -557,8 +557,16 @@ def test_a_pool_refuses_a_run_twice_and_a_method_with_two_configs(tmp_path, caps
     with pytest.raises(SystemExit):
         leaderboard.main(["--runs", str(tmp_path / "a"), str(tmp_path / "c")])
     assert "--out is needed to pool 2 sources" in capsys.readouterr().err
+    with pytest.raises(SystemExit):  # an export names its config hashes in leaderboard.md: caught there too
+        leaderboard.main(["--exports", str(tmp_path / "a"), "--runs", str(tmp_path / "c"),
+                          "--out", str(tmp_path / "x")])
+    assert "has runs of 2 configs in the pool (hashes g, h)" in capsys.readouterr().err
+    markdown = tmp_path / "a" / "leaderboard.md"
+    assert "dsaa on arm2d_hard (fair, quick) `h`." in markdown.read_text()
+    markdown.write_text("".join(line for line in markdown.read_text().splitlines(keepends=True)
+                                if not line.startswith("Config hashes")))  # as exports before 2026-12-16
     assert leaderboard.main(["--exports", str(tmp_path / "a"), "--runs", str(tmp_path / "c"),
-                             "--out", str(tmp_path / "ok")]) == 0  # one config hash: an export has none
+                             "--out", str(tmp_path / "ok")]) == 0  # an older export names no hash to compare
 
 
 def test_a_source_can_give_only_some_methods_to_the_pool(tmp_path, capsys):
@@ -631,6 +639,7 @@ def test_a_relabelled_method_is_compared_with_the_method_seed_for_seed(tmp_path,
     markdown = (tmp_path / "pool" / "leaderboard.md").read_text()
     assert ("`--set dsaa.abstraction.beta=2 --set dsaa_walk_only.abstraction.beta=2 "
             "--set dsaa_walk_only.walk.epsilon=1`") in markdown
+    assert "dsaa on arm2d_hard (fair, quick) `h`; dsaa_walk_only on arm2d_hard (fair, quick) `h`." in markdown
     for source, message in ((f"{tmp_path / 'ablated'}:dsaa=walk only", "the label 'walk only' of 'dsaa' must be"),
                             (f"{tmp_path / 'ablated'}:dsaa,dsaa=x", "names a method twice")):
         with pytest.raises(SystemExit):
