@@ -358,7 +358,7 @@ def main(argv=None) -> int:
                         help="export folders of a reward task (per_episode.csv, leaderboard.md) to pool with them; "
                              "DIR:METHOD[,METHOD...] takes only those methods' runs")
     parser.add_argument("--seeds", nargs="+", type=int, default=None, metavar="SEED",
-                        help="only these seeds' runs, each of which every method must have (a paired comparison)")
+                        help="only these seeds' runs, each of which every method must have (to compare them on the same seeds)")
     parser.add_argument("--out", default=None,
                         help="where to write (default: the one --runs folder; required to pool several sources)")
     args = parser.parse_args(argv)

@@ -17,8 +17,8 @@ stand side by side in one leaderboard: `--exports A:dsaa B:dsaa=dsaa_walk_only` 
 and the probability of improvement is then A's DSAA's against B's.
 
 `seeds` (`eval.leaderboard --seeds`) keeps only those seeds' runs, and every method of the pool must have
-each of them: a paired comparison, seed for seed, where the sources hold more seeds of one method than of
-another.
+each of them, so that methods whose sources hold different seeds are scored on the same seeds (in an
+ablation rerun on some of a store's seeds, against those seeds of the store).
 
 A pool must be one sweep: a run (task, protocol, preset, method, seed) found twice is an error, and so is
 a method whose runs differ in their `--set` overrides or, between stores, in their config hash. An export
