@@ -356,9 +356,10 @@ def main(argv=None) -> int:
                              "(to compare two configs of a method)")
     parser.add_argument("--exports", nargs="+", default=[], metavar="DIR",
                         help="export folders of a reward task (per_episode.csv, leaderboard.md) to pool with them; "
-                             "DIR:METHOD[,METHOD...] takes only those methods' runs")
+                             "DIR:METHOD[,METHOD...] and METHOD=LABEL as for --runs")
     parser.add_argument("--seeds", nargs="+", type=int, default=None, metavar="SEED",
-                        help="only these seeds' runs, each of which every method must have (to compare them on the same seeds)")
+                        help="only these seeds' runs, each of which every method must have (to compare the "
+                             "methods on the same seeds)")
     parser.add_argument("--out", default=None,
                         help="where to write (default: the one --runs folder; required to pool several sources)")
     args = parser.parse_args(argv)

@@ -40,7 +40,7 @@ RUN_FIELDS = ("task", "protocol", "preset", "method", "seed")
 OVERRIDES_PREFIX = "Not the defaults: these runs were made with `--set "  # eval.leaderboard.write_markdown's line
 
 
-HASHES_PREFIX = "Config hashes (eval.run's, one config per method): "  # and its line of the hashes
+HASHES_PREFIX = "Config hashes (eval.run's, one config per method): "  # its line of each method's config hash
 HASH_ENTRY = re.compile(r"(\S+) on (\S+) \((\S+), (\S+)\) `([^`]+)`")
 
 
