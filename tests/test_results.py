@@ -1053,31 +1053,43 @@ def test_arm10_beta2_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed_
             f"= {p_better['soft_q']} against soft Q, {p_better['random']} against random;") in readme
 
 
-ARM10_BETA2_WALK = "arm10_easy_beta2_walk"  # seeds 0-1 of arm10_easy_beta2 with dsaa.walk.epsilon=1
+ARM10_BETA2_WALK = "arm10_easy_beta2_walk"  # seeds 0-5 of arm10_easy_beta2 with dsaa.walk.epsilon=1
+ARM10_BETA2_SMDP = (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7, ARM10_BETA2_SEEDS8_9)  # beta 2's own runs, seeds 0-9
+ARM10_BETA2_WALK_PAIRED = "arm10_easy_beta2_walk_paired"  # both in one leaderboard, the walk as dsaa_walk_only
+WALK_PAIRED_SOURCES = [*(f"docs/results/{step}:dsaa" for step in ARM10_BETA2_SMDP),
+                       f"docs/results/{ARM10_BETA2_WALK}:dsaa=dsaa_walk_only"]
 
 
-def test_arm10_smdp_choice_ablation_matches_the_committed_runs():
-    """Section 6's ablation of DSAA's SMDP choice (the lazy walk alone, epsilon 1, against seeds 0-1 of
+def _dsaa_rows(load, steps, seed: int) -> list[dict[str, str]]:
+    """DSAA's committed rows (load: _committed_episodes or _committed_iterations) of one seed over these steps."""
+    return [r for step in steps for r in load(step) if r["method"] == "dsaa" and int(r["seed"]) == seed]
+
+
+def test_arm10_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
+    """Section 6's ablation of DSAA's SMDP choice (the lazy walk alone, epsilon 1, against the same seeds of
     arm10_easy_beta2): the same pretraining and the same episodes up to the first reward, its table, what
-    follows the first reward, the discussion's and the README's sentences, read off the committed CSVs."""
+    follows the first reward, the pool of both on the same seeds, the discussion's and the README's
+    sentences, read off the committed CSVs."""
+    from eval import leaderboard
+
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
-    smdp, walk = _dsaa_by_seed("arm10_easy_beta2"), _dsaa_by_seed(ARM10_BETA2_WALK)
+    smdp, walk = _pooled_dsaa_by_seed(ARM10_BETA2_SMDP), _dsaa_by_seed(ARM10_BETA2_WALK)
     seeds = sorted(walk)
-    assert seeds == [0, 1]
-    iterations = {step: [r for r in _committed_iterations(step) if r["method"] == "dsaa" and int(r["seed"]) in seeds]
-                  for step in ("arm10_easy_beta2", ARM10_BETA2_WALK)}
-    assert iterations["arm10_easy_beta2"] == iterations[ARM10_BETA2_WALK]  # the same pretraining, row for row
-
-    def episodes(step, seed):
-        return [r for r in _committed_episodes(step) if r["method"] == "dsaa" and int(r["seed"]) == seed]
-
-    after, per_seed = {"smdp": [], "walk": []}, []
+    assert seeds == list(range(6)) and set(seeds) <= set(smdp)
+    after, walk_higher = {"smdp": [], "walk": []}, []
     for seed in seeds:
+        both = {name: _dsaa_rows(_committed_iterations, steps, seed)
+                for name, steps in (("smdp", ARM10_BETA2_SMDP), ("walk", [ARM10_BETA2_WALK]))}
+        assert both["smdp"] == both["walk"], f"seed {seed}"  # the same pretraining, row for row
+        means = [f"{np.mean(runs[seed]['returns']):,.2f}" for runs in (smdp, walk)]
         cells = [_balance_cell(smdp[seed]), *(_rewarded_episodes_cell(runs[seed]["rewarded"]) for runs in (smdp, walk)),
-                 *(_reached_cell(runs[seed]) for runs in (smdp, walk))]
+                 *(_reached_cell(runs[seed]) for runs in (smdp, walk)), *means]
         assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
-        both = {name: episodes(step, seed) for name, step in (("smdp", "arm10_easy_beta2"), ("walk", ARM10_BETA2_WALK))}
+        if np.mean(walk[seed]["returns"]) > np.mean(smdp[seed]["returns"]):
+            walk_higher.append(seed)
+        both = {name: _dsaa_rows(_committed_episodes, steps, seed)
+                for name, steps in (("smdp", ARM10_BETA2_SMDP), ("walk", [ARM10_BETA2_WALK]))}
         first = min(int(r["episode"]) for r in both["smdp"] if r["success"] == "True")
         assert first == min(int(r["episode"]) for r in both["walk"] if r["success"] == "True")
         before = [[(r["episode_return"], r["options_run"], r["option_successes"]) for r in rows[:first - 1]]
@@ -1086,7 +1098,6 @@ def test_arm10_smdp_choice_ablation_matches_the_committed_runs():
         assert both["smdp"][first - 1]["episode_return"] == both["walk"][first - 1]["episode_return"]
         for name, rows in both.items():
             after[name] += rows[first:]
-        per_seed.append(f"{len(both['smdp']) - first} on seed {seed}")
     n_after = len(after["smdp"])
     assert n_after == len(after["walk"])
 
@@ -1095,26 +1106,48 @@ def test_arm10_smdp_choice_ablation_matches_the_committed_runs():
         return run, reached, f"{reached / run:.2f}", sum(r["success"] == "True" for r in rows)
 
     values, alone = steered(after["smdp"]), steered(after["walk"])
-    assert (f"in the {n_after} episodes that follow ({', '.join(per_seed)}), DSAA with them ran {values[0]:,} "
+    assert (f"in the {n_after} episodes that follow it on the {len(seeds)} seeds, DSAA with them ran {values[0]:,} "
             f"options, of which {values[1]:,} reached their target ({values[2]}), and with the walk alone "
             f"{alone[0]:,}, of which {alone[1]:,} ({alone[2]})") in text
     assert (f"the SMDP choice reached it in {values[3]} of those {n_after} episodes, the walk alone in "
             f"{alone[3]}") in text
-    means = [f"{np.mean(runs[s]['returns']):,.2f}" for runs in (smdp, walk) for s in seeds]
-    assert (f"the mean return per episode was {means[0]} and {means[1]} with the values against {means[2]} and "
-            f"{means[3]} without") in text
-    final = episodes(ARM10_BETA2_WALK, 1)[-1]
-    assert final["episode"] == "20" and final["success"] == "True"
-    assert f"seed 1's walk ended on a rewarded episode, {int(float(final['episode_return'])):,}" in text
+    def listed(numbers):  # '3, 4 and 5'
+        return ", ".join(map(str, numbers[:-1])) + f" and {numbers[-1]}"
+
+    assert all(np.mean(walk[seed]["returns"]) != np.mean(smdp[seed]["returns"]) for seed in seeds)  # no ties
+    values_higher = [seed for seed in seeds if seed not in walk_higher]
+    assert (f"the walk alone earned the higher mean return on {len(walk_higher)} of the {len(seeds)} seeds (seeds "
+            f"{listed(walk_higher)}; the values did better on seeds {listed(values_higher)})") in text
+
+    # the pool of both on the same seeds: the command docs/reproduce.sh runs, and what it committed
+    commands = " ".join((ROOT / "docs" / "reproduce.sh").read_text().replace("\\\n", " ").split())
+    assert f'--seeds "${{SEEDS:-{len(seeds)}}}" --methods dsaa' in commands  # the ablation's seeds, 0 to SEEDS-1
+    assert (f"pool_exports {ARM10_BETA2_WALK_PAIRED} {' '.join(WALK_PAIRED_SOURCES)} "
+            f"--seeds $(seq 0 $((${{SEEDS:-{len(seeds)}}} - 1)))") in commands
+    assert leaderboard.main(["--exports", *(str(ROOT / source) for source in WALK_PAIRED_SOURCES),
+                             "--seeds", *map(str, seeds), "--out", str(tmp_path)]) == 0
+    for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv"):
+        assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / ARM10_BETA2_WALK_PAIRED / name
+                                                 ).read_text(), name
+    rows = committed_rows(ARM10_BETA2_WALK_PAIRED, "mean_return")
+    assert {method: int(row["n"]) for method, row in rows.items()} == {"dsaa": len(seeds), "dsaa_walk_only": len(seeds)}
+    p_values = _committed_improvements(ARM10_BETA2_WALK_PAIRED)["dsaa_walk_only"]
+    assert (f"the IQM of the mean return per episode is {iqm_with_ci(rows['dsaa'])} with the SMDP values and "
+            f"{iqm_with_ci(rows['dsaa_walk_only'])} with the walk alone, and P(SMDP choice better) = "
+            f"{p_values}") in text
+    ended = [sum(_dsaa_rows(_committed_episodes, steps, s)[-1]["success"] == "True" for s in seeds)
+             for steps in (ARM10_BETA2_SMDP, [ARM10_BETA2_WALK])]
+    assert f"{ended[1]} of the walk's runs ended on a rewarded episode, {ended[0]} with the values" in text
+
     rewarded = [sum(len(runs[s]["rewarded"]) for s in seeds) for runs in (walk, smdp)]
-    assert rewarded[0] > rewarded[1]
-    assert (f"on seeds 0 and 1, the walk alone, without the values, reached the reward in {rewarded[0]} episodes "
-            f"against {rewarded[1]} with them") in text  # the discussion
-    assert (f"on seeds 0 and 1, the walk alone, without the SMDP values, reached the reward in {rewarded[0]} "
-            f"episodes against {rewarded[1]} with them.") in text  # the summary's prose
+    span = f"seeds 0 to {seeds[-1]}"
+    assert (f"on {span}, the walk alone, without the values, reached the reward in {rewarded[0]} episodes "
+            f"against {rewarded[1]} with them (P(SMDP choice better) = {p_values};") in text  # the discussion
+    assert (f"on {span}, the walk alone, without the SMDP values, reached the reward in {rewarded[0]} "
+            f"episodes against {rewarded[1]} with them") in text  # the summary's prose
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert (f"without its SMDP values, reached the reward in {rewarded[0]} episodes against {rewarded[1]} with "
-            "them") in readme
+            f"them on {span} (P(SMDP choice better) = {p_values};") in readme
 
 
 # The floor: random's runs on the arms, and each DSAA-soft Q comparison pooled with them (docs/reproduce.sh
