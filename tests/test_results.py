@@ -1053,7 +1053,7 @@ def test_arm10_beta2_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed_
             f"= {p_better['soft_q']} against soft Q, {p_better['random']} against random;") in readme
 
 
-ARM10_BETA2_WALK = "arm10_easy_beta2_walk"  # seeds 0-5 of arm10_easy_beta2 with dsaa.walk.epsilon=1
+ARM10_BETA2_WALK = "arm10_easy_beta2_walk"  # seeds 0-7 of arm10_easy_beta2 with dsaa.walk.epsilon=1
 ARM10_BETA2_SMDP = (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7, ARM10_BETA2_SEEDS8_9)  # beta 2's own runs, seeds 0-9
 ARM10_BETA2_WALK_PAIRED = "arm10_easy_beta2_walk_paired"  # both in one leaderboard, the walk as dsaa_walk_only
 WALK_PAIRED_SOURCES = [*(f"docs/results/{step}:dsaa" for step in ARM10_BETA2_SMDP),
@@ -1076,7 +1076,7 @@ def test_arm10_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
     text = " ".join(report.split())
     smdp, walk = _pooled_dsaa_by_seed(ARM10_BETA2_SMDP), _dsaa_by_seed(ARM10_BETA2_WALK)
     seeds = sorted(walk)
-    assert seeds == list(range(6)) and set(seeds) <= set(smdp)
+    assert seeds == list(range(8)) and set(seeds) <= set(smdp)
     after, walk_higher = {"smdp": [], "walk": []}, []
     for seed in seeds:
         both = {name: _dsaa_rows(_committed_iterations, steps, seed)
