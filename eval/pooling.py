@@ -198,8 +198,7 @@ def _selected(source: str, load) -> list[dict]:
     if missing:
         raise ValueError(f"{source}: {folder} has no runs of {', '.join(map(repr, missing))}; it holds "
                          f"{', '.join(held) or 'no runs'}")
-    return [_relabelled(run, labels[run["method"]]) if labels[run["method"]] != run["method"] else run
-            for run in runs if run["method"] in labels]
+    return [_relabelled(run, labels[run["method"]]) for run in runs if run["method"] in labels]
 
 
 def _of_seeds(runs: list[dict], seeds) -> list[dict]:
