@@ -292,9 +292,9 @@ arm10_easy_beta2_seeds0_9() {
 
 # The ablation of DSAA's SMDP choice on arm10_easy: with epsilon 1 every online abstract action is the lazy
 # walk's (stay, least visited or random neighbour), never the greedy SMDP one; the pretraining is beta 2's of
-# the same seeds (about 45 min a pair of seeds on 2 workers; seeds 0-7), then the pool on the same seeds
+# the same seeds (about 45 min a pair of seeds on 2 workers; seeds 0-9), then the pool on the same seeds
 arm10_easy_beta2_walk() {
-  python -m eval.run --task arm10_easy --preset paper --seeds "${SEEDS:-8}" --methods dsaa --set dsaa.abstraction.beta=2 \
+  python -m eval.run --task arm10_easy --preset paper --seeds "${SEEDS:-10}" --methods dsaa --set dsaa.abstraction.beta=2 \
     --set dsaa.walk.epsilon=1 --out $RUNS/arm10_easy_beta2_walk --workers "$WORKERS" --no-video
   export_leaderboard arm10_easy_beta2_walk
   arm10_easy_beta2_walk_paired
@@ -304,7 +304,7 @@ arm10_easy_beta2_walk() {
 arm10_easy_beta2_walk_paired() {
   pool_exports arm10_easy_beta2_walk_paired docs/results/arm10_easy_beta2:dsaa docs/results/arm10_easy_beta2_seeds3_4:dsaa \
     docs/results/arm10_easy_beta2_seeds5_7:dsaa docs/results/arm10_easy_beta2_seeds8_9:dsaa \
-    docs/results/arm10_easy_beta2_walk:dsaa=dsaa_walk_only --seeds $(seq 0 $((${SEEDS:-8} - 1)))
+    docs/results/arm10_easy_beta2_walk:dsaa=dsaa_walk_only --seeds $(seq 0 $((${SEEDS:-10} - 1)))
 }
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations

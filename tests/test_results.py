@@ -1053,7 +1053,7 @@ def test_arm10_beta2_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed_
             f"= {p_better['soft_q']} against soft Q, {p_better['random']} against random;") in readme
 
 
-ARM10_BETA2_WALK = "arm10_easy_beta2_walk"  # seeds 0-7 of arm10_easy_beta2 with dsaa.walk.epsilon=1
+ARM10_BETA2_WALK = "arm10_easy_beta2_walk"  # seeds 0-9 of arm10_easy_beta2 with dsaa.walk.epsilon=1
 ARM10_BETA2_SMDP = (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7, ARM10_BETA2_SEEDS8_9)  # beta 2's own runs, seeds 0-9
 ARM10_BETA2_WALK_PAIRED = "arm10_easy_beta2_walk_paired"  # both in one leaderboard, the walk as dsaa_walk_only
 WALK_PAIRED_SOURCES = [*(f"docs/results/{step}:dsaa" for step in ARM10_BETA2_SMDP),
@@ -1065,81 +1065,118 @@ def _dsaa_rows(load, steps, seed: int) -> list[dict[str, str]]:
     return [r for step in steps for r in load(step) if r["method"] == "dsaa" and int(r["seed"]) == seed]
 
 
-def test_arm10_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
-    """Section 6's ablation of DSAA's SMDP choice (the lazy walk alone, epsilon 1, against the same seeds of
-    arm10_easy_beta2): the same pretraining and the same episodes up to the first reward, its table, what
-    follows the first reward, the pool of both on the same seeds, the discussion's and the README's
-    sentences, read off the committed CSVs."""
-    from eval import leaderboard
-
-    report = (ROOT / "docs" / "results.md").read_text()
-    text = " ".join(report.split())
-    smdp, walk = _pooled_dsaa_by_seed(ARM10_BETA2_SMDP), _dsaa_by_seed(ARM10_BETA2_WALK)
+def _smdp_choice_ablation(report: str, smdp_steps, walk_step: str) -> dict:
+    """The SMDP-choice ablation of DSAA (walk_step: the same seeds rerun with dsaa.walk.epsilon=1) against its
+    own runs in smdp_steps: checks that both runs of every seed share the pretraining and every episode up to
+    the first reward, and that the report's per-seed table row is read off the committed CSVs; returns what
+    the sentences quote: the seeds, the episodes after the first reward of both arms, the seeds on which the
+    walk earned the higher mean return, the rewarded episodes of each arm, how many runs of each ended on a
+    rewarded episode, and the seeds whose first rewarded episode earned different returns (SMDP's, walk's)."""
+    smdp, walk = _pooled_dsaa_by_seed(smdp_steps), _dsaa_by_seed(walk_step)
     seeds = sorted(walk)
-    assert seeds == list(range(8)) and set(seeds) <= set(smdp)
-    after, walk_higher = {"smdp": [], "walk": []}, []
+    assert set(seeds) <= set(smdp)
+    after, walk_higher, first_differs = {"smdp": [], "walk": []}, [], {}
     for seed in seeds:
         both = {name: _dsaa_rows(_committed_iterations, steps, seed)
-                for name, steps in (("smdp", ARM10_BETA2_SMDP), ("walk", [ARM10_BETA2_WALK]))}
+                for name, steps in (("smdp", smdp_steps), ("walk", [walk_step]))}
         assert both["smdp"] == both["walk"], f"seed {seed}"  # the same pretraining, row for row
         means = [f"{np.mean(runs[seed]['returns']):,.2f}" for runs in (smdp, walk)]
         cells = [_balance_cell(smdp[seed]), *(_rewarded_episodes_cell(runs[seed]["rewarded"]) for runs in (smdp, walk)),
                  *(_reached_cell(runs[seed]) for runs in (smdp, walk)), *means]
         assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
+        assert np.mean(walk[seed]["returns"]) != np.mean(smdp[seed]["returns"]), f"seed {seed}"  # no ties
         if np.mean(walk[seed]["returns"]) > np.mean(smdp[seed]["returns"]):
             walk_higher.append(seed)
         both = {name: _dsaa_rows(_committed_episodes, steps, seed)
-                for name, steps in (("smdp", ARM10_BETA2_SMDP), ("walk", [ARM10_BETA2_WALK]))}
+                for name, steps in (("smdp", smdp_steps), ("walk", [walk_step]))}
         first = min(int(r["episode"]) for r in both["smdp"] if r["success"] == "True")
         assert first == min(int(r["episode"]) for r in both["walk"] if r["success"] == "True")
         before = [[(r["episode_return"], r["options_run"], r["option_successes"]) for r in rows[:first - 1]]
                   for rows in both.values()]
         assert before[0] == before[1]  # the same episodes before the first reward
-        assert both["smdp"][first - 1]["episode_return"] == both["walk"][first - 1]["episode_return"]
+        if both["smdp"][first - 1]["episode_return"] != both["walk"][first - 1]["episode_return"]:
+            # the values change as soon as they see the reward, so the first rewarded episode may differ after it
+            first_differs[seed] = [int(float(rows[first - 1]["episode_return"])) for rows in both.values()]
         for name, rows in both.items():
             after[name] += rows[first:]
-    n_after = len(after["smdp"])
-    assert n_after == len(after["walk"])
+    assert len(after["smdp"]) == len(after["walk"])
+    ended = {name: sum(_dsaa_rows(_committed_episodes, steps, s)[-1]["success"] == "True" for s in seeds)
+             for name, steps in (("smdp", smdp_steps), ("walk", [walk_step]))}
+    return {"seeds": seeds, "after": after, "walk_higher": walk_higher, "ended": ended, "first_differs": first_differs,
+            "rewarded": {name: sum(len(runs[s]["rewarded"]) for s in seeds)
+                         for name, runs in (("smdp", smdp), ("walk", walk))}}
 
+
+def _check_smdp_choice_sentences(text: str, ablation: dict) -> None:
+    """The ablation's sentences after its table (what follows the first reward, which arm earned more on
+    which seeds), read off the committed episodes."""
     def steered(rows):  # options run, options that reached their target, that share, rewarded episodes
         run, reached = _options_run_and_reached(rows)
         return run, reached, f"{reached / run:.2f}", sum(r["success"] == "True" for r in rows)
 
+    seeds, after, walk_higher = ablation["seeds"], ablation["after"], ablation["walk_higher"]
+    n_after = len(after["smdp"])
     values, alone = steered(after["smdp"]), steered(after["walk"])
     assert (f"in the {n_after} episodes that follow it on the {len(seeds)} seeds, DSAA with them ran {values[0]:,} "
             f"options, of which {values[1]:,} reached their target ({values[2]}), and with the walk alone "
             f"{alone[0]:,}, of which {alone[1]:,} ({alone[2]})") in text
     assert (f"the SMDP choice reached it in {values[3]} of those {n_after} episodes, the walk alone in "
             f"{alone[3]}") in text
-    def listed(numbers):  # '3, 4 and 5'
-        return ", ".join(map(str, numbers[:-1])) + f" and {numbers[-1]}"
-
-    assert all(np.mean(walk[seed]["returns"]) != np.mean(smdp[seed]["returns"]) for seed in seeds)  # no ties
     values_higher = [seed for seed in seeds if seed not in walk_higher]
     assert (f"the walk alone earned the higher mean return on {len(walk_higher)} of the {len(seeds)} seeds (seeds "
-            f"{listed(walk_higher)}; the values did better on seeds {listed(values_higher)})") in text
+            f"{_listed(walk_higher)}; the values did better on seeds {_listed(values_higher)})") in text
+
+
+def _check_paired_pool(tmp_path, pool: str, sources: list[str], seeds: list[int]) -> tuple[dict, str]:
+    """The pool of both arms on the same seeds, rebuilt from the committed exports, equals what was committed;
+    returns its mean_return rows by method and P(SMDP choice better)."""
+    from eval import leaderboard
+
+    assert leaderboard.main(["--exports", *(str(ROOT / source) for source in sources),
+                             "--seeds", *map(str, seeds), "--out", str(tmp_path)]) == 0
+    for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv"):
+        assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / pool / name).read_text(), name
+    rows = committed_rows(pool, "mean_return")
+    assert {method: int(row["n"]) for method, row in rows.items()} == {"dsaa": len(seeds), "dsaa_walk_only": len(seeds)}
+    return rows, _committed_improvements(pool)["dsaa_walk_only"]
+
+
+def test_arm10_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
+    """Section 6's ablation of DSAA's SMDP choice (the lazy walk alone, epsilon 1, against the same seeds of
+    arm10_easy_beta2): the same pretraining and the same episodes up to the first reward, its table, what
+    follows the first reward, the pool of both on the same seeds, the discussion's and the README's
+    sentences, read off the committed CSVs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    ablation = _smdp_choice_ablation(report, ARM10_BETA2_SMDP, ARM10_BETA2_WALK)
+    seeds = ablation["seeds"]
+    assert seeds == list(range(10))
+    _check_smdp_choice_sentences(text, ablation)
+    assert list(ablation["first_differs"]) == [9]
+    values, alone = ablation["first_differs"][9]
+    assert f"on seed 9 it earned {values:,} with the values and {alone:,} without" in text
 
     # the pool of both on the same seeds: the command docs/reproduce.sh runs, and what it committed
     commands = " ".join((ROOT / "docs" / "reproduce.sh").read_text().replace("\\\n", " ").split())
     assert f'--seeds "${{SEEDS:-{len(seeds)}}}" --methods dsaa' in commands  # the ablation's seeds, 0 to SEEDS-1
     assert (f"pool_exports {ARM10_BETA2_WALK_PAIRED} {' '.join(WALK_PAIRED_SOURCES)} "
             f"--seeds $(seq 0 $((${{SEEDS:-{len(seeds)}}} - 1)))") in commands
-    assert leaderboard.main(["--exports", *(str(ROOT / source) for source in WALK_PAIRED_SOURCES),
-                             "--seeds", *map(str, seeds), "--out", str(tmp_path)]) == 0
-    for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv"):
-        assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / ARM10_BETA2_WALK_PAIRED / name
-                                                 ).read_text(), name
-    rows = committed_rows(ARM10_BETA2_WALK_PAIRED, "mean_return")
-    assert {method: int(row["n"]) for method, row in rows.items()} == {"dsaa": len(seeds), "dsaa_walk_only": len(seeds)}
-    p_values = _committed_improvements(ARM10_BETA2_WALK_PAIRED)["dsaa_walk_only"]
+    rows, p_values = _check_paired_pool(tmp_path, ARM10_BETA2_WALK_PAIRED, WALK_PAIRED_SOURCES, seeds)
     assert (f"the IQM of the mean return per episode is {iqm_with_ci(rows['dsaa'])} with the SMDP values and "
             f"{iqm_with_ci(rows['dsaa_walk_only'])} with the walk alone, and P(SMDP choice better) = "
             f"{p_values}") in text
-    ended = [sum(_dsaa_rows(_committed_episodes, steps, s)[-1]["success"] == "True" for s in seeds)
-             for steps in (ARM10_BETA2_SMDP, [ARM10_BETA2_WALK])]
-    assert f"{ended[1]} of the walk's runs ended on a rewarded episode, {ended[0]} with the values" in text
+    ended = ablation["ended"]
+    assert f"{ended['walk']} of the walk's runs ended on a rewarded episode, {ended['smdp']} with the values" in text
+    from eval import leaderboard  # the same pool on seeds 0-7 only, as an earlier version of the report had it
 
-    rewarded = [sum(len(runs[s]["rewarded"]) for s in seeds) for runs in (walk, smdp)]
+    eight = tmp_path / "seeds0_7"
+    assert leaderboard.main(["--exports", *(str(ROOT / source) for source in WALK_PAIRED_SOURCES),
+                             "--seeds", *map(str, range(8)), "--out", str(eight)]) == 0
+    with open(eight / "improvements.csv") as handle:
+        p_eight = f"{float(next(csv.DictReader(handle))['p_dsaa_better']):.2f}"
+    assert f"At 8 seeds (0 to 7) the values were slightly ahead (P = {p_eight})" in text and p_eight > "0.50"
+
+    rewarded = ablation["rewarded"]["walk"], ablation["rewarded"]["smdp"]
     span = f"seeds 0 to {seeds[-1]}"
     assert (f"on {span}, the walk alone, without the values, reached the reward in {rewarded[0]} episodes "
             f"against {rewarded[1]} with them (P(SMDP choice better) = {p_values};") in text  # the discussion
