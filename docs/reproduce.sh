@@ -228,6 +228,22 @@ arm10_easy_seeds0_4() {
     docs/results/arm10_easy_seeds2_4 docs/results/arm10_easy_beta2:soft_q docs/results/arm10_easy_beta2_seeds3_4:soft_q
 }
 
+# The paper's DSAA (beta 25) on arm10_easy, seeds 5-7 (51 min with WORKERS=3), then the pool of seeds 0-7
+# with soft Q and random, whose seeds 5-7 ran in the beta-2 check below
+arm10_easy_seeds5_7() {
+  python -m eval.run --task arm10_easy --preset paper --first-seed 5 --seeds "${SEEDS:-3}" --methods dsaa \
+    --out $RUNS/arm10_easy_seeds5_7 --workers "$WORKERS" --no-video
+  export_leaderboard arm10_easy_seeds5_7
+  arm10_easy_seeds0_7
+}
+# The paper's DSAA on seeds 0-7 against soft Q and random on the same seeds (seconds, from the committed exports)
+arm10_easy_seeds0_7() {
+  pool_exports arm10_easy_seeds0_7_and_random docs/results/arm10_easy:dsaa docs/results/arm10_easy_seed1 \
+    docs/results/arm10_easy_seeds2_4 docs/results/arm10_easy_seeds5_7 docs/results/arm10_easy_beta2:soft_q \
+    docs/results/arm10_easy_beta2_seeds3_4:soft_q docs/results/arm10_easy_beta2_seeds5_7:soft_q \
+    docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds5_7
+}
+
 # The floor on the arms: uniform random primitive actions (agents/random_agent.py) for the same 20 online
 # episodes of 5000 steps, on the seeds the other methods ran (Arm2D 0-9, arm10_easy 0-4); about 1 min a seed
 arms_random() {
@@ -313,7 +329,7 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm10_easy_seeds2_4 arm10_easy_seeds0_4 arms_random arms_random_pools
        arm10_easy_beta2_seeds5_7 arm10_easy_beta2_seeds0_7
        arm10_easy_beta2_seeds8_9 arm10_easy_beta2_seeds0_9 arm10_easy_beta2_walk
-       arm10_easy_beta2_walk_paired)
+       arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

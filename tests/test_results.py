@@ -221,6 +221,21 @@ def iqm_with_ci(row: dict[str, str]) -> str:
     return f"{float(row['iqm']):.2f} [{float(row['ci_low']):.2f}, {float(row['ci_high']):.2f}]"
 
 
+def printed_iqm_with_ci(step: str, method: str, metric: str) -> str:
+    """A method's IQM and 95% CI as the committed leaderboard.md prints them, from full precision: the CSV
+    keeps 6 significant digits, and rounding those again can differ in the last digit (5.27499 is 5.275 in
+    the CSV, which iqm_with_ci would print as 5.28)."""
+    for line in (ROOT / "docs" / "results" / step / "leaderboard.md").read_text().splitlines():
+        cells = [cell.strip() for cell in line.strip("|").split("|")]
+        if len(cells) == 12 and cells[3] == method and cells[4] == metric:
+            printed = f"{cells[8]} [{cells[9]}, {cells[10]}]"
+            row = committed_rows(step, metric)[method]
+            assert all(abs(float(cells[i]) - float(row[key])) <= 0.005 + 1e-9
+                       for i, key in ((8, "iqm"), (9, "ci_low"), (10, "ci_high"))), (printed, row)
+            return printed
+    raise AssertionError(f"no {method} {metric} row in docs/results/{step}/leaderboard.md")
+
+
 @pytest.mark.parametrize("doc", ["README.md", "docs/results.md"])
 def test_every_file_a_document_links_is_committed(doc):
     """A picture or table the report (or the README) links, such as a sweep's montage, exists in the repository."""
@@ -932,17 +947,23 @@ def _rewarded_seeds_and_episodes(runs: dict[int, list[str]]) -> tuple[int, int]:
     return sum(bool(cells) for cells in runs.values()), sum(len(cells) for cells in runs.values())
 
 
-def _pooled_arm10_beta2(text: str, pool: str, n_seeds: int, over: str) -> tuple[dict[str, int], dict[str, str]]:
-    """Asserts the report's sentence on a committed pool of arm10_easy seeds (DSAA with beta 2, soft Q, random):
-    seeds rewarded, IQM [CI] of the mean return and P(DSAA better). Returns the seeds rewarded and P by method."""
+def _pooled_arm10(text: str, pool: str, n_seeds: int, over: str,
+                  beta: int = 2) -> tuple[dict[str, int], dict[str, str]]:
+    """Asserts the report's sentence on a committed pool of arm10_easy seeds (DSAA with this beta, soft Q,
+    random): seeds rewarded, IQM [CI] of the mean return and P(DSAA better). Returns the seeds rewarded and P
+    by method."""
     rows = committed_rows(pool, "mean_return")
     assert all(int(rows[m]["n"]) == n_seeds for m in ("dsaa", "soft_q", "random"))
     solved = {m: int(rows[m]["n"]) - int(rows[m]["unsolved"]) for m in ("dsaa", "soft_q", "random")}
     p_better = _committed_improvements(pool)
-    pooled = (f"{over}, DSAA with beta 2 reached the reward on {solved['dsaa']} of {n_seeds} seeds, soft Q on "
+
+    def printed(method):
+        return printed_iqm_with_ci(pool, method, "mean_return")
+
+    pooled = (f"{over}, DSAA with beta {beta} reached the reward on {solved['dsaa']} of {n_seeds} seeds, soft Q on "
               f"{solved['soft_q']} and random actions on {solved['random']}; the IQM of the mean return per "
-              f"episode is {iqm_with_ci(rows['dsaa'])} against {iqm_with_ci(rows['soft_q'])} (soft Q) and "
-              f"{iqm_with_ci(rows['random'])} (random), and P(DSAA better) = {p_better['soft_q']} against soft Q "
+              f"episode is {printed('dsaa')} against {printed('soft_q')} (soft Q) and "
+              f"{printed('random')} (random), and P(DSAA better) = {p_better['soft_q']} against soft Q "
               f"and {p_better['random']} against random")
     assert pooled in text, pooled
     return solved, p_better
@@ -967,7 +988,7 @@ def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
     share = f"{reached / options:.2f}"
     assert f"{reached:,} of the {options:,} options it ran online reached their target ({share})" in text
 
-    _pooled_arm10_beta2(text, "arm10_easy_beta2_seeds0_7_and_random", 8, "Over seeds 0 to 7")
+    _pooled_arm10(text, "arm10_easy_beta2_seeds0_7_and_random", 8, "Over seeds 0 to 7")
 
     # the two ways seeds 5-7 differ: one run ends rewarded, the first on this arm; one final abstraction collapsed
     finals = {(step, r["method"], int(r["seed"])): float(r["episode_return"])
@@ -1011,7 +1032,7 @@ def test_arm10_beta2_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed_
               for r in _committed_episodes(step) if r["episode"] == "20"]
     assert len(finals) == 6 and max(finals) == 0 and "No run ended on a rewarded episode." in text
 
-    solved, p_better = _pooled_arm10_beta2(text, "arm10_easy_beta2_seeds0_9_and_random", 10,
+    solved, p_better = _pooled_arm10(text, "arm10_easy_beta2_seeds0_9_and_random", 10,
                                            "Over the paper's 10 seeds")
 
     # the options of DSAA's rewarded episodes against those of its other episodes, over the 10 seeds
@@ -1187,6 +1208,58 @@ def test_arm10_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
             f"them on {span} (P(SMDP choice better) = {p_values};") in readme
 
 
+# The paper's DSAA (beta 25) on seeds 5-7, beside soft Q's and random's seeds 5-7 from the beta-2 check
+ARM10_BETA25_SEEDS5_7 = "arm10_easy_seeds5_7"
+ARM10_BETA25_SEEDS0_7_POOL = (*ARM10_BETA25_POOL[:3], ARM10_BETA25_SEEDS5_7, *ARM10_BETA25_POOL[3:],
+                              f"{ARM10_BETA2_SEEDS5_7}:soft_q", "arm10_easy_random", ARM10_RANDOM_SEEDS5_7)
+
+
+def test_arm10_beta25_on_seeds_5_to_7_matches_the_committed_runs():
+    """Section 6's seeds 5-7 of DSAA with the paper's beta 25: its per-seed table (with soft Q's and random's
+    seeds 5-7 from the beta-2 check), the collapsed iterations and empty graphs, where its rewards came from,
+    the pool of seeds 0-7, and the summary's, the discussion's and the README's sentences, read off the
+    committed CSVs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    seeds = [5, 6, 7]
+    high = _dsaa_by_seed(ARM10_BETA25_SEEDS5_7)
+    assert sorted(high) == seeds and all(len(high[s]["balance"]) == 10 for s in seeds)
+    soft_q = _rewarded_by_seed(_committed_episodes(ARM10_BETA2_SEEDS5_7), "soft_q")
+    random, n = _random_rewarded(ARM10_RANDOM_SEEDS5_7)
+    assert n == len(seeds)
+    for seed in seeds:
+        cells = [_balance_cell(high[seed]), str(high[seed]["edges"][-1]), _rewarded_episodes_cell(soft_q[seed]),
+                 _rewarded_episodes_cell(random.get(seed, [])), _rewarded_episodes_cell(high[seed]["rewarded"]),
+                 _reached_cell(high[seed])]
+        assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
+    balances = [b for s in seeds for b in high[s]["balance"]]
+    empty = [s for s in seeds if high[s]["edges"][-1] == 0]
+    assert (f"nearly collapsed in {sum(b < COLLAPSED for b in balances)} of these seeds' {len(balances)} iterations, "
+            f"and the final graph had no edges on seeds {_listed(empty)}") in text
+    rewarded = [r for r in _committed_episodes(ARM10_BETA25_SEEDS5_7)
+                if r["method"] == "dsaa" and r["success"] == "True"]
+    by_seed = {s: [r for r in rewarded if int(r["seed"]) == s] for s in seeds}
+    (alone,) = by_seed[5]
+    assert int(alone["options_run"]) == 0 and 5 in empty
+    assert (f"Seed 5's one rewarded episode (episode {_rewarded_in_words(_rewarded_cell(alone))}) ran no option"
+            ) in text
+    run, reached = _options_run_and_reached(by_seed[7])
+    assert not by_seed[6] and reached == 0 and 7 not in empty
+    assert (f"Seed 7 kept {high[7]['edges'][-1]} edges and earned {len(by_seed[7])} rewarded episodes, but none of "
+            f"the {run} options run in those episodes reached its target") in text
+
+    solved, p_better = _pooled_arm10(text, "arm10_easy_seeds0_7_and_random", 8, "Over seeds 0 to 7", beta=25)
+    beta2 = _committed_improvements("arm10_easy_beta2_seeds0_7_and_random")
+    assert f"where beta 2 on the same seeds is (P = {beta2['soft_q']} and {beta2['random']})" in text
+    assert (f"DSAA with beta 25 on seeds 5 to 7, run later, on {sum(bool(by_seed[s]) for s in seeds)} of 3 (over seeds "
+            f"0 to 7, P(DSAA with beta 25 better) = {p_better['soft_q']} against soft Q and {p_better['random']} "
+            "against random)") in text  # the summary's row 6
+    assert f"(P(DSAA better) = 0.56; {p_better['soft_q']} on seeds 0 to 7)" in text  # the discussion
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"three more seeds of it left that so (over seeds 0 to 7, P = {p_better['soft_q']} against soft Q and "
+            f"{p_better['random']} against random;") in readme
+
+
 # The floor: random's runs on the arms, and each DSAA-soft Q comparison pooled with them (docs/reproduce.sh
 # arms_random; sections 5 and 6)
 RANDOM_POOLS = {"arm2d_easy_and_random": ("arm2d_easy", "arm2d_easy_random"),
@@ -1195,7 +1268,8 @@ RANDOM_POOLS = {"arm2d_easy_and_random": ("arm2d_easy", "arm2d_easy_random"),
                 "arm10_easy_seeds0_4_and_random": (*ARM10_BETA25_POOL, "arm10_easy_random"),
                 "arm10_easy_beta2_seeds0_4_and_random": (*ARM10_BETA2, "arm10_easy_random"),
                 "arm10_easy_beta2_seeds0_7_and_random": ARM10_BETA2_SEEDS0_7_POOL,
-                "arm10_easy_beta2_seeds0_9_and_random": ARM10_BETA2_SEEDS0_9_POOL}
+                "arm10_easy_beta2_seeds0_9_and_random": ARM10_BETA2_SEEDS0_9_POOL,
+                "arm10_easy_seeds0_7_and_random": ARM10_BETA25_SEEDS0_7_POOL}
 
 
 def _random_rewarded(step: str) -> tuple[dict[int, list[str]], int]:
@@ -1294,7 +1368,7 @@ def test_a_committed_pool_is_the_pool_of_the_exports_reproduce_sh_names(pool, so
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
                                   "arm10_easy_seeds2_4", "arm2d_easy_random", "arm2d_hard_random", "arm10_easy_random",
                                   ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7, ARM10_BETA2_SEEDS8_9,
-                                  ARM10_RANDOM_SEEDS8_9, ARM10_BETA2_WALK])
+                                  ARM10_RANDOM_SEEDS8_9, ARM10_BETA2_WALK, ARM10_BETA25_SEEDS5_7])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
