@@ -1167,6 +1167,8 @@ def test_arm10_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
     arm10_easy_beta2): the same pretraining and the same episodes up to the first reward, its table, what
     follows the first reward, the pool of both on the same seeds, the discussion's and the README's
     sentences, read off the committed CSVs."""
+    from eval import leaderboard
+
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     ablation = _smdp_choice_ablation(report, ARM10_BETA2_SMDP, ARM10_BETA2_WALK)
@@ -1188,8 +1190,7 @@ def test_arm10_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
             f"{p_values}") in text
     ended = ablation["ended"]
     assert f"{ended['walk']} of the walk's runs ended on a rewarded episode, {ended['smdp']} with the values" in text
-    from eval import leaderboard  # the same pool on seeds 0-7 only, as an earlier version of the report had it
-
+    # the same pool on seeds 0-7 only, which an earlier version of the report gave
     eight = tmp_path / "seeds0_7"
     assert leaderboard.main(["--exports", *(str(ROOT / source) for source in WALK_PAIRED_SOURCES),
                              "--seeds", *map(str, range(8)), "--out", str(eight)]) == 0
