@@ -340,11 +340,15 @@ def test_arm2d_per_seed_table_matches_the_committed_episodes():
         assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
 
 
-def _committed_improvements(step: str) -> dict[str, str]:
-    """P(DSAA better) by baseline, two decimals as the report shows it, from the improvements.csv that
-    docs/reproduce.sh STEP committed."""
-    with open(ROOT / "docs" / "results" / step / "improvements.csv") as handle:
+def _improvements(folder: Path) -> dict[str, str]:
+    """P(DSAA better) by baseline, two decimals as the report shows it, from FOLDER/improvements.csv."""
+    with open(folder / "improvements.csv") as handle:
         return {row["baseline"]: f"{float(row['p_dsaa_better']):.2f}" for row in csv.DictReader(handle)}
+
+
+def _committed_improvements(step: str) -> dict[str, str]:
+    """P(DSAA better) by baseline from the improvements.csv that docs/reproduce.sh STEP committed."""
+    return _improvements(ROOT / "docs" / "results" / step)
 
 
 def _rounded_iqm(row: dict[str, str]) -> str:
@@ -1096,7 +1100,7 @@ def _smdp_choice_ablation(report: str, smdp_steps, walk_step: str) -> dict:
     smdp, walk = _pooled_dsaa_by_seed(smdp_steps), _dsaa_by_seed(walk_step)
     seeds = sorted(walk)
     assert set(seeds) <= set(smdp)
-    after, walk_higher, first_differs = {"smdp": [], "walk": []}, [], {}
+    after, ended, walk_higher, first_differs = {"smdp": [], "walk": []}, {"smdp": 0, "walk": 0}, [], {}
     for seed in seeds:
         both = {name: _dsaa_rows(_committed_iterations, steps, seed)
                 for name, steps in (("smdp", smdp_steps), ("walk", [walk_step]))}
@@ -1120,9 +1124,8 @@ def _smdp_choice_ablation(report: str, smdp_steps, walk_step: str) -> dict:
             first_differs[seed] = [int(float(rows[first - 1]["episode_return"])) for rows in both.values()]
         for name, rows in both.items():
             after[name] += rows[first:]
+            ended[name] += rows[-1]["success"] == "True"
     assert len(after["smdp"]) == len(after["walk"])
-    ended = {name: sum(_dsaa_rows(_committed_episodes, steps, s)[-1]["success"] == "True" for s in seeds)
-             for name, steps in (("smdp", smdp_steps), ("walk", [walk_step]))}
     return {"seeds": seeds, "after": after, "walk_higher": walk_higher, "ended": ended, "first_differs": first_differs,
             "rewarded": {name: sum(len(runs[s]["rewarded"]) for s in seeds)
                          for name, runs in (("smdp", smdp), ("walk", walk))}}
@@ -1194,9 +1197,8 @@ def test_arm10_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
     eight = tmp_path / "seeds0_7"
     assert leaderboard.main(["--exports", *(str(ROOT / source) for source in WALK_PAIRED_SOURCES),
                              "--seeds", *map(str, range(8)), "--out", str(eight)]) == 0
-    with open(eight / "improvements.csv") as handle:
-        p_eight = f"{float(next(csv.DictReader(handle))['p_dsaa_better']):.2f}"
-    assert f"At 8 seeds (0 to 7) the values were slightly ahead (P = {p_eight})" in text and p_eight > "0.50"
+    p_eight = _improvements(eight)["dsaa_walk_only"]
+    assert f"At 8 seeds (0 to 7) the values were slightly ahead (P = {p_eight})" in text and float(p_eight) > 0.5
 
     rewarded = ablation["rewarded"]["walk"], ablation["rewarded"]["smdp"]
     span = f"seeds 0 to {seeds[-1]}"
