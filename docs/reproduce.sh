@@ -243,6 +243,21 @@ arm10_easy_seeds0_7() {
     docs/results/arm10_easy_beta2_seeds3_4:soft_q docs/results/arm10_easy_beta2_seeds5_7:soft_q \
     docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds5_7
 }
+# The paper's DSAA on the paper's last two seeds, 8 and 9 (about 50 min on 2 workers), then the pool of 0-9
+arm10_easy_seeds8_9() {
+  python -m eval.run --task arm10_easy --preset paper --first-seed 8 --seeds "${SEEDS:-2}" --methods dsaa \
+    --out $RUNS/arm10_easy_seeds8_9 --workers "$WORKERS" --no-video
+  export_leaderboard arm10_easy_seeds8_9
+  arm10_easy_seeds0_9
+}
+# The paper's DSAA on its 10 seeds against soft Q and random on the same seeds (seconds, from the committed exports)
+arm10_easy_seeds0_9() {
+  pool_exports arm10_easy_seeds0_9_and_random docs/results/arm10_easy:dsaa docs/results/arm10_easy_seed1 \
+    docs/results/arm10_easy_seeds2_4 docs/results/arm10_easy_seeds5_7 docs/results/arm10_easy_seeds8_9 \
+    docs/results/arm10_easy_beta2:soft_q docs/results/arm10_easy_beta2_seeds3_4:soft_q \
+    docs/results/arm10_easy_beta2_seeds5_7:soft_q docs/results/arm10_easy_beta2_seeds8_9:soft_q \
+    docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds5_7 docs/results/arm10_easy_random_seeds8_9
+}
 
 # The floor on the arms: uniform random primitive actions (agents/random_agent.py) for the same 20 online
 # episodes of 5000 steps, on the seeds the other methods ran (Arm2D 0-9, arm10_easy 0-4); about 1 min a seed
@@ -329,7 +344,7 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm10_easy_seeds2_4 arm10_easy_seeds0_4 arms_random arms_random_pools
        arm10_easy_beta2_seeds5_7 arm10_easy_beta2_seeds0_7
        arm10_easy_beta2_seeds8_9 arm10_easy_beta2_seeds0_9 arm10_easy_beta2_walk
-       arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7)
+       arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7 arm10_easy_seeds8_9 arm10_easy_seeds0_9)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -1090,20 +1090,20 @@ def _dsaa_rows(load, steps, seed: int) -> list[dict[str, str]]:
     return [r for step in steps for r in load(step) if r["method"] == "dsaa" and int(r["seed"]) == seed]
 
 
-def _smdp_choice_ablation(report: str, smdp_steps, walk_step: str) -> dict:
-    """The SMDP-choice ablation of DSAA (walk_step: the same seeds rerun with dsaa.walk.epsilon=1) against its
+def _smdp_choice_ablation(report: str, smdp_steps, walk_steps) -> dict:
+    """The SMDP-choice ablation of DSAA (walk_steps: the same seeds rerun with dsaa.walk.epsilon=1) against its
     own runs in smdp_steps: checks that both runs of every seed share the pretraining and every episode up to
     the first reward, and that the report's per-seed table row is read off the committed CSVs; returns what
     the sentences quote: the seeds, the episodes after the first reward of both arms, the seeds on which the
     walk earned the higher mean return, the rewarded episodes of each arm, how many runs of each ended on a
     rewarded episode, and the seeds whose first rewarded episode earned different returns (SMDP's, walk's)."""
-    smdp, walk = _pooled_dsaa_by_seed(smdp_steps), _dsaa_by_seed(walk_step)
+    smdp, walk = _pooled_dsaa_by_seed(smdp_steps), _pooled_dsaa_by_seed(walk_steps)
     seeds = sorted(walk)
     assert set(seeds) <= set(smdp)
     after, ended, walk_higher, first_differs = {"smdp": [], "walk": []}, {"smdp": 0, "walk": 0}, [], {}
     for seed in seeds:
         both = {name: _dsaa_rows(_committed_iterations, steps, seed)
-                for name, steps in (("smdp", smdp_steps), ("walk", [walk_step]))}
+                for name, steps in (("smdp", smdp_steps), ("walk", walk_steps))}
         assert both["smdp"] == both["walk"], f"seed {seed}"  # the same pretraining, row for row
         means = [f"{np.mean(runs[seed]['returns']):,.2f}" for runs in (smdp, walk)]
         cells = [_balance_cell(smdp[seed]), *(_rewarded_episodes_cell(runs[seed]["rewarded"]) for runs in (smdp, walk)),
@@ -1113,7 +1113,7 @@ def _smdp_choice_ablation(report: str, smdp_steps, walk_step: str) -> dict:
         if np.mean(walk[seed]["returns"]) > np.mean(smdp[seed]["returns"]):
             walk_higher.append(seed)
         both = {name: _dsaa_rows(_committed_episodes, steps, seed)
-                for name, steps in (("smdp", smdp_steps), ("walk", [walk_step]))}
+                for name, steps in (("smdp", smdp_steps), ("walk", walk_steps))}
         first = min(int(r["episode"]) for r in both["smdp"] if r["success"] == "True")
         assert first == min(int(r["episode"]) for r in both["walk"] if r["success"] == "True")
         before = [[(r["episode_return"], r["options_run"], r["option_successes"]) for r in rows[:first - 1]]
@@ -1174,7 +1174,7 @@ def test_arm10_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
 
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
-    ablation = _smdp_choice_ablation(report, ARM10_BETA2_SMDP, ARM10_BETA2_WALK)
+    ablation = _smdp_choice_ablation(report, ARM10_BETA2_SMDP, [ARM10_BETA2_WALK])
     seeds = ablation["seeds"]
     assert seeds == list(range(10))
     _check_smdp_choice_sentences(text, ablation)
@@ -1217,6 +1217,22 @@ ARM10_BETA25_SEEDS0_7_POOL = (*ARM10_BETA25_POOL[:3], ARM10_BETA25_SEEDS5_7, *AR
                               f"{ARM10_BETA2_SEEDS5_7}:soft_q", "arm10_easy_random", ARM10_RANDOM_SEEDS5_7)
 
 
+def _arm10_beta25_table(step: str, soft_q_step: str, random_step: str, seeds: list[int], report: str) -> dict:
+    """More arm10_easy seeds of DSAA with beta 25 (`step`), beside soft Q's and random's same seeds from the
+    beta-2 check: asserts that each ran exactly `seeds` and that the report's per-seed table row of each seed
+    is read off them; returns DSAA's seeds (_dsaa_by_seed)."""
+    high = _dsaa_by_seed(step)
+    assert sorted(high) == seeds and all(len(high[s]["balance"]) == 10 for s in seeds)
+    soft_q = _rewarded_by_seed(_committed_episodes(soft_q_step), "soft_q")
+    random, n = _random_rewarded(random_step)
+    assert n == len(seeds)
+    for seed in seeds:
+        cells = [_balance_cell(high[seed]), str(high[seed]["edges"][-1]), _rewarded_episodes_cell(soft_q[seed]),
+                 _rewarded_episodes_cell(random.get(seed, [])), _rewarded_episodes_cell(high[seed]["rewarded"]),
+                 _reached_cell(high[seed])]
+        assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
+    return high
+
 def test_arm10_beta25_on_seeds_5_to_7_matches_the_committed_runs():
     """Section 6's seeds 5-7 of DSAA with the paper's beta 25: its per-seed table (with soft Q's and random's
     seeds 5-7 from the beta-2 check), the collapsed iterations and empty graphs, where its rewards came from,
@@ -1225,16 +1241,7 @@ def test_arm10_beta25_on_seeds_5_to_7_matches_the_committed_runs():
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     seeds = [5, 6, 7]
-    high = _dsaa_by_seed(ARM10_BETA25_SEEDS5_7)
-    assert sorted(high) == seeds and all(len(high[s]["balance"]) == 10 for s in seeds)
-    soft_q = _rewarded_by_seed(_committed_episodes(ARM10_BETA2_SEEDS5_7), "soft_q")
-    random, n = _random_rewarded(ARM10_RANDOM_SEEDS5_7)
-    assert n == len(seeds)
-    for seed in seeds:
-        cells = [_balance_cell(high[seed]), str(high[seed]["edges"][-1]), _rewarded_episodes_cell(soft_q[seed]),
-                 _rewarded_episodes_cell(random.get(seed, [])), _rewarded_episodes_cell(high[seed]["rewarded"]),
-                 _reached_cell(high[seed])]
-        assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
+    high = _arm10_beta25_table(ARM10_BETA25_SEEDS5_7, ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7, seeds, report)
     balances = [b for s in seeds for b in high[s]["balance"]]
     empty = [s for s in seeds if high[s]["edges"][-1] == 0]
     assert (f"nearly collapsed in {sum(b < COLLAPSED for b in balances)} of these seeds' {len(balances)} iterations, "
@@ -1257,10 +1264,137 @@ def test_arm10_beta25_on_seeds_5_to_7_matches_the_committed_runs():
     assert (f"DSAA with beta 25 on seeds 5 to 7, run later, on {sum(bool(by_seed[s]) for s in seeds)} of 3 (over seeds "
             f"0 to 7, P(DSAA with beta 25 better) = {p_better['soft_q']} against soft Q and {p_better['random']} "
             "against random)") in text  # the summary's row 6
-    assert f"(P(DSAA better) = 0.56; {p_better['soft_q']} on seeds 0 to 7)" in text  # the discussion
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert (f"three more seeds of it left that so (over seeds 0 to 7, P = {p_better['soft_q']} against soft Q and "
             f"{p_better['random']} against random;") in readme
+
+
+# ... and on seeds 8-9, the paper's last two, beside soft Q's and random's seeds 8-9 from the beta-2 check
+ARM10_BETA25_SEEDS8_9 = "arm10_easy_seeds8_9"
+ARM10_BETA25_SEEDS0_9_POOL = (*ARM10_BETA25_POOL[:3], ARM10_BETA25_SEEDS5_7, ARM10_BETA25_SEEDS8_9,
+                              *ARM10_BETA25_POOL[3:], f"{ARM10_BETA2_SEEDS5_7}:soft_q",
+                              f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random", ARM10_RANDOM_SEEDS5_7,
+                              ARM10_RANDOM_SEEDS8_9)
+ARM10_BETA25_ALL = (*ARM10_BETA25, ARM10_BETA25_SEEDS5_7, ARM10_BETA25_SEEDS8_9)  # DSAA beta 25, seeds 0-9
+
+
+def _final_rewarded_streak(rows: list[dict[str, str]]) -> int:
+    """How many of one run's episodes, counted back from its last, were rewarded in a row."""
+    streak = 0
+    for row in sorted(rows, key=lambda r: -int(r["episode"])):
+        if row["success"] != "True":
+            break
+        streak += 1
+    return streak
+
+
+def _arm_runs() -> dict[tuple[str, str, str], list[dict[str, str]]]:
+    """Every committed online run on an arm, (step, method, seed) -> its episodes."""
+    runs: dict[tuple[str, str, str], list[dict[str, str]]] = {}
+    for path in sorted((ROOT / "docs" / "results").glob("*/per_episode.csv")):
+        for row in _committed_episodes(path.parent.name):
+            if row["task"].startswith("arm"):
+                runs.setdefault((path.parent.name, row["method"], row["seed"]), []).append(row)
+    return runs
+
+
+def test_arm10_beta25_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed_runs():
+    """Section 6's seeds 8-9 of DSAA with the paper's beta 25: its per-seed table (with soft Q's and random's
+    seeds 8-9 from the beta-2 check), the one run that kept the reward, the pool of the paper's 10 seeds, and
+    the summary's, the discussion's and the README's sentences, read off the committed CSVs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    seeds = [8, 9]
+    high = _arm10_beta25_table(ARM10_BETA25_SEEDS8_9, ARM10_BETA2_SEEDS8_9, ARM10_RANDOM_SEEDS8_9, seeds, report)
+    balances = [b for s in seeds for b in high[s]["balance"]]
+    assert high[8]["edges"][-1] == 0 and not high[8]["rewarded"]
+    assert (f"nearly collapsed in {sum(b < COLLAPSED for b in balances)} of these seeds' {len(balances)} iterations, "
+            "and seed 8's final graph had no edges") in text
+
+    # seed 9: the one final abstraction of beta 25 on this arm that is not nearly collapsed, and the one run
+    # on an arm that ended on a long run of rewarded episodes
+    finals = {s: v["balance"][-1] for s, v in _pooled_dsaa_by_seed(ARM10_BETA25_ALL).items()}
+    assert sorted(finals) == list(range(10)) and [s for s, b in finals.items() if b >= COLLAPSED] == [1, 9]
+    nine, one = high[9], _dsaa_by_seed("arm10_easy_seed1")[1]
+    assert not one["rewarded"]
+    assert (f"its final abstraction is not nearly collapsed (data balance {nine['balance'][-1]:.2f}, "
+            f"{nine['edges'][-1]} edges), as among the ten seeds only seed 1's was too ({one['balance'][-1]:.2f}, "
+            f"{one['edges'][-1]} edges, and no reward; a copy of another seed's iteration, see the seeding flaw "
+            f"below). With it DSAA reached the reward in {len(nine['rewarded'])} of its 20 episodes") in text
+    runs = _arm_runs()
+    streaks = {key: _final_rewarded_streak(rows) for key, rows in runs.items()}
+    best = streaks.pop((ARM10_BETA25_SEEDS8_9, "dsaa", "9"))
+    assert f"every one of its last {best} included" in text and max(streaks.values()) == 2
+    assert f"ended on more than {max(streaks.values())} rewarded episodes in a row" in text
+    run, reached = _options_run_and_reached([r for r in runs[(ARM10_BETA25_SEEDS8_9, "dsaa", "9")]
+                                             if r["success"] == "True"])
+    assert (f"{reached:,} of the {run:,} options run in those {len(nine['rewarded'])} episodes reached their target "
+            f"({reached / run:.2f})") in text
+
+    solved, p_better = _pooled_arm10(text, "arm10_easy_seeds0_9_and_random", 10, "Over the paper's 10 seeds",
+                                     beta=25)
+    beta2 = _committed_improvements("arm10_easy_beta2_seeds0_9_and_random")
+    assert f"where beta 2 is (P = {beta2['soft_q']} against soft Q and {beta2['random']} against random" in text
+    assert (f"and on seeds 8 and 9 on {sum(bool(high[s]['rewarded']) for s in seeds)} of 2, seed 9 keeping it over "
+            f"its last {best} episodes (over the paper's 10 seeds, P(DSAA with beta 25 better) = {p_better['soft_q']} "
+            f"against soft Q and {p_better['random']} against random)") in text  # the summary's row 6
+    assert f"(P(DSAA better) = 0.56; {p_better['soft_q']} on the paper's 10 seeds, on one of which, seed 9," in text
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"although seed 9 kept the reward over its last {best} episodes, the only arm run here that did (over "
+            f"the paper's 10 seeds, P = {p_better['soft_q']} against soft Q and {p_better['random']} against "
+            "random;") in readme
+
+
+def test_the_seeding_flaw_section_matches_the_committed_iterations():
+    """Section 6's seeding flaw: every committed exploration iteration that repeats another's (the same data
+    coverage, balance and graph) is DSAA with beta 25 on arm10_easy, on another seed s' with s' + k' = s + k,
+    and the report's spans, copies and counts of collapsed iterations are read off the committed rows."""
+    text = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    groups: dict[tuple, set] = {}
+    for path in sorted((ROOT / "docs" / "results").glob("*/per_iteration.csv")):
+        for row in _committed_iterations(path.parent.name):
+            # the same seed in two steps is the same run (arm2d_easy and _hard share their reward-free
+            # iterations, the walk ablation its beta-2 runs), so only other seeds count as copies
+            key = (row["task"].split("_")[0], row["policy"], row["distinct_poses"], row["ball_pushed"],
+                   row["balance"], row["edges"])
+            groups.setdefault(key, set()).add((path.parent.name, int(row["seed"]), int(row["iteration"])))
+    shared = [group for group in groups.values() if len({seed for _, seed, _ in group}) > 1]
+    assert shared
+    beta25 = set(ARM10_BETA25_ALL)
+    for group in shared:
+        assert {step for step, _, _ in group} <= beta25, group
+        assert len({seed + iteration for _, seed, iteration in group}) == 1, group  # one stream s + k
+
+    def copies_of(later: int, earlier: int) -> list[int]:  # the iterations of seed `later` that seed `earlier` ran
+        return sorted(i for g in shared for _, s, i in g if s == later and any(t == earlier for _, t, _ in g))
+
+    def span(iterations):
+        assert iterations == list(range(iterations[0], iterations[-1] + 1))
+        return f"{iterations[0]} to {iterations[-1]}" if len(iterations) > 2 else _listed(iterations)
+
+    for later, earlier in ((2, 1), (5, 2), (9, 8)):
+        mine, theirs = copies_of(later, earlier), copies_of(earlier, later)
+        assert [i + later - earlier for i in mine] == theirs
+        assert f"seed {later}'s iterations {span(mine)} are seed {earlier}'s {span(theirs)}" in text
+    rows = [r for step in ARM10_BETA25_ALL for r in _committed_iterations(step) if r["method"] == "dsaa"]
+    assert len(rows) == 100
+    distinct = {(r["policy"], r["distinct_poses"], r["ball_pushed"], r["balance"], r["edges"]): float(r["balance"])
+                for r in rows}
+    copies = len(rows) - len(distinct)
+    assert copies == sum(len(group) - 1 for group in shared)
+    assert f"so {copies} of the {len(rows)} iterations of the ten seeds are copies of another seed's" in text
+    assert (f"Of the {len(distinct)} distinct iterations, {sum(b < COLLAPSED for b in distinct.values())} are nearly "
+            f"collapsed, against {sum(float(r['balance']) < COLLAPSED for r in rows)} of {len(rows)} counted per "
+            "seed") in text
+    assert f"{copies} of the ten seeds' {len(rows)} exploration iterations are copies of another seed's" in text
+    hard = [r for r in _committed_iterations("arm2d_hard") if r["method"] == "dsaa"]
+    assert (f"in {sum(float(r['balance']) == 0 for r in hard)} of `arm2d_hard`'s {len(hard)} iterations against "
+            f"{sum(float(r['balance']) == 0 for r in rows)} of these {len(rows)}") in text
+    assert any({(s, i) for _, s, i in group} >= {(1, 9)} for group in shared)  # seed 1's last iteration
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert f"{copies} of the ten seeds' {len(rows)} exploration iterations are copies of another seed's" in readme
+    summary = f"a seeding flaw makes {copies} of beta 25's {len(rows)} exploration iterations copies of another seed's"
+    assert summary in text  # the summary's row 6
 
 
 # The floor: random's runs on the arms, and each DSAA-soft Q comparison pooled with them (docs/reproduce.sh
@@ -1272,7 +1406,8 @@ RANDOM_POOLS = {"arm2d_easy_and_random": ("arm2d_easy", "arm2d_easy_random"),
                 "arm10_easy_beta2_seeds0_4_and_random": (*ARM10_BETA2, "arm10_easy_random"),
                 "arm10_easy_beta2_seeds0_7_and_random": ARM10_BETA2_SEEDS0_7_POOL,
                 "arm10_easy_beta2_seeds0_9_and_random": ARM10_BETA2_SEEDS0_9_POOL,
-                "arm10_easy_seeds0_7_and_random": ARM10_BETA25_SEEDS0_7_POOL}
+                "arm10_easy_seeds0_7_and_random": ARM10_BETA25_SEEDS0_7_POOL,
+                "arm10_easy_seeds0_9_and_random": ARM10_BETA25_SEEDS0_9_POOL}
 
 
 def _random_rewarded(step: str) -> tuple[dict[int, list[str]], int]:
@@ -1371,7 +1506,8 @@ def test_a_committed_pool_is_the_pool_of_the_exports_reproduce_sh_names(pool, so
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
                                   "arm10_easy_seeds2_4", "arm2d_easy_random", "arm2d_hard_random", "arm10_easy_random",
                                   ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7, ARM10_BETA2_SEEDS8_9,
-                                  ARM10_RANDOM_SEEDS8_9, ARM10_BETA2_WALK, ARM10_BETA25_SEEDS5_7])
+                                  ARM10_RANDOM_SEEDS8_9, ARM10_BETA2_WALK, ARM10_BETA25_SEEDS5_7,
+                                  ARM10_BETA25_SEEDS8_9])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
