@@ -1,6 +1,7 @@
 """Reruns DSAA's exploration iterations of one committed Arm2D seed and compares them with the report.
 
     python docs/check_iterations.py --task arm2d_hard --seed 8     # about 25 min on one core
+    python docs/check_iterations.py --task arm2d_hard --seed 0 --iterations 1   # iteration 0 only, about 3 min
     python docs/check_iterations.py --task arm2d_hard --step arm2d_hard_beta2 --set dsaa.abstraction.beta=2 --seed 0
 
 Runs `agents.dsaa.iterative_dsaa` with the paper preset's budget and DSAA's default config (one thread,
@@ -35,6 +36,8 @@ def main(argv=None) -> int:
     parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="dsaa.FIELD=VALUE",
                         help="the step's `eval.run --set` overrides, e.g. dsaa.abstraction.beta=2 (repeatable)")
     parser.add_argument("--seed", type=int, required=True)
+    parser.add_argument("--iterations", type=int, help="rerun only the first N iterations (default: all of the "
+                        "preset's); 1 retrains the abstraction of the seed's uniform data alone, in about 3 min")
     args = parser.parse_args(argv)
     step = args.step or args.task
     steps = sorted(p.parent.name for p in (ROOT / "docs" / "results").glob("*/per_iteration.csv"))
@@ -54,6 +57,9 @@ def main(argv=None) -> int:
     from suite.arm import TASK_LINES
 
     plan = budget(args.task, "paper", "fair")
+    iterations = plan.exploration_iterations if args.iterations is None else args.iterations
+    if not 1 <= iterations <= plan.exploration_iterations:
+        parser.error(f"--iterations must be in 1..{plan.exploration_iterations} (the preset's), got {iterations}")
     try:
         config = method_config("dsaa", args.task, plan, args.overrides)
     except ValueError as error:  # names the bad --set and what is valid
@@ -85,7 +91,7 @@ def main(argv=None) -> int:
         counting_coverage
     try:
         with one_thread():
-            agent, history = dsaa.iterative_dsaa(args.task, plan.exploration_iterations, plan.reward_free_steps,
+            agent, history = dsaa.iterative_dsaa(args.task, iterations, plan.reward_free_steps,
                                                  config, seed=args.seed)
     finally:  # the counting wrappers are for this check only
         abstraction.negative_entropy, dsaa.train_abstraction, dsaa.coverage = entropy, train, coverage

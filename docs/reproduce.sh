@@ -243,7 +243,7 @@ arm10_easy_seeds0_7() {
     docs/results/arm10_easy_beta2_seeds3_4:soft_q docs/results/arm10_easy_beta2_seeds5_7:soft_q \
     docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds5_7
 }
-# The paper's DSAA on the paper's last two seeds, 8 and 9 (about 50 min on 2 workers), then the pool of 0-9
+# The paper's DSAA on the paper's last two seeds, 8 and 9 (39 min on 2 workers), then the pool of 0-9
 arm10_easy_seeds8_9() {
   python -m eval.run --task arm10_easy --preset paper --first-seed 8 --seeds "${SEEDS:-2}" --methods dsaa \
     --out $RUNS/arm10_easy_seeds8_9 --workers "$WORKERS" --no-video
@@ -338,13 +338,26 @@ arm10_easy_beta2_walk_paired() {
     docs/results/arm10_easy_beta2_walk:dsaa=dsaa_walk_only --seeds $(seq 0 $((${SEEDS:-10} - 1)))
 }
 
+# DSAA's SMDP-choice ablation tried on arm2d_hard (beta 25, the walk alone) on the seeds where DSAA reached the
+# reward (0, 1 and 7). On the 2026-12-17 machine even iteration 0 came out unlike the committed arm2d_hard runs
+# (docs/results.md, section 5: the results depend on the CPU), so these runs pair with no committed SMDP run
+arm2d_hard_walk() {
+  python -m eval.run --task arm2d_hard --preset paper --first-seed 0 --seeds 2 --methods dsaa --set dsaa.walk.epsilon=1 \
+    --out $RUNS/arm2d_hard_walk_seeds0_1 --workers "$WORKERS" --no-video
+  python -m eval.run --task arm2d_hard --preset paper --first-seed 7 --seeds 1 --methods dsaa --set dsaa.walk.epsilon=1 \
+    --out $RUNS/arm2d_hard_walk_seed7 --workers 1 --no-video
+  export_leaderboard arm2d_hard_walk_seeds0_1
+  export_leaderboard arm2d_hard_walk_seed7
+}
+
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
        arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations pixels probe_pixels pixels_centred pixels_64_paper
        arm10_poses arm10_easy arm10_easy_beta2 arm10_easy_beta2_seeds3_4 arm10_easy_beta2_seeds0_4 arm10_easy_seed1
        arm10_easy_seeds2_4 arm10_easy_seeds0_4 arms_random arms_random_pools
        arm10_easy_beta2_seeds5_7 arm10_easy_beta2_seeds0_7
        arm10_easy_beta2_seeds8_9 arm10_easy_beta2_seeds0_9 arm10_easy_beta2_walk
-       arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7 arm10_easy_seeds8_9 arm10_easy_seeds0_9)
+       arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7 arm10_easy_seeds8_9 arm10_easy_seeds0_9
+       arm2d_hard_walk)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -188,14 +188,19 @@ def test_check_iterations_compares_a_rerun_with_the_committed_iterations(monkeyp
     assert all(int(b.replace(",", "")) <= int(n.replace(",", "")) for _, n, b in final)
     restored = (agents.abstraction.negative_entropy, agents.dsaa.train_abstraction, agents.dsaa.coverage)
     assert restored == (entropy, train, coverage)
+    # --iterations 1: the abstraction of the seed's uniform data alone, compared with the committed iteration 0
+    check.main(["--task", "arm2d_hard", "--seed", "0", "--iterations", "1"])
+    out = capsys.readouterr().out
+    assert re.findall(r"^\| (\d) \| [0-9.]+ \| [0-9.]+ \| \d+ \| \d+ \| \d+ \| [\d,]+ \|", out, re.M) == ["0"]
     for bad in (["--seed", "99"],  # no such committed seed
+                ["--iterations", "3", "--seed", "0"],  # more than the preset's 2
                 ["--step", "arm2d_easy", "--seed", "0"],  # another task's runs
                 ["--step", "nope", "--seed", "0"],
                 ["--set", "dsaa.abstraction.betta=2", "--seed", "0"]):
         with pytest.raises(SystemExit):
             check.main(["--task", "arm2d_hard", *bad])
     errors = capsys.readouterr().err
-    for named in ("seed 99", "arm2d_easy", "'nope'", "betta"):
+    for named in ("seed 99", "--iterations must be in 1..2 (the preset's), got 3", "arm2d_easy", "'nope'", "betta"):
         assert named in errors, named
 
 
@@ -1360,7 +1365,7 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
             groups.setdefault(key, set()).add((path.parent.name, int(row["seed"]), int(row["iteration"])))
     shared = [group for group in groups.values() if len({seed for _, seed, _ in group}) > 1]
     assert shared
-    beta25 = set(ARM10_BETA25_ALL)
+    beta25 = {*ARM10_BETA25_ALL, *ARM2D_HARD_WALK}  # the walk runs: beta 25, made on another machine
     for group in shared:
         assert {step for step, _, _ in group} <= beta25, group
         assert len({seed + iteration for _, seed, iteration in group}) == 1, group  # one stream s + k
@@ -1372,7 +1377,8 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
         assert iterations == list(range(iterations[0], iterations[-1] + 1))
         return f"{iterations[0]} to {iterations[-1]}" if len(iterations) > 2 else _listed(iterations)
 
-    for later, earlier in ((2, 1), (5, 2), (9, 8)):
+    assert {step for g in shared for step, _, _ in g if step in ARM2D_HARD_WALK} == {ARM2D_HARD_WALK[0]}
+    for later, earlier in ((2, 1), (5, 2), (9, 8), (1, 0)):
         mine, theirs = copies_of(later, earlier), copies_of(earlier, later)
         assert [i + later - earlier for i in mine] == theirs
         assert f"seed {later}'s iterations {span(mine)} are seed {earlier}'s {span(theirs)}" in text
@@ -1381,7 +1387,7 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
     distinct = {(r["policy"], r["distinct_poses"], r["ball_pushed"], r["balance"], r["edges"]): float(r["balance"])
                 for r in rows}
     copies = len(rows) - len(distinct)
-    assert copies == sum(len(group) - 1 for group in shared)
+    assert copies == sum(len(group) - 1 for group in shared if not {step for step, _, _ in group} & {*ARM2D_HARD_WALK})
     assert f"so {copies} of the {len(rows)} iterations of the ten seeds are copies of another seed's" in text
     assert (f"Of the {len(distinct)} distinct iterations, {sum(b < COLLAPSED for b in distinct.values())} are nearly "
             f"collapsed, against {sum(float(r['balance']) < COLLAPSED for r in rows)} of {len(rows)} counted per "
@@ -1395,6 +1401,46 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
     assert f"{copies} of the ten seeds' {len(rows)} exploration iterations are copies of another seed's" in readme
     summary = f"a seeding flaw makes {copies} of beta 25's {len(rows)} exploration iterations copies of another seed's"
     assert summary in text  # the summary's row 6
+
+
+ARM2D_HARD_WALK = ("arm2d_hard_walk_seeds0_1", "arm2d_hard_walk_seed7")  # seeds 0, 1 and 7 with epsilon 1
+
+
+def test_the_cpu_dependence_section_matches_the_committed_runs():
+    """Section 5's last paragraph: iteration 0 of arm2d_hard's DSAA seeds 0, 1 and 7, rerun on the 2026-12-17
+    machine (the walk runs, and docs/check_iterations.py with the default config), has the committed uniform
+    data but another abstraction; its table and numbers are read off the committed CSVs and check outputs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    committed = {int(r["seed"]): r for r in _committed_iterations("arm2d_hard")
+                 if r["method"] == "dsaa" and r["iteration"] == "0"}
+    here = {int(r["seed"]): r for step in ARM2D_HARD_WALK for r in _committed_iterations(step) if r["iteration"] == "0"}
+    assert sorted(here) == [0, 1, 7]
+    for seed, rerun in here.items():
+        old = committed[seed]
+        assert (old["distinct_poses"], old["ball_pushed"]) == (rerun["distinct_poses"], rerun["ball_pushed"])
+        assert old["balance"] != rerun["balance"]
+        cells = [f"{old['distinct_poses']} / {rerun['distinct_poses']}",
+                 f"{float(old['ball_pushed']):.2f} / {float(rerun['ball_pushed']):.2f}",
+                 f"{float(old['balance']):.4f} / {float(rerun['balance']):.4f}", f"{old['edges']} / {rerun['edges']}"]
+        assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
+    for step in ARM2D_HARD_WALK:  # the one setting the walk runs change
+        assert "these runs were made with `--set dsaa.walk.epsilon=1`" in \
+            (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
+    balances = []
+    for seed in (0, 7):  # the default config (epsilon 0.2) retrained on this machine gives the walk runs' values
+        out = (ROOT / "docs" / "results" / "cpu_check" / f"arm2d_hard_seed{seed}.md").read_text()
+        assert "AVX2" in out.splitlines()[0] and "some iterations differ from the committed run" in out
+        (row,) = re.findall(r"^\| 0 \| ([0-9.]+) \| ([0-9.]+) \| (\d+) \| (\d+) \|", out, re.M)
+        assert row == (f"{float(here[seed]['balance']):.6f}", f"{float(committed[seed]['balance']):.6f}",
+                       here[seed]["edges"], committed[seed]["edges"])
+        balances.append(row[0])
+    assert f"they give the walk runs' balances ({balances[0]} and {balances[1]})" in text
+    earlier = (ROOT / "docs" / "results" / "check_iterations" / "arm2d_hard_seed7.md").read_text()
+    assert "every iteration as committed" in earlier  # seed 7 on an earlier session's machine
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"DSAA's `arm2d_hard` seeds {_listed(sorted(here))} trained a different first abstraction from the same "
+            "uniform data as the committed runs") in readme
 
 
 # The floor: random's runs on the arms, and each DSAA-soft Q comparison pooled with them (docs/reproduce.sh
@@ -1507,7 +1553,7 @@ def test_a_committed_pool_is_the_pool_of_the_exports_reproduce_sh_names(pool, so
                                   "arm10_easy_seeds2_4", "arm2d_easy_random", "arm2d_hard_random", "arm10_easy_random",
                                   ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7, ARM10_BETA2_SEEDS8_9,
                                   ARM10_RANDOM_SEEDS8_9, ARM10_BETA2_WALK, ARM10_BETA25_SEEDS5_7,
-                                  ARM10_BETA25_SEEDS8_9])
+                                  ARM10_BETA25_SEEDS8_9, *ARM2D_HARD_WALK])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
