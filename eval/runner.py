@@ -99,7 +99,20 @@ def provenance(task: str) -> dict:
         commit = None
     env_id = suite.gym_id(task)
     return {"versions": versions, "env_id": env_id, "env_version": env_id.rsplit("-v", 1)[-1],
-            "git_commit": commit, "python": platform.python_version(), "machine": platform.machine()}
+            "git_commit": commit, "python": platform.python_version(), "machine": platform.machine(),
+            "cpu": cpu_kind()}
+
+
+def cpu_kind() -> dict:
+    """The CPU a run computed on: its model name and the instruction set torch's kernels use. A DSAA run on
+    the arms repeats bit for bit on the same kind only (docs/results.md, section 5), so a record says which."""
+    model = None
+    try:
+        with open("/proc/cpuinfo") as handle:
+            model = next((line.split(":", 1)[1].strip() for line in handle if line.startswith("model name")), None)
+    except OSError:  # not Linux
+        pass
+    return {"model": model or platform.processor() or None, "torch_capability": torch.backends.cpu.get_cpu_capability()}
 
 
 def execute(spec: dict, progress=None) -> dict:

@@ -12,11 +12,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import torch
 from rliable import metrics as rly_metrics
 from scipy import stats
 
 import eval.run as eval_run
-from eval import leaderboard
+from eval import leaderboard, runner
 from eval.metrics import (bootstrap_mean_interval, diffusion_time, exact_diffusion_time, probability_of_improvement,
                           summarize)
 from eval.presets import Budget, budget, goal_tasks, scaled_config
@@ -336,6 +337,8 @@ def test_quick_run_writes_every_file_and_a_rerun_skips_finished_runs(tmp_path, t
     assert len(runs) == 5
     assert {"mujoco", "torch", "dm-control", "gymnasium"} <= set(runs[0]["provenance"]["versions"])
     assert runs[0]["provenance"]["env_id"] == "dsaa/FourRoomsGrid-v0"
+    cpu = runs[0]["provenance"]["cpu"]  # which CPU kind can repeat the run bit for bit
+    assert cpu == runner.cpu_kind() and cpu["torch_capability"] == torch.backends.cpu.get_cpu_capability()
     assert eval_run.main(argv) == 0  # again: everything is already there
     assert "5 already in" in capsys.readouterr().out and len(ResultsStore(out).runs()) == 5
 
