@@ -1350,6 +1350,12 @@ def test_arm10_beta25_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed
             "random;") in readme
 
 
+def _iteration_fingerprint(row: dict[str, str]) -> tuple:
+    """What identifies an exploration iteration's outcome: the arm, the data's policy and coverage, the
+    abstraction's balance and the graph's edges (two iterations with all of these equal ran the same)."""
+    return (row["task"].split("_")[0], row["policy"], row["distinct_poses"], row["ball_pushed"], row["balance"],
+            row["edges"])
+
 def test_the_seeding_flaw_section_matches_the_committed_iterations():
     """Section 6's seeding flaw: every committed exploration iteration that repeats another's (the same data
     coverage, balance and graph) is DSAA with beta 25 on arm10_easy, on another seed s' with s' + k' = s + k,
@@ -1360,9 +1366,8 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
         for row in _committed_iterations(path.parent.name):
             # the same seed in two steps is the same run (arm2d_easy and _hard share their reward-free
             # iterations, the walk ablation its beta-2 runs), so only other seeds count as copies
-            key = (row["task"].split("_")[0], row["policy"], row["distinct_poses"], row["ball_pushed"],
-                   row["balance"], row["edges"])
-            groups.setdefault(key, set()).add((path.parent.name, int(row["seed"]), int(row["iteration"])))
+            run = (path.parent.name, int(row["seed"]), int(row["iteration"]))
+            groups.setdefault(_iteration_fingerprint(row), set()).add(run)
     shared = [group for group in groups.values() if len({seed for _, seed, _ in group}) > 1]
     assert shared
     beta25 = {*ARM10_BETA25_ALL, *ARM2D_HARD_WALK}  # the walk runs: beta 25, made on another machine
@@ -1384,8 +1389,7 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
         assert f"seed {later}'s iterations {span(mine)} are seed {earlier}'s {span(theirs)}" in text
     rows = [r for step in ARM10_BETA25_ALL for r in _committed_iterations(step) if r["method"] == "dsaa"]
     assert len(rows) == 100
-    distinct = {(r["policy"], r["distinct_poses"], r["ball_pushed"], r["balance"], r["edges"]): float(r["balance"])
-                for r in rows}
+    distinct = {_iteration_fingerprint(r): float(r["balance"]) for r in rows}
     copies = len(rows) - len(distinct)
     assert copies == sum(len(group) - 1 for group in shared if not {step for step, _, _ in group} & {*ARM2D_HARD_WALK})
     assert f"so {copies} of the {len(rows)} iterations of the ten seeds are copies of another seed's" in text
