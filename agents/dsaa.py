@@ -20,7 +20,8 @@ its Q-values are still all equal. The SMDP target discounts by gamma^k for a k-s
 Online, the options keep training on the transitions it collects, with the task reward added.
 
 Iterative DSAA (`iterative_dsaa`): explore with the current options by a walk that prefers rarely
-visited abstract states, collect the next dataset, retrain abstraction, graph and options.
+visited abstract states, collect the next dataset, retrain abstraction, graph and options. Each
+(seed, iteration) draws its own random streams (`iteration_seeds`).
 """
 
 from __future__ import annotations
@@ -322,26 +323,51 @@ def explore_with_options(agent: DSAA, task: str, n_steps: int, seed: int, obs_ty
                              meta=dataset_meta(task, "dsaa_options", n_steps, seed, obs_type, env.observation_space))
 
 
+#: how `iterative_dsaa` seeds its iterations (see `iteration_seeds`); the first is the default
+SEEDINGS = ("independent", "offset")
+
+
+def iteration_seeds(seed: int, iteration: int, seeding: str = "independent") -> tuple[int, int]:
+    """The seeds of one iteration of an iterative DSAA run: its agent's (the agent's options take the
+    agent's + 1, as in any DSAA run) and its exploration walk's.
+
+    independent: iteration 0's agent takes `seed`, as a one-iteration run's does; every later agent and
+    every walk draw from `np.random.SeedSequence((seed, iteration))`, so no two (seed, iteration) pairs
+    share a stream.
+    offset: `seed + iteration` and `seed + iteration + 1`, the scheme of every run made before
+    2026-12-17, kept so that docs/check_iterations.py can retrain those runs. Iteration k of seed s used
+    the streams of iteration k-1 of seed s+1; once both abstractions had collapsed, the two runs collected
+    the same data and stayed in step (docs/results.md, section 6).
+    """
+    if seeding not in SEEDINGS:
+        raise ValueError(f"unknown seeding {seeding!r}; valid: {', '.join(SEEDINGS)}")
+    if seeding == "offset":
+        return seed + iteration, seed + iteration + 1
+    agent_seed, walk_seed = (int(x) for x in np.random.SeedSequence((seed, iteration)).generate_state(2))
+    return (seed if iteration == 0 else agent_seed), walk_seed
+
+
 def iterative_dsaa(task: str, n_iterations: int, steps_per_iteration: int, config: DSAAConfig, seed: int,
-                   obs_type: str = "proprio"):
+                   obs_type: str = "proprio", seeding: str = "independent"):
     """Iterative DSAA: uniform data first, then each iteration's options explore for the next dataset.
 
     Returns the last agent (a goal agent on FourRooms, a reward agent on the arms) and, per iteration,
-    the dataset's coverage and the abstraction's shape.
+    the dataset's coverage, the abstraction's shape and the seeding (`iteration_seeds`) it ran with.
     """
+    iteration_seeds(seed, 0, seeding)  # a bad seeding fails before any data is collected
     env = suite.make(task, obs_type=obs_type)
     data = collect(task, "uniform", n_steps=steps_per_iteration, seed=seed, obs_type=obs_type)
     history = []
     for iteration in range(n_iterations):
+        agent_seed, walk_seed = iteration_seeds(seed, iteration, seeding)
         agent_class = DSAAGoalAgent if task.startswith("fourrooms") else DSAARewardAgent
-        agent = agent_class(env.observation_space, int(env.action_space.n), config, seed=seed + iteration)
+        agent = agent_class(env.observation_space, int(env.action_space.n), config, seed=agent_seed)
         result = agent.pretrain(data)
         history.append({"iteration": iteration, "policy": data.meta["policy"], **coverage(task, data),
                         "balance": balance(result["states"], config.abstraction.n_states),
-                        "edges": len(result["edges"])})
+                        "edges": len(result["edges"]), "seeding": seeding})
         if iteration < n_iterations - 1:
-            data = explore_with_options(agent, task, steps_per_iteration, seed=seed + iteration + 1,
-                                        obs_type=obs_type)
+            data = explore_with_options(agent, task, steps_per_iteration, seed=walk_seed, obs_type=obs_type)
     return agent, history
 
 

@@ -5,7 +5,8 @@
     python docs/check_iterations.py --task arm2d_hard --step arm2d_hard_beta2 --set dsaa.abstraction.beta=2 --seed 0
 
 Runs `agents.dsaa.iterative_dsaa` with the paper preset's budget and DSAA's default config (one thread,
-as every sweep run; `--set` changes a setting as `eval.run --set` does), then prints, per iteration,
+as every sweep run; `--set` changes a setting as `eval.run --set` does) and the committed run's seeding
+(`agents.dsaa.iteration_seeds`; "offset" for a run made before 2026-12-17), then prints, per iteration,
 the data balance and graph edges next to the committed `docs/results/STEP/per_iteration.csv` (STEP is
 the task unless `--step` names another), how many training batches had an abstract state with a
 probability of exactly 0 in the batch marginal, and how many of the iteration's reward-free samples
@@ -49,6 +50,8 @@ def main(argv=None) -> int:
         parser.error(f"docs/results/{step}/per_iteration.csv has no DSAA seed {args.seed}")
     if committed[0]["task"] != args.task:
         parser.error(f"--step {step} ran task {committed[0]['task']!r}, not --task {args.task!r}")
+    # the seeding the committed run used: runs made before 2026-12-17 name none and used "offset"
+    seeding = committed[0].get("seeding") or "offset"
 
     import agents.abstraction as abstraction
     import agents.dsaa as dsaa
@@ -92,7 +95,7 @@ def main(argv=None) -> int:
     try:
         with one_thread():
             agent, history = dsaa.iterative_dsaa(args.task, iterations, plan.reward_free_steps,
-                                                 config, seed=args.seed)
+                                                 config, seed=args.seed, seeding=seeding)
     finally:  # the counting wrappers are for this check only
         abstraction.negative_entropy, dsaa.train_abstraction, dsaa.coverage = entropy, train, coverage
     print(f"| iteration | data balance | committed | edges | committed | batches with a probability of 0 | "

@@ -8,6 +8,10 @@
 # interrupted step: run it again), then copies the exported tables into docs/results/STEP/ and the
 # pictures into docs/img/results/. The results databases themselves stay under runs/ (not committed).
 # Wall times on the 2-core dev VM are in docs/results.md next to each result.
+#
+# Iterative DSAA (the arms' paper preset) seeds its iterations independently since 2026-12-17
+# (agents.dsaa.iteration_seeds). Its runs in the steps before arm10_easy_independent_seeds8_9 were made with
+# the earlier "offset" seeding: `git checkout e335eaa` runs those steps as they ran (docs/results.md, section 6).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RUNS=runs/results
@@ -350,6 +354,14 @@ arm2d_hard_walk() {
   export_leaderboard arm2d_hard_walk_seed7
 }
 
+# The paper's DSAA on arm10_easy seeds 8 and 9 again, with independent seeds per iteration (the fix of the seeding
+# flaw, 2026-12-17); against the committed seeds 8 and 9, made with the earlier seeding on the same kind of CPU
+arm10_easy_independent_seeds8_9() {
+  python -m eval.run --task arm10_easy --preset paper --first-seed 8 --seeds 2 --methods dsaa \
+    --out $RUNS/arm10_easy_independent_seeds8_9 --workers "$WORKERS" --no-video
+  export_leaderboard arm10_easy_independent_seeds8_9
+}
+
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
        arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations pixels probe_pixels pixels_centred pixels_64_paper
        arm10_poses arm10_easy arm10_easy_beta2 arm10_easy_beta2_seeds3_4 arm10_easy_beta2_seeds0_4 arm10_easy_seed1
@@ -357,7 +369,7 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm10_easy_beta2_seeds5_7 arm10_easy_beta2_seeds0_7
        arm10_easy_beta2_seeds8_9 arm10_easy_beta2_seeds0_9 arm10_easy_beta2_walk
        arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7 arm10_easy_seeds8_9 arm10_easy_seeds0_9
-       arm2d_hard_walk)
+       arm2d_hard_walk arm10_easy_independent_seeds8_9)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -23,7 +23,7 @@ from threadpoolctl import threadpool_limits
 import suite
 from agents.abstraction import picture_abstraction
 from agents.base import Method
-from agents.dsaa import iterative_dsaa
+from agents.dsaa import SEEDINGS, iterative_dsaa
 from agents.registry import make_method
 from agents.option_agent import TabularOptionSet
 from agents.random_agent import RandomAgent
@@ -77,6 +77,10 @@ def make_specs(task: str, methods, seeds, protocol: str, preset: str, budget: Bu
         changed = [str(o) for o in overrides if o.method == method]
         config = config_json(method_config(method, task, budget, changed))
         payload = {"budget": asdict(budget), "config": config, "tasks": tasks}
+        if method == "dsaa" and budget.exploration_iterations > 1:
+            # iterative DSAA's seeds changed on 2026-12-17 at an unchanged config (agents.dsaa.iteration_seeds):
+            # the hash names the seeding, so a store filled before never resumes as runs of this code
+            payload["iteration_seeding"] = SEEDINGS[0]
         for seed in seeds:
             specs.append({"task": task, "method": method, "seed": int(seed), "protocol": protocol, "preset": preset,
                           "budget": asdict(budget), "tasks": tasks, "config": config, "overrides": changed,

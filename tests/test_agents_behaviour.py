@@ -307,7 +307,10 @@ def test_iterative_dsaa_explores_with_its_options():
     assert [h["policy"] for h in history] == ["uniform", "dsaa_options"]
     for h in history:
         assert {"distinct_poses", "ball_pushed", "balance", "edges"} <= set(h)
+        assert h["seeding"] == "independent"  # the records say which seeding made them
     assert agent.abstraction is not None and agent.options.updates == 20
+    with pytest.raises(ValueError, match="unknown seeding 'offst'; valid: independent, offset"):
+        iterative_dsaa("arm2d_easy", n_iterations=2, steps_per_iteration=1500, config=config, seed=0, seeding="offst")
 
 
 @pytest.mark.slow

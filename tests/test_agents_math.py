@@ -292,3 +292,22 @@ def test_train_abstraction_flushes_denormals_for_images_only_and_restores_the_de
     train_abstraction(vectors, vectors, np.zeros(8), vector_space, config, seed=0, progress=progress)
     assert seen == [True, False]  # flushed while the CNN trains; the MLP keeps torch's default
     assert (torch.tensor([1e-39]) * 1.0).item() != 0.0
+
+
+def test_iteration_seeds_give_every_seed_and_iteration_streams_of_its_own():
+    """Iterative DSAA's seeds: before 2026-12-17 ("offset") iteration k of seed s reused iteration k-1 of seed
+    s+1's agent and walk seeds; "independent" shares none across the paper's 10 seeds and 10 iterations."""
+    from agents.dsaa import iteration_seeds
+
+    pairs = [(seed, iteration) for seed in range(10) for iteration in range(10)]
+    for seed, iteration in pairs[1:]:
+        if iteration:  # the flaw the old scheme is kept to reproduce
+            assert iteration_seeds(seed, iteration, "offset") == iteration_seeds(seed + 1, iteration - 1, "offset")
+    seeds = [iteration_seeds(seed, iteration) for seed, iteration in pairs]
+    assert len({agent for agent, _ in seeds}) == len({walk for _, walk in seeds}) == len(pairs)
+    assert not {agent for agent, _ in seeds} & {walk for _, walk in seeds}
+    # iteration 0's agent is a one-iteration run's (seeded by the run's seed), in both schemes
+    assert all(iteration_seeds(seed, 0)[0] == iteration_seeds(seed, 0, "offset")[0] == seed for seed in range(10))
+    assert iteration_seeds(3, 4) == iteration_seeds(3, 4)  # a pure function of (seed, iteration)
+    with pytest.raises(ValueError, match="unknown seeding 'random'; valid: independent, offset"):
+        iteration_seeds(0, 1, "random")

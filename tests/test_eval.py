@@ -235,19 +235,23 @@ def test_a_bad_override_is_a_clear_error_before_any_run(text, message, capsys):
 
 def test_a_field_added_at_its_default_keeps_the_config_hashes_of_stored_runs(tmp_path):
     """DSAA's config hashes as computed before `centre_pixels` existed (commit e54e3b9): stores filled then
-    still resume. A default changed on purpose changes a hash too: then update these, and say so."""
+    still resume. A default changed on purpose changes a hash too: then update these, and say so.
+
+    Changed on purpose on 2026-12-17: iterative DSAA (the arms' paper preset) hashes its seeding
+    (agents.dsaa.iteration_seeds); its hash was 8771d3a17895. Non-iterative runs' hashes did not move."""
     from eval import overrides, runner
 
-    before = {"fourrooms_grid": "c9e6b0fdab3a", "arm2d_hard": "8771d3a17895"}
-    for task, digest in before.items():
-        spec, = runner.make_specs(task, ["dsaa"], [0], "fair", "paper", budget(task, "paper", "fair"), str(tmp_path),
+    before = {("fourrooms_grid", "paper"): "c9e6b0fdab3a", ("arm2d_hard", "paper"): "e3cf0b7740d3",
+              ("arm2d_hard", "quick"): "806c677d71af"}
+    for (task, preset), digest in before.items():
+        spec, = runner.make_specs(task, ["dsaa"], [0], "fair", preset, budget(task, preset, "fair"), str(tmp_path),
                                   False)
         assert spec["config_hash"] == digest and "centre_pixels" not in spec["config"]["abstraction"], task
     centred, = runner.make_specs("fourrooms_grid", ["dsaa"], [0], "fair", "paper",
                                  budget("fourrooms_grid", "paper", "fair"), str(tmp_path), False,
                                  [overrides.parse("dsaa.abstraction.centre_pixels=true", ("dsaa",))])
     assert centred["config"]["abstraction"]["centre_pixels"] is True
-    assert centred["config_hash"] != before["fourrooms_grid"]
+    assert centred["config_hash"] != before[("fourrooms_grid", "paper")]
 
 
 def test_an_override_changes_the_config_hash_and_reaches_the_run(tmp_path, monkeypatch):
