@@ -361,12 +361,6 @@ arm10_easy_independent_seeds8_9() {
     --out $RUNS/arm10_easy_independent_seeds8_9 --workers "$WORKERS" --no-video
   export_leaderboard arm10_easy_independent_seeds8_9
 }
-# The same on seeds 0 to 3 (committed with the earlier seeding on other CPUs: not a paired comparison)
-arm10_easy_independent_seeds0_3() {
-  python -m eval.run --task arm10_easy --preset paper --first-seed 0 --seeds 4 --methods dsaa \
-    --out $RUNS/arm10_easy_independent_seeds0_3 --workers "$WORKERS" --no-video
-  export_leaderboard arm10_easy_independent_seeds0_3
-}
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
        arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations pixels probe_pixels pixels_centred pixels_64_paper
@@ -375,7 +369,7 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm10_easy_beta2_seeds5_7 arm10_easy_beta2_seeds0_7
        arm10_easy_beta2_seeds8_9 arm10_easy_beta2_seeds0_9 arm10_easy_beta2_walk
        arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7 arm10_easy_seeds8_9 arm10_easy_seeds0_9
-       arm2d_hard_walk arm10_easy_independent_seeds8_9 arm10_easy_independent_seeds0_3)
+       arm2d_hard_walk arm10_easy_independent_seeds8_9)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -1408,6 +1408,74 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
 
 
 ARM2D_HARD_WALK = ("arm2d_hard_walk_seeds0_1", "arm2d_hard_walk_seed7")  # seeds 0, 1 and 7 with epsilon 1
+ARM10_INDEPENDENT_SEEDS8_9 = "arm10_easy_independent_seeds8_9"  # beta 25 with the fixed seeding (2026-12-17)
+
+
+def _cells_of_both_seedings(earlier: dict, fixed: dict) -> list[str]:
+    """A row of section 6's table of a seed run with both seedings: balance, final edges, rewarded episodes
+    and options that reached their target, for the earlier seeding and then the fixed one."""
+    return [cell for run in (earlier, fixed) for cell in (_balance_cell(run), str(run["edges"][-1]),
+                                                          _rewarded_episodes_cell(run["rewarded"]), _reached_cell(run))]
+
+
+def test_the_fixed_seeding_on_seeds_8_and_9_matches_the_committed_runs():
+    """Section 6's rerun of beta 25's seeds 8 and 9 with the fixed seeding, on the machine kind that made them:
+    the same first iteration, then other runs; its table, counts and sentences (and the summary's, the
+    discussion's and the README's) are read off the committed CSVs, and the check that the earlier seeding
+    retrains the committed run is the committed check output."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    seeds = [8, 9]
+    earlier, fixed = _pooled_dsaa_by_seed(ARM10_BETA25_ALL), _dsaa_by_seed(ARM10_INDEPENDENT_SEEDS8_9)
+    assert sorted(fixed) == seeds and all(len(fixed[s]["balance"]) == 10 for s in seeds)
+    rows = [r for r in _committed_iterations(ARM10_INDEPENDENT_SEEDS8_9) if r["method"] == "dsaa"]
+    assert {r["seeding"] for r in rows} == {"independent"}  # the records name their seeding
+    assert all("seeding" not in r for step in ARM10_BETA25_ALL for r in _committed_iterations(step))
+    for seed in seeds:
+        assert f"| {seed} | " + " | ".join(_cells_of_both_seedings(earlier[seed], fixed[seed])) + " |" in report
+        before = {int(r["iteration"]): r for r in _committed_iterations(ARM10_BETA25_SEEDS8_9)
+                  if int(r["seed"]) == seed}
+        after = {int(r["iteration"]): r for r in rows if int(r["seed"]) == seed}
+        assert _iteration_fingerprint(before[0]) == _iteration_fingerprint(after[0])  # iteration 0 as committed
+        assert [before[1][k] for k in ("distinct_poses", "ball_pushed")] == [after[1][k] for k in
+                                                                            ("distinct_poses", "ball_pushed")]
+        assert before[1]["balance"] != after[1]["balance"]  # iteration 1's data, another abstraction of them
+    # no fixed-seeding iteration is another seed's, in any committed step
+    others = {(_iteration_fingerprint(r), int(r["seed"]))
+              for path in (ROOT / "docs" / "results").glob("*/per_iteration.csv")
+              for r in _committed_iterations(path.parent.name)}
+    assert all({s for f, s in others if f == _iteration_fingerprint(r)} == {int(r["seed"])} for r in rows)
+    assert "No iteration of the fixed runs repeats another seed's." in text
+
+    collapsed = {name: sum(b < COLLAPSED for s in seeds for b in runs[s]["balance"])
+                 for name, runs in (("earlier", earlier), ("fixed", fixed))}
+    assert (f"nearly collapsed in {collapsed['fixed']} of the two seeds' 20 fixed-seeding iterations, against "
+            f"{collapsed['earlier']} of 20 with the earlier seeding") in text
+    assert not earlier[8]["rewarded"] and fixed[8]["rewarded"] and earlier[9]["rewarded"] and not fixed[9]["rewarded"]
+    assert (f"({np.mean(fixed[8]['returns']):.2f} on seed 8 with the fixed seeding, "
+            f"{np.mean(earlier[9]['returns']):.2f} on seed 9 with the earlier one)") in text
+    episodes = _committed_episodes(ARM10_INDEPENDENT_SEEDS8_9)
+    streaks = [_final_rewarded_streak([r for r in episodes if int(r["seed"]) == s]) for s in seeds]
+    kept = _final_rewarded_streak([r for r in _committed_episodes(ARM10_BETA25_SEEDS8_9) if r["seed"] == "9"])
+    assert streaks == [0, 0] and f"the one run that kept the reward over its last {kept} episodes" in text
+    last = max(int(cell.split()[0]) for cell in fixed[8]["rewarded"])
+    assert f"seed 8's last rewarded episode is its {last}th of {len(fixed[8]['returns'])}" in text
+    assert (f"seed 8 did in {len(fixed[8]['rewarded'])} episodes, none of its last {kept} (section 6)") in text
+    assert (f"with it fixed, seeds 8 and 9 swap outcomes (seed 8 rewarded in {len(fixed[8]['rewarded'])} episodes, "
+            "seed 9, the run that kept the reward, in none) | partial |") in text  # the summary's row 6
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"seed 9 never reached the reward and seed 8 did in {len(fixed[8]['rewarded'])} episodes, none of its "
+            f"last {kept}: the one kept reward came from seed 9's random streams") in readme
+
+    check = (ROOT / "docs" / "results" / "seeding_check" / "arm10_easy_seed9.md").read_text()
+    command = check.split("`")[1]
+    assert command.endswith("--seed 9 --iterations 3") and " ".join(command.split()) in text
+    checked = [[c.strip() for c in line.strip("|").split("|")] for line in check.split("trained on:")[0].splitlines()
+               if re.match(r"^\| \d+ \|", line)]
+    committed = [r for r in _committed_iterations(ARM10_BETA25_SEEDS8_9) if r["seed"] == "9"][:3]
+    assert "every iteration as committed" in check
+    assert [(float(r[1]), int(r[3])) for r in checked] == [(round(float(c["balance"]), 6), int(c["edges"]))
+                                                           for c in committed]
 
 
 def test_the_cpu_dependence_section_matches_the_committed_runs():
