@@ -327,7 +327,7 @@ def explore_with_options(agent: DSAA, task: str, n_steps: int, seed: int, obs_ty
 SEEDINGS = ("independent", "offset")
 
 
-def iteration_seeds(seed: int, iteration: int, seeding: str = "independent") -> tuple[int, int]:
+def iteration_seeds(seed: int, iteration: int, seeding: str = SEEDINGS[0]) -> tuple[int, int]:
     """The seeds of one iteration of an iterative DSAA run: its agent's (the agent's options take the
     agent's + 1, as in any DSAA run) and its exploration walk's.
 
@@ -348,7 +348,7 @@ def iteration_seeds(seed: int, iteration: int, seeding: str = "independent") -> 
 
 
 def iterative_dsaa(task: str, n_iterations: int, steps_per_iteration: int, config: DSAAConfig, seed: int,
-                   obs_type: str = "proprio", seeding: str = "independent"):
+                   obs_type: str = "proprio", seeding: str = SEEDINGS[0]):
     """Iterative DSAA: uniform data first, then each iteration's options explore for the next dataset.
 
     Returns the last agent (a goal agent on FourRooms, a reward agent on the arms) and, per iteration,

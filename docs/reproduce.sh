@@ -361,6 +361,25 @@ arm10_easy_independent_seeds8_9() {
     --out $RUNS/arm10_easy_independent_seeds8_9 --workers "$WORKERS" --no-video
   export_leaderboard arm10_easy_independent_seeds8_9
 }
+# The same on seeds 0 and 1 (committed with the earlier seeding on other CPUs: not a paired comparison)
+arm10_easy_independent_seeds0_1() {
+  python -m eval.run --task arm10_easy --preset paper --first-seed 0 --seeds 2 --methods dsaa \
+    --out $RUNS/arm10_easy_independent_seeds0_1 --workers "$WORKERS" --no-video
+  export_leaderboard arm10_easy_independent_seeds0_1
+  arm10_easy_independent_pools
+}
+# Those four seeds against soft Q and random on the same seeds, and the earlier seeding's runs of the same seeds
+# against the same baselines (seconds, from the committed exports)
+arm10_easy_independent_pools() {
+  pool_exports arm10_easy_independent_and_random docs/results/arm10_easy_independent_seeds0_1 \
+    docs/results/arm10_easy_independent_seeds8_9 docs/results/arm10_easy_beta2:soft_q \
+    docs/results/arm10_easy_beta2_seeds8_9:soft_q docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds8_9 \
+    --seeds 0 1 8 9
+  pool_exports arm10_easy_offset_seeds0_1_8_9_and_random docs/results/arm10_easy:dsaa docs/results/arm10_easy_seed1 \
+    docs/results/arm10_easy_seeds8_9 docs/results/arm10_easy_beta2:soft_q \
+    docs/results/arm10_easy_beta2_seeds8_9:soft_q docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds8_9 \
+    --seeds 0 1 8 9
+}
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
        arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations pixels probe_pixels pixels_centred pixels_64_paper
@@ -369,7 +388,8 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm10_easy_beta2_seeds5_7 arm10_easy_beta2_seeds0_7
        arm10_easy_beta2_seeds8_9 arm10_easy_beta2_seeds0_9 arm10_easy_beta2_walk
        arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7 arm10_easy_seeds8_9 arm10_easy_seeds0_9
-       arm2d_hard_walk arm10_easy_independent_seeds8_9)
+       arm2d_hard_walk arm10_easy_independent_seeds8_9 arm10_easy_independent_seeds0_1
+       arm10_easy_independent_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -1409,6 +1409,9 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
 
 ARM2D_HARD_WALK = ("arm2d_hard_walk_seeds0_1", "arm2d_hard_walk_seed7")  # seeds 0, 1 and 7 with epsilon 1
 ARM10_INDEPENDENT_SEEDS8_9 = "arm10_easy_independent_seeds8_9"  # beta 25 with the fixed seeding (2026-12-17)
+ARM10_INDEPENDENT_SEEDS0_1 = "arm10_easy_independent_seeds0_1"
+ARM10_BASELINES_0_1_8_9 = ("arm10_easy_beta2:soft_q", f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
+                           ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's seeds, pooled with --seeds 0 1 8 9
 
 
 def _cells_of_both_seedings(earlier: dict, fixed: dict) -> list[str]:
@@ -1611,21 +1614,39 @@ def test_a_committed_pool_is_the_pool_of_the_exports_reproduce_sh_names(pool, so
     """docs/results/POOL is `eval.leaderboard --exports` of its sources, in the order docs/reproduce.sh gives
     them: seeds 0-2 and 3-4 with beta 2; beta 25's DSAA seeds with soft Q's seeds from the beta-2 steps; each
     comparison with random's runs."""
+    _assert_pool_rebuilds(pool, sources, [], tmp_path)
+
+
+def _assert_pool_rebuilds(pool: str, sources, seeds: list[int], tmp_path) -> None:
+    """docs/results/POOL is `eval.leaderboard --exports SOURCES [--seeds SEEDS]`, as docs/reproduce.sh writes it."""
     from eval import leaderboard
 
     commands = " ".join((ROOT / "docs" / "reproduce.sh").read_text().replace("\\\n", " ").split())
-    assert " ".join(f"docs/results/{source}" for source in sources) in commands
+    seeds_args = ["--seeds", *map(str, seeds)] if seeds else []
+    assert " ".join([*(f"docs/results/{source}" for source in sources), *seeds_args]) in commands
     exports = [str(ROOT / "docs" / "results" / source) for source in sources]
-    assert leaderboard.main(["--exports", *exports, "--out", str(tmp_path)]) == 0
+    assert leaderboard.main(["--exports", *exports, *seeds_args, "--out", str(tmp_path)]) == 0
     for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv"):
         assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / pool / name).read_text(), name
+
+
+@pytest.mark.parametrize("pool, sources", [
+    ("arm10_easy_independent_and_random", (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS8_9,
+                                           *ARM10_BASELINES_0_1_8_9)),
+    ("arm10_easy_offset_seeds0_1_8_9_and_random", ("arm10_easy:dsaa", "arm10_easy_seed1", ARM10_BETA25_SEEDS8_9,
+                                                   *ARM10_BASELINES_0_1_8_9))])
+def test_the_four_seed_pools_of_both_seedings_are_the_pools_reproduce_sh_names(pool, sources, tmp_path):
+    """The fixed and the earlier seeding's DSAA on seeds 0, 1, 8 and 9, each against soft Q and random on
+    those seeds (`--seeds 0 1 8 9` keeps them of random's seeds 0-4 and soft Q's 0-2)."""
+    _assert_pool_rebuilds(pool, sources, [0, 1, 8, 9], tmp_path)
 
 
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
                                   "arm10_easy_seeds2_4", "arm2d_easy_random", "arm2d_hard_random", "arm10_easy_random",
                                   ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7, ARM10_BETA2_SEEDS8_9,
                                   ARM10_RANDOM_SEEDS8_9, ARM10_BETA2_WALK, ARM10_BETA25_SEEDS5_7,
-                                  ARM10_BETA25_SEEDS8_9, *ARM2D_HARD_WALK])
+                                  ARM10_BETA25_SEEDS8_9, *ARM2D_HARD_WALK, ARM10_INDEPENDENT_SEEDS8_9,
+                                  ARM10_INDEPENDENT_SEEDS0_1])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
@@ -1646,3 +1667,50 @@ def test_a_pool_of_committed_exports_refuses_two_betas_of_dsaa(capsys, tmp_path)
         leaderboard.main(["--exports", *exports, "--out", str(tmp_path)])
     assert "dsaa of arm2d_hard (fair protocol, paper preset) was run with different --set overrides" in \
         capsys.readouterr().err
+
+
+def test_the_fixed_seeding_on_seeds_0_and_1_and_the_four_seed_pools_match_the_committed_runs():
+    """Section 6's seeds 0 and 1 with the fixed seeding (committed with the earlier one on other machines),
+    and the pools of seeds 0, 1, 8 and 9 under each seeding against soft Q and random, read off the committed
+    CSVs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    seeds = [0, 1]
+    earlier, fixed = _pooled_dsaa_by_seed(ARM10_BETA25_ALL), _dsaa_by_seed(ARM10_INDEPENDENT_SEEDS0_1)
+    assert sorted(fixed) == seeds and all(len(fixed[s]["balance"]) == 10 for s in seeds)
+    rows = [r for r in _committed_iterations(ARM10_INDEPENDENT_SEEDS0_1) if r["method"] == "dsaa"]
+    assert {r["seeding"] for r in rows} == {"independent"}
+    for seed in seeds:
+        assert f"| {seed} | " + " | ".join(_cells_of_both_seedings(earlier[seed], fixed[seed])) + " |" in report
+    first = {name: [next(r for r in iterations if int(r["seed"]) == s and r["iteration"] == "0") for s in seeds]
+             for name, iterations in (("earlier", [r for step in ARM10_BETA25[:2] for r in _committed_iterations(step)
+                                                   if r["method"] == "dsaa"]), ("fixed", rows))}
+    same_data = [s for s, a, b in zip(seeds, first["earlier"], first["fixed"])
+                 if (a["distinct_poses"], a["ball_pushed"]) == (b["distinct_poses"], b["ball_pushed"])]
+    same_run = [s for s, a, b in zip(seeds, first["earlier"], first["fixed"])
+                if _iteration_fingerprint(a) == _iteration_fingerprint(b)]
+    assert same_data == seeds  # MuJoCo repeats the uniform data on any machine
+    assert (f"iteration 0's abstraction came out as committed on {len(same_run)} of the 2 seeds"
+            if same_run != seeds else "iteration 0 came out as committed on both seeds") in text
+    others = {(_iteration_fingerprint(r), int(r["seed"]))
+              for path in (ROOT / "docs" / "results").glob("*/per_iteration.csv")
+              for r in _committed_iterations(path.parent.name)}
+    assert all({s for f, s in others if f == _iteration_fingerprint(r)} == {int(r["seed"])} for r in rows)
+    collapsed = {name: sum(b < COLLAPSED for s in seeds for b in runs[s]["balance"])
+                 for name, runs in (("earlier", earlier), ("fixed", fixed))}
+    assert (f"nearly collapsed in {collapsed['fixed']} of seeds 0 and 1's 20 fixed-seeding iterations, against "
+            f"{collapsed['earlier']} of 20 with the earlier seeding") in text
+
+    for pool, over in (("arm10_easy_independent_and_random", "Over seeds 0, 1, 8 and 9 with the fixed seeding"),
+                       ("arm10_easy_offset_seeds0_1_8_9_and_random", "With the earlier seeding, over the same seeds")):
+        _pooled_arm10(text, pool, 4, over, beta=25)
+    fixed_p = _committed_improvements("arm10_easy_independent_and_random")["soft_q"]
+    assert fixed_p == _committed_improvements("arm10_easy_offset_seeds0_1_8_9_and_random")["soft_q"]
+    assert not any(run["rewarded"] for runs in (earlier, fixed) for s, run in runs.items() if s in seeds)
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"On seeds 0 and 1 neither seeding reached it, and over those four seeds P(DSAA better) = {fixed_p} "
+            "against soft Q with either seeding") in readme
+    eight_nine = _dsaa_by_seed(ARM10_INDEPENDENT_SEEDS8_9)
+    fixed_rewarded = sum(bool(run["rewarded"]) for run in (*fixed.values(), *eight_nine.values()))
+    assert fixed_rewarded == int(committed_rows("arm10_easy_independent_and_random", "mean_return")["dsaa"]["n"]) - \
+        int(committed_rows("arm10_easy_independent_and_random", "mean_return")["dsaa"]["unsolved"])
