@@ -1421,6 +1421,30 @@ def _cells_of_both_seedings(earlier: dict, fixed: dict) -> list[str]:
                                                           _rewarded_episodes_cell(run["rewarded"]), _reached_cell(run))]
 
 
+def _fixed_seeding_table(step: str, seeds: list[int], report: str) -> tuple[dict, dict, list[dict[str, str]]]:
+    """Beta 25's arm10_easy seeds rerun with the fixed seeding (docs/results/STEP): asserts that each ran 10
+    iterations, that every record names the seeding, that no iteration repeats another seed's in any committed
+    step, and that the report's table row of each seed is read off both seedings' runs. Returns the earlier
+    seeding's seeds, the fixed one's (_dsaa_by_seed) and the fixed runs' iteration rows."""
+    earlier, fixed = _pooled_dsaa_by_seed(ARM10_BETA25_ALL), _dsaa_by_seed(step)
+    assert sorted(fixed) == seeds and all(len(fixed[s]["balance"]) == 10 for s in seeds)
+    rows = [r for r in _committed_iterations(step) if r["method"] == "dsaa"]
+    assert {r["seeding"] for r in rows} == {"independent"}  # the records name their seeding
+    for seed in seeds:
+        assert f"| {seed} | " + " | ".join(_cells_of_both_seedings(earlier[seed], fixed[seed])) + " |" in report
+    seeds_of = {}
+    for path in (ROOT / "docs" / "results").glob("*/per_iteration.csv"):
+        for r in _committed_iterations(path.parent.name):
+            seeds_of.setdefault(_iteration_fingerprint(r), set()).add(int(r["seed"]))
+    assert all(seeds_of[_iteration_fingerprint(r)] == {int(r["seed"])} for r in rows)
+    return earlier, fixed, rows
+
+
+def _collapsed_under_both_seedings(earlier: dict, fixed: dict, seeds: list[int]) -> dict[str, int]:
+    return {name: sum(b < COLLAPSED for s in seeds for b in runs[s]["balance"])
+            for name, runs in (("earlier", earlier), ("fixed", fixed))}
+
+
 def test_the_fixed_seeding_on_seeds_8_and_9_matches_the_committed_runs():
     """Section 6's rerun of beta 25's seeds 8 and 9 with the fixed seeding, on the machine kind that made them:
     the same first iteration, then other runs; its table, counts and sentences (and the summary's, the
@@ -1429,13 +1453,9 @@ def test_the_fixed_seeding_on_seeds_8_and_9_matches_the_committed_runs():
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     seeds = [8, 9]
-    earlier, fixed = _pooled_dsaa_by_seed(ARM10_BETA25_ALL), _dsaa_by_seed(ARM10_INDEPENDENT_SEEDS8_9)
-    assert sorted(fixed) == seeds and all(len(fixed[s]["balance"]) == 10 for s in seeds)
-    rows = [r for r in _committed_iterations(ARM10_INDEPENDENT_SEEDS8_9) if r["method"] == "dsaa"]
-    assert {r["seeding"] for r in rows} == {"independent"}  # the records name their seeding
+    earlier, fixed, rows = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS8_9, seeds, report)
     assert all("seeding" not in r for step in ARM10_BETA25_ALL for r in _committed_iterations(step))
     for seed in seeds:
-        assert f"| {seed} | " + " | ".join(_cells_of_both_seedings(earlier[seed], fixed[seed])) + " |" in report
         before = {int(r["iteration"]): r for r in _committed_iterations(ARM10_BETA25_SEEDS8_9)
                   if int(r["seed"]) == seed}
         after = {int(r["iteration"]): r for r in rows if int(r["seed"]) == seed}
@@ -1443,15 +1463,9 @@ def test_the_fixed_seeding_on_seeds_8_and_9_matches_the_committed_runs():
         assert [before[1][k] for k in ("distinct_poses", "ball_pushed")] == [after[1][k] for k in
                                                                             ("distinct_poses", "ball_pushed")]
         assert before[1]["balance"] != after[1]["balance"]  # iteration 1's data, another abstraction of them
-    # no fixed-seeding iteration is another seed's, in any committed step
-    others = {(_iteration_fingerprint(r), int(r["seed"]))
-              for path in (ROOT / "docs" / "results").glob("*/per_iteration.csv")
-              for r in _committed_iterations(path.parent.name)}
-    assert all({s for f, s in others if f == _iteration_fingerprint(r)} == {int(r["seed"])} for r in rows)
     assert "No iteration of the fixed runs repeats another seed's." in text
 
-    collapsed = {name: sum(b < COLLAPSED for s in seeds for b in runs[s]["balance"])
-                 for name, runs in (("earlier", earlier), ("fixed", fixed))}
+    collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
     assert (f"nearly collapsed in {collapsed['fixed']} of the two seeds' 20 fixed-seeding iterations, against "
             f"{collapsed['earlier']} of 20 with the earlier seeding") in text
     assert not earlier[8]["rewarded"] and fixed[8]["rewarded"] and earlier[9]["rewarded"] and not fixed[9]["rewarded"]
@@ -1676,12 +1690,7 @@ def test_the_fixed_seeding_on_seeds_0_and_1_and_the_four_seed_pools_match_the_co
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     seeds = [0, 1]
-    earlier, fixed = _pooled_dsaa_by_seed(ARM10_BETA25_ALL), _dsaa_by_seed(ARM10_INDEPENDENT_SEEDS0_1)
-    assert sorted(fixed) == seeds and all(len(fixed[s]["balance"]) == 10 for s in seeds)
-    rows = [r for r in _committed_iterations(ARM10_INDEPENDENT_SEEDS0_1) if r["method"] == "dsaa"]
-    assert {r["seeding"] for r in rows} == {"independent"}
-    for seed in seeds:
-        assert f"| {seed} | " + " | ".join(_cells_of_both_seedings(earlier[seed], fixed[seed])) + " |" in report
+    earlier, fixed, rows = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS0_1, seeds, report)
     first = {name: [next(r for r in iterations if int(r["seed"]) == s and r["iteration"] == "0") for s in seeds]
              for name, iterations in (("earlier", [r for step in ARM10_BETA25[:2] for r in _committed_iterations(step)
                                                    if r["method"] == "dsaa"]), ("fixed", rows))}
@@ -1692,12 +1701,8 @@ def test_the_fixed_seeding_on_seeds_0_and_1_and_the_four_seed_pools_match_the_co
     assert same_data == seeds  # MuJoCo repeats the uniform data on any machine
     assert (f"iteration 0's abstraction came out as committed on {len(same_run)} of the 2 seeds"
             if same_run != seeds else "iteration 0 came out as committed on both seeds") in text
-    others = {(_iteration_fingerprint(r), int(r["seed"]))
-              for path in (ROOT / "docs" / "results").glob("*/per_iteration.csv")
-              for r in _committed_iterations(path.parent.name)}
-    assert all({s for f, s in others if f == _iteration_fingerprint(r)} == {int(r["seed"])} for r in rows)
-    collapsed = {name: sum(b < COLLAPSED for s in seeds for b in runs[s]["balance"])
-                 for name, runs in (("earlier", earlier), ("fixed", fixed))}
+    assert "none of their iterations repeats another seed's either" in text
+    collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
     assert (f"nearly collapsed in {collapsed['fixed']} of seeds 0 and 1's 20 fixed-seeding iterations, against "
             f"{collapsed['earlier']} of 20 with the earlier seeding") in text
 
