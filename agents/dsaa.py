@@ -327,6 +327,12 @@ def explore_with_options(agent: DSAA, task: str, n_steps: int, seed: int, obs_ty
 SEEDINGS = ("independent", "offset")
 
 
+def check_seeding(seeding: str) -> None:
+    """Raises a ValueError naming `seeding` and the valid ones unless it is one of `SEEDINGS`."""
+    if seeding not in SEEDINGS:
+        raise ValueError(f"unknown seeding {seeding!r}; valid: {', '.join(SEEDINGS)}")
+
+
 def iteration_seeds(seed: int, iteration: int, seeding: str = SEEDINGS[0]) -> tuple[int, int]:
     """The seeds of one iteration of an iterative DSAA run: its agent's (the agent's options take the
     agent's + 1, as in any DSAA run) and its exploration walk's.
@@ -339,8 +345,7 @@ def iteration_seeds(seed: int, iteration: int, seeding: str = SEEDINGS[0]) -> tu
     the streams of iteration k-1 of seed s+1; once both abstractions had collapsed, the two runs collected
     the same data and stayed in step (docs/results.md, section 6).
     """
-    if seeding not in SEEDINGS:
-        raise ValueError(f"unknown seeding {seeding!r}; valid: {', '.join(SEEDINGS)}")
+    check_seeding(seeding)
     if seeding == "offset":
         return seed + iteration, seed + iteration + 1
     agent_seed, walk_seed = (int(x) for x in np.random.SeedSequence((seed, iteration)).generate_state(2))
@@ -354,7 +359,7 @@ def iterative_dsaa(task: str, n_iterations: int, steps_per_iteration: int, confi
     Returns the last agent (a goal agent on FourRooms, a reward agent on the arms) and, per iteration,
     the dataset's coverage, the abstraction's shape and the seeding (`iteration_seeds`) it ran with.
     """
-    iteration_seeds(seed, 0, seeding)  # a bad seeding fails before any data is collected
+    check_seeding(seeding)  # before any data is collected
     env = suite.make(task, obs_type=obs_type)
     data = collect(task, "uniform", n_steps=steps_per_iteration, seed=seed, obs_type=obs_type)
     history = []

@@ -67,6 +67,12 @@ def method_config(method: str, task: str, budget: Budget, overrides: list[str]):
     return apply_all(config, [parse_override(text, (method,)) for text in overrides], method)
 
 
+def is_iterative(method: str, budget: Budget) -> bool:
+    """Whether a run is iterative DSAA (`agents.dsaa.iterative_dsaa`): `make_specs` hashes its seeding and
+    `_execute` runs it, so both ask here and cannot disagree."""
+    return method == "dsaa" and budget.exploration_iterations > 1
+
+
 def make_specs(task: str, methods, seeds, protocol: str, preset: str, budget: Budget, out: str,
                video: bool, overrides=()) -> list[dict]:
     """One spec per (method, seed); the goal tasks are fixed by the protocol, not the seed. `overrides`
@@ -77,7 +83,7 @@ def make_specs(task: str, methods, seeds, protocol: str, preset: str, budget: Bu
         changed = [str(o) for o in overrides if o.method == method]
         config = config_json(method_config(method, task, budget, changed))
         payload = {"budget": asdict(budget), "config": config, "tasks": tasks}
-        if method == "dsaa" and budget.exploration_iterations > 1:
+        if is_iterative(method, budget):
             # iterative DSAA's seeds changed on 2026-12-17 at an unchanged config (agents.dsaa.iteration_seeds):
             # the hash names the seeding, so a store filled before never resumes as runs of this code
             payload["iteration_seeding"] = SEEDINGS[0]
@@ -146,7 +152,7 @@ def _execute(spec: dict, progress) -> dict:
     # line (the paper's Arm2D reward), so its return measures how soon and how stably the ball got there
     env_kwargs = {"max_episode_steps": budget.episode_steps, "terminate_on_success": is_goal_task(task)}
     env = suite.make(task, **env_kwargs)
-    if spec["method"] == "dsaa" and budget.exploration_iterations > 1:
+    if is_iterative(spec["method"], budget):
         # iterative DSAA: the same uniform data first (collect is seeded), then its options explore
         data = None
         method, history = iterative_dsaa(task, budget.exploration_iterations, budget.reward_free_steps, config,

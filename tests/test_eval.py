@@ -254,6 +254,19 @@ def test_a_field_added_at_its_default_keeps_the_config_hashes_of_stored_runs(tmp
     assert centred["config_hash"] != before[("fourrooms_grid", "paper")]
 
 
+def test_only_dsaa_with_several_exploration_iterations_is_iterative_and_hashes_its_seeding(tmp_path):
+    """One predicate decides both what `_execute` runs and whether the hash names the seeding."""
+    from eval import runner
+
+    arm_paper, arm_quick = budget("arm2d_hard", "paper", "fair"), budget("arm2d_hard", "quick", "fair")
+    assert arm_paper.exploration_iterations == 10 and arm_quick.exploration_iterations == 1
+    assert runner.is_iterative("dsaa", arm_paper)
+    assert not runner.is_iterative("soft_q", arm_paper) and not runner.is_iterative("dsaa", arm_quick)
+    soft_q, = runner.make_specs("arm2d_hard", ["soft_q"], [0], "fair", "paper", arm_paper, str(tmp_path), False)
+    payload = {"budget": soft_q["budget"], "config": soft_q["config"], "tasks": soft_q["tasks"]}
+    assert soft_q["config_hash"] == runner.config_hash(payload)  # no seeding in a non-iterative run's hash
+
+
 def test_an_override_changes_the_config_hash_and_reaches_the_run(tmp_path, monkeypatch):
     from eval import overrides, runner
 
