@@ -368,12 +368,6 @@ arm10_easy_independent_seeds0_1() {
   export_leaderboard arm10_easy_independent_seeds0_1
   arm10_easy_independent_pools
 }
-# The same on seeds 2 and 3
-arm10_easy_independent_seeds2_3() {
-  python -m eval.run --task arm10_easy --preset paper --first-seed 2 --seeds 2 --methods dsaa \
-    --out $RUNS/arm10_easy_independent_seeds2_3 --workers "$WORKERS" --no-video
-  export_leaderboard arm10_easy_independent_seeds2_3
-}
 # DSAA with beta 2 on seeds 8 and 9 with the fixed seeding: against the committed beta-2 runs of those seeds
 # (arm10_easy_beta2_seeds8_9, the earlier seeding), the runs behind section 6's DSAA-with-beta-2 result
 arm10_easy_beta2_independent_seeds8_9() {
@@ -401,7 +395,7 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm10_easy_beta2_seeds5_7 arm10_easy_beta2_seeds0_7
        arm10_easy_beta2_seeds8_9 arm10_easy_beta2_seeds0_9 arm10_easy_beta2_walk
        arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7 arm10_easy_seeds8_9 arm10_easy_seeds0_9
-       arm2d_hard_walk arm10_easy_independent_seeds8_9 arm10_easy_independent_seeds0_1 arm10_easy_independent_seeds2_3
+       arm2d_hard_walk arm10_easy_independent_seeds8_9 arm10_easy_independent_seeds0_1
        arm10_easy_beta2_independent_seeds8_9
        arm10_easy_independent_pools)
 if [ "$#" -eq 0 ]; then
