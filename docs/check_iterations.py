@@ -98,6 +98,7 @@ def main(argv=None) -> int:
                                                  config, seed=args.seed, seeding=seeding)
     finally:  # the counting wrappers are for this check only
         abstraction.negative_entropy, dsaa.train_abstraction, dsaa.coverage = entropy, train, coverage
+    print(f"Retrained with the committed run's seeding, {seeding!r} (agents.dsaa.iteration_seeds).\n")
     print(f"| iteration | data balance | committed | edges | committed | batches with a probability of 0 | "
           f"samples with the ball below y = {line:g} |")
     print("|---|---|---|---|---|---|---|")

@@ -181,6 +181,7 @@ def test_check_iterations_compares_a_rerun_with_the_committed_iterations(monkeyp
                        "--seed", "0"]) == 1
     out = capsys.readouterr().out
     assert "| iteration | data balance | committed |" in out and "some iterations differ" in out
+    assert "Retrained with the committed run's seeding, 'offset' (agents.dsaa.iteration_seeds)." in out  # made before
     assert re.search(r"^\| 1 \| [0-9.]+ \| [0-9.]+ \| \d+ \| \d+ \| \d+ \| [\d,]+ \|", out, re.M)
     final = re.findall(r"^\| (\d) \| ([\d,]+) \| ([\d,]+) \| [-\d, ]+ \|$", out, re.M)
     assert [int(s) for s, _, _ in final] == list(range(8))  # the arms' N = 8 abstract states
@@ -192,6 +193,8 @@ def test_check_iterations_compares_a_rerun_with_the_committed_iterations(monkeyp
     check.main(["--task", "arm2d_hard", "--seed", "0", "--iterations", "1"])
     out = capsys.readouterr().out
     assert re.findall(r"^\| (\d) \| [0-9.]+ \| [0-9.]+ \| \d+ \| \d+ \| \d+ \| [\d,]+ \|", out, re.M) == ["0"]
+    check.main(["--task", "arm10_easy", "--step", "arm10_easy_independent_seeds8_9", "--seed", "8", "--iterations", "1"])
+    assert "Retrained with the committed run's seeding, 'independent'" in capsys.readouterr().out  # its rows name it
     for bad in (["--seed", "99"],  # no such committed seed
                 ["--iterations", "3", "--seed", "0"],  # more than the preset's 2
                 ["--step", "arm2d_easy", "--seed", "0"],  # another task's runs
