@@ -193,7 +193,7 @@ def test_check_iterations_compares_a_rerun_with_the_committed_iterations(monkeyp
     check.main(["--task", "arm2d_hard", "--seed", "0", "--iterations", "1"])
     out = capsys.readouterr().out
     assert re.findall(r"^\| (\d) \| [0-9.]+ \| [0-9.]+ \| \d+ \| \d+ \| \d+ \| [\d,]+ \|", out, re.M) == ["0"]
-    check.main(["--task", "arm10_easy", "--step", "arm10_easy_independent_seeds8_9", "--seed", "8", "--iterations", "1"])
+    check.main(["--task", "arm10_easy", "--step", ARM10_INDEPENDENT_SEEDS8_9, "--seed", "8", "--iterations", "1"])
     assert "Retrained with the committed run's seeding, 'independent'" in capsys.readouterr().out  # its rows name it
     for bad in (["--seed", "99"],  # no such committed seed
                 ["--iterations", "3", "--seed", "0"],  # more than the preset's 2
