@@ -1424,12 +1424,14 @@ def _cells_of_both_seedings(earlier: dict, fixed: dict) -> list[str]:
                                                           _rewarded_episodes_cell(run["rewarded"]), _reached_cell(run))]
 
 
-def _fixed_seeding_table(step: str, seeds: list[int], report: str) -> tuple[dict, dict, list[dict[str, str]]]:
-    """Beta 25's arm10_easy seeds rerun with the fixed seeding (docs/results/STEP): asserts that each ran 10
-    iterations, that every record names the seeding, that no iteration repeats another seed's in any committed
-    step, and that the report's table row of each seed is read off both seedings' runs. Returns the earlier
-    seeding's seeds, the fixed one's (_dsaa_by_seed) and the fixed runs' iteration rows."""
-    earlier, fixed = _pooled_dsaa_by_seed(ARM10_BETA25_ALL), _dsaa_by_seed(step)
+def _fixed_seeding_table(step: str, seeds: list[int], report: str,
+                         earlier_steps=ARM10_BETA25_ALL) -> tuple[dict, dict, list[dict[str, str]]]:
+    """arm10_easy seeds rerun with the fixed seeding (docs/results/STEP), against their runs with the earlier
+    one (EARLIER_STEPS; beta 25's unless named): asserts that each ran 10 iterations, that every record names
+    the seeding, that no iteration repeats another seed's in any committed step, and that the report's table
+    row of each seed is read off both seedings' runs. Returns the earlier seeding's seeds, the fixed one's
+    (_dsaa_by_seed) and the fixed runs' iteration rows."""
+    earlier, fixed = _pooled_dsaa_by_seed(earlier_steps), _dsaa_by_seed(step)
     assert sorted(fixed) == seeds and all(len(fixed[s]["balance"]) == 10 for s in seeds)
     rows = [r for r in _committed_iterations(step) if r["method"] == "dsaa"]
     assert {r["seeding"] for r in rows} == {"independent"}  # the records name their seeding
@@ -1482,7 +1484,7 @@ def test_the_fixed_seeding_on_seeds_8_and_9_matches_the_committed_runs():
     assert f"seed 8's last rewarded episode is its {last}th of {len(fixed[8]['returns'])}" in text
     assert (f"seed 8 did in {len(fixed[8]['rewarded'])} episodes, none of its last {kept} (section 6)") in text
     assert (f"with it fixed, seeds 8 and 9 swap outcomes (seed 8 rewarded in {len(fixed[8]['rewarded'])} episodes, "
-            "seed 9, the run that kept the reward, in none) | partial |") in text  # the summary's row 6
+            "seed 9, the run that kept the reward, in none), and DSAA with beta 2") in text  # the summary's row 6
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert (f"seed 9 never reached the reward and seed 8 did in {len(fixed[8]['rewarded'])} episodes, none of its "
             f"last {kept}: the one kept reward came from seed 9's random streams") in readme
@@ -1496,6 +1498,53 @@ def test_the_fixed_seeding_on_seeds_8_and_9_matches_the_committed_runs():
     assert "every iteration as committed" in check
     assert [(float(r[1]), int(r[3])) for r in checked] == [(round(float(c["balance"]), 6), int(c["edges"]))
                                                            for c in committed]
+
+
+ARM10_BETA2_INDEPENDENT_SEEDS8_9 = "arm10_easy_beta2_independent_seeds8_9"  # beta 2 with the fixed seeding
+
+
+def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
+    """Section 6's rerun of DSAA with beta 2 on seeds 8 and 9 with the fixed seeding (their committed runs came
+    from another machine: the same uniform data, another first abstraction); its table, counts and sentences
+    (and the summary's, the discussion's and the README's) are read off the committed CSVs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    seeds = [8, 9]
+    earlier, fixed, rows = _fixed_seeding_table(ARM10_BETA2_INDEPENDENT_SEEDS8_9, seeds, report,
+                                                earlier_steps=(ARM10_BETA2_SEEDS8_9,))
+    assert "made with `--set dsaa.abstraction.beta=2`" in \
+        (ROOT / "docs" / "results" / ARM10_BETA2_INDEPENDENT_SEEDS8_9 / "leaderboard.md").read_text()
+    for seed in seeds:
+        before, after = (next(r for r in _committed_iterations(step) if r["method"] == "dsaa"
+                              and int(r["seed"]) == seed and r["iteration"] == "0")
+                         for step in (ARM10_BETA2_SEEDS8_9, ARM10_BETA2_INDEPENDENT_SEEDS8_9))
+        assert (before["distinct_poses"], before["ball_pushed"]) == (after["distinct_poses"], after["ball_pushed"])
+        assert before["balance"] != after["balance"]  # another machine's first abstraction of the same data
+    collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
+    assert (f"nearly collapsed in {collapsed['fixed']} of the 20 fixed-seeding iterations, against "
+            f"{collapsed['earlier']} of 20 with the earlier seeding") in text
+    episodes = {name: sum(len(runs[s]["rewarded"]) for s in seeds) for name, runs in (("earlier", earlier),
+                                                                                     ("fixed", fixed))}
+    assert all(fixed[s]["rewarded"] and earlier[s]["rewarded"] for s in seeds)
+    assert (f"reached the reward on 2 of 2 seeds ({episodes['fixed']} of 40 episodes), as with the earlier one "
+            f"({episodes['earlier']} of 40)") in text
+    soft_q = [r for r in _committed_episodes(ARM10_BETA2_SEEDS8_9) if r["method"] == "soft_q"]
+    random = [r for r in _committed_episodes(ARM10_RANDOM_SEEDS8_9) if r["method"] == "random"]
+    assert len(soft_q) == len(random) == 40
+    assert sum(r["success"] == "True" for r in soft_q) == 1 and not any(r["success"] == "True" for r in random)
+    means = [f"{np.mean(runs[s]['returns']):.2f}" for runs in (fixed, earlier) for s in seeds]
+    assert f"was {means[0]} and {means[1]} (seeds 8 and 9) against {means[2]} and {means[3]}" in text
+    streaks = [_final_rewarded_streak([r for r in _committed_episodes(ARM10_BETA2_INDEPENDENT_SEEDS8_9)
+                                       if int(r["seed"]) == s]) for s in seeds]
+    assert streaks == [0, 1] and "and seed 9's last episode is rewarded" in text
+    assert {r["seeding"] for r in rows} == {"independent"}
+    assert (f"and DSAA with beta 2 still reaches it on both ({episodes['fixed']} of 40 episodes; "
+            f"{episodes['earlier']} of 40 before) | partial |") in text  # the summary's row 6
+    assert (f"seeds 8 and 9 of DSAA with beta 2, rerun, reached the reward on 2 of 2 again ({episodes['fixed']} of 40 "
+            "episodes; section 6)") in text  # the discussion
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"DSAA with beta 2, rerun with the fix on seeds 8 and 9, reached the reward on both, in "
+            f"{episodes['fixed']} of 40 episodes against {episodes['earlier']} of 40 before") in readme
 
 
 def test_the_cpu_dependence_section_matches_the_committed_runs():
