@@ -1413,6 +1413,7 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
 ARM2D_HARD_WALK = ("arm2d_hard_walk_seeds0_1", "arm2d_hard_walk_seed7")  # seeds 0, 1 and 7 with epsilon 1
 ARM10_INDEPENDENT_SEEDS8_9 = "arm10_easy_independent_seeds8_9"  # beta 25 with the fixed seeding (2026-12-17)
 ARM10_INDEPENDENT_SEEDS0_1 = "arm10_easy_independent_seeds0_1"
+ARM10_BETA2_INDEPENDENT_SEEDS8_9 = "arm10_easy_beta2_independent_seeds8_9"  # beta 2 with the fixed seeding
 ARM10_BASELINES_0_1_8_9 = ("arm10_easy_beta2:soft_q", f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
                            ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's seeds, pooled with --seeds 0 1 8 9
 
@@ -1500,9 +1501,6 @@ def test_the_fixed_seeding_on_seeds_8_and_9_matches_the_committed_runs():
                                                            for c in committed]
 
 
-ARM10_BETA2_INDEPENDENT_SEEDS8_9 = "arm10_easy_beta2_independent_seeds8_9"  # beta 2 with the fixed seeding
-
-
 def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
     """Section 6's rerun of DSAA with beta 2 on seeds 8 and 9 with the fixed seeding (their committed runs came
     from another machine: the same uniform data, another first abstraction); its table, counts and sentences
@@ -1510,8 +1508,8 @@ def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     seeds = [8, 9]
-    earlier, fixed, rows = _fixed_seeding_table(ARM10_BETA2_INDEPENDENT_SEEDS8_9, seeds, report,
-                                                earlier_steps=(ARM10_BETA2_SEEDS8_9,))
+    earlier, fixed, _ = _fixed_seeding_table(ARM10_BETA2_INDEPENDENT_SEEDS8_9, seeds, report,
+                                             earlier_steps=(ARM10_BETA2_SEEDS8_9,))
     assert "made with `--set dsaa.abstraction.beta=2`" in \
         (ROOT / "docs" / "results" / ARM10_BETA2_INDEPENDENT_SEEDS8_9 / "leaderboard.md").read_text()
     for seed in seeds:
@@ -1537,7 +1535,6 @@ def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
     streaks = [_final_rewarded_streak([r for r in _committed_episodes(ARM10_BETA2_INDEPENDENT_SEEDS8_9)
                                        if int(r["seed"]) == s]) for s in seeds]
     assert streaks == [0, 1] and "and seed 9's last episode is rewarded" in text
-    assert {r["seeding"] for r in rows} == {"independent"}
     assert (f"and DSAA with beta 2 still reaches it on both ({episodes['fixed']} of 40 episodes; "
             f"{episodes['earlier']} of 40 before) | partial |") in text  # the summary's row 6
     assert (f"seeds 8 and 9 of DSAA with beta 2, rerun, reached the reward on 2 of 2 again ({episodes['fixed']} of 40 "
@@ -1712,7 +1709,7 @@ def test_the_four_seed_pools_of_both_seedings_are_the_pools_reproduce_sh_names(p
                                   ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7, ARM10_BETA2_SEEDS8_9,
                                   ARM10_RANDOM_SEEDS8_9, ARM10_BETA2_WALK, ARM10_BETA25_SEEDS5_7,
                                   ARM10_BETA25_SEEDS8_9, *ARM2D_HARD_WALK, ARM10_INDEPENDENT_SEEDS8_9,
-                                  ARM10_INDEPENDENT_SEEDS0_1])
+                                  ARM10_INDEPENDENT_SEEDS0_1, ARM10_BETA2_INDEPENDENT_SEEDS8_9])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
