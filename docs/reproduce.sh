@@ -375,7 +375,8 @@ arm10_easy_independent_seeds0_1() {
   arm10_easy_independent_pools
 }
 # DSAA with beta 2 on seeds 8 and 9 with the fixed seeding: against the committed beta-2 runs of those seeds
-# (arm10_easy_beta2_seeds8_9, the earlier seeding), the runs behind section 6's DSAA-with-beta-2 result
+# (arm10_easy_beta2_seeds8_9, the earlier seeding, made on another machine: the same uniform data, another first
+# abstraction), the runs behind section 6's DSAA-with-beta-2 result
 arm10_easy_beta2_independent_seeds8_9() {
   python -m eval.run --task arm10_easy --preset paper --first-seed 8 --seeds 2 --methods dsaa \
     --set dsaa.abstraction.beta=2 --out $RUNS/arm10_easy_beta2_independent_seeds8_9 --workers "$WORKERS" --no-video

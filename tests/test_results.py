@@ -3,7 +3,7 @@
 import csv
 import json
 import re
-from functools import partial
+from functools import cache, partial
 from pathlib import Path
 
 import numpy as np
@@ -1359,19 +1359,39 @@ def _iteration_fingerprint(row: dict[str, str]) -> tuple:
     return (row["task"].split("_")[0], row["policy"], row["distinct_poses"], row["ball_pushed"], row["balance"],
             row["edges"])
 
+
+@cache
+def _runs_by_fingerprint() -> dict[tuple, frozenset[tuple[str, int, int]]]:
+    """Every committed exploration iteration, as (step, seed, iteration), grouped by _iteration_fingerprint:
+    a group with more than one seed is one iteration that several seeds ran."""
+    groups: dict[tuple, set] = {}
+    for path in sorted((ROOT / "docs" / "results").glob("*/per_iteration.csv")):
+        for row in _committed_iterations(path.parent.name):
+            groups.setdefault(_iteration_fingerprint(row), set()).add(
+                (path.parent.name, int(row["seed"]), int(row["iteration"])))
+    return {fingerprint: frozenset(runs) for fingerprint, runs in groups.items()}
+
+
+def _dsaa_iteration(steps, seed: int, iteration: int = 0) -> dict[str, str]:
+    """DSAA's exploration iteration ITERATION of SEED in the committed STEPS (exactly one of them ran it)."""
+    (row,) = [r for step in steps for r in _committed_iterations(step)
+              if r["method"] == "dsaa" and int(r["seed"]) == seed and int(r["iteration"]) == iteration]
+    return row
+
+
+def _same_data(earlier: dict[str, str], later: dict[str, str]) -> bool:
+    """Whether two runs of an exploration iteration collected the same data (its coverage and pushes)."""
+    return (earlier["distinct_poses"], earlier["ball_pushed"]) == (later["distinct_poses"], later["ball_pushed"])
+
+
 def test_the_seeding_flaw_section_matches_the_committed_iterations():
     """Section 6's seeding flaw: every committed exploration iteration that repeats another's (the same data
     coverage, balance and graph) is DSAA with beta 25 on arm10_easy, on another seed s' with s' + k' = s + k,
     and the report's spans, copies and counts of collapsed iterations are read off the committed rows."""
     text = " ".join((ROOT / "docs" / "results.md").read_text().split())
-    groups: dict[tuple, set] = {}
-    for path in sorted((ROOT / "docs" / "results").glob("*/per_iteration.csv")):
-        for row in _committed_iterations(path.parent.name):
-            # the same seed in two steps is the same run (arm2d_easy and _hard share their reward-free
-            # iterations, the walk ablation its beta-2 runs), so only other seeds count as copies
-            run = (path.parent.name, int(row["seed"]), int(row["iteration"]))
-            groups.setdefault(_iteration_fingerprint(row), set()).add(run)
-    shared = [group for group in groups.values() if len({seed for _, seed, _ in group}) > 1]
+    # the same seed in two steps is the same run (arm2d_easy and _hard share their reward-free iterations,
+    # the walk ablation its beta-2 runs), so only other seeds count as copies
+    shared = [group for group in _runs_by_fingerprint().values() if len({seed for _, seed, _ in group}) > 1]
     assert shared
     beta25 = {*ARM10_BETA25_ALL, *ARM2D_HARD_WALK}  # the walk runs: beta 25, made on another machine
     for group in shared:
@@ -1426,24 +1446,21 @@ def _cells_of_both_seedings(earlier: dict, fixed: dict) -> list[str]:
 
 
 def _fixed_seeding_table(step: str, seeds: list[int], report: str,
-                         earlier_steps=ARM10_BETA25_ALL) -> tuple[dict, dict, list[dict[str, str]]]:
+                         earlier_steps=ARM10_BETA25_ALL) -> tuple[dict, dict]:
     """arm10_easy seeds rerun with the fixed seeding (docs/results/STEP), against their runs with the earlier
     one (EARLIER_STEPS; beta 25's unless named): asserts that each ran 10 iterations, that every record names
     the seeding, that no iteration repeats another seed's in any committed step, and that the report's table
-    row of each seed is read off both seedings' runs. Returns the earlier seeding's seeds, the fixed one's
-    (_dsaa_by_seed) and the fixed runs' iteration rows."""
+    row of each seed is read off both seedings' runs. Returns the earlier seeding's seeds and the fixed one's
+    (_dsaa_by_seed)."""
     earlier, fixed = _pooled_dsaa_by_seed(earlier_steps), _dsaa_by_seed(step)
     assert sorted(fixed) == seeds and all(len(fixed[s]["balance"]) == 10 for s in seeds)
     rows = [r for r in _committed_iterations(step) if r["method"] == "dsaa"]
     assert {r["seeding"] for r in rows} == {"independent"}  # the records name their seeding
     for seed in seeds:
         assert f"| {seed} | " + " | ".join(_cells_of_both_seedings(earlier[seed], fixed[seed])) + " |" in report
-    seeds_of = {}
-    for path in (ROOT / "docs" / "results").glob("*/per_iteration.csv"):
-        for r in _committed_iterations(path.parent.name):
-            seeds_of.setdefault(_iteration_fingerprint(r), set()).add(int(r["seed"]))
-    assert all(seeds_of[_iteration_fingerprint(r)] == {int(r["seed"])} for r in rows)
-    return earlier, fixed, rows
+    runs = _runs_by_fingerprint()
+    assert all({seed for _, seed, _ in runs[_iteration_fingerprint(r)]} == {int(r["seed"])} for r in rows)
+    return earlier, fixed
 
 
 def _collapsed_under_both_seedings(earlier: dict, fixed: dict, seeds: list[int]) -> dict[str, int]:
@@ -1459,15 +1476,13 @@ def test_the_fixed_seeding_on_seeds_8_and_9_matches_the_committed_runs():
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     seeds = [8, 9]
-    earlier, fixed, rows = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS8_9, seeds, report)
+    earlier, fixed = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS8_9, seeds, report)
     assert all("seeding" not in r for step in ARM10_BETA25_ALL for r in _committed_iterations(step))
     for seed in seeds:
-        before = {int(r["iteration"]): r for r in _committed_iterations(ARM10_BETA25_SEEDS8_9)
-                  if int(r["seed"]) == seed}
-        after = {int(r["iteration"]): r for r in rows if int(r["seed"]) == seed}
+        before, after = ([_dsaa_iteration([step], seed, i) for i in (0, 1)]
+                         for step in (ARM10_BETA25_SEEDS8_9, ARM10_INDEPENDENT_SEEDS8_9))
         assert _iteration_fingerprint(before[0]) == _iteration_fingerprint(after[0])  # iteration 0 as committed
-        assert [before[1][k] for k in ("distinct_poses", "ball_pushed")] == [after[1][k] for k in
-                                                                            ("distinct_poses", "ball_pushed")]
+        assert _same_data(before[1], after[1])
         assert before[1]["balance"] != after[1]["balance"]  # iteration 1's data, another abstraction of them
     assert "No iteration of the fixed runs repeats another seed's." in text
 
@@ -1508,15 +1523,14 @@ def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     seeds = [8, 9]
-    earlier, fixed, _ = _fixed_seeding_table(ARM10_BETA2_INDEPENDENT_SEEDS8_9, seeds, report,
+    earlier, fixed = _fixed_seeding_table(ARM10_BETA2_INDEPENDENT_SEEDS8_9, seeds, report,
                                              earlier_steps=(ARM10_BETA2_SEEDS8_9,))
     assert "made with `--set dsaa.abstraction.beta=2`" in \
         (ROOT / "docs" / "results" / ARM10_BETA2_INDEPENDENT_SEEDS8_9 / "leaderboard.md").read_text()
     for seed in seeds:
-        before, after = (next(r for r in _committed_iterations(step) if r["method"] == "dsaa"
-                              and int(r["seed"]) == seed and r["iteration"] == "0")
-                         for step in (ARM10_BETA2_SEEDS8_9, ARM10_BETA2_INDEPENDENT_SEEDS8_9))
-        assert (before["distinct_poses"], before["ball_pushed"]) == (after["distinct_poses"], after["ball_pushed"])
+        before, after = (_dsaa_iteration([step], seed) for step in (ARM10_BETA2_SEEDS8_9,
+                                                                     ARM10_BETA2_INDEPENDENT_SEEDS8_9))
+        assert _same_data(before, after)
         assert before["balance"] != after["balance"]  # another machine's first abstraction of the same data
     collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
     assert (f"nearly collapsed in {collapsed['fixed']} of the 20 fixed-seeding iterations, against "
@@ -1556,7 +1570,7 @@ def test_the_cpu_dependence_section_matches_the_committed_runs():
     assert sorted(here) == [0, 1, 7]
     for seed, rerun in here.items():
         old = committed[seed]
-        assert (old["distinct_poses"], old["ball_pushed"]) == (rerun["distinct_poses"], rerun["ball_pushed"])
+        assert _same_data(old, rerun)
         assert old["balance"] != rerun["balance"]
         cells = [f"{old['distinct_poses']} / {rerun['distinct_poses']}",
                  f"{float(old['ball_pushed']):.2f} / {float(rerun['ball_pushed']):.2f}",
@@ -1739,14 +1753,11 @@ def test_the_fixed_seeding_on_seeds_0_and_1_and_the_four_seed_pools_match_the_co
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     seeds = [0, 1]
-    earlier, fixed, rows = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS0_1, seeds, report)
-    first = {name: [next(r for r in iterations if int(r["seed"]) == s and r["iteration"] == "0") for s in seeds]
-             for name, iterations in (("earlier", [r for step in ARM10_BETA25[:2] for r in _committed_iterations(step)
-                                                   if r["method"] == "dsaa"]), ("fixed", rows))}
-    same_data = [s for s, a, b in zip(seeds, first["earlier"], first["fixed"])
-                 if (a["distinct_poses"], a["ball_pushed"]) == (b["distinct_poses"], b["ball_pushed"])]
-    same_run = [s for s, a, b in zip(seeds, first["earlier"], first["fixed"])
-                if _iteration_fingerprint(a) == _iteration_fingerprint(b)]
+    earlier, fixed = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS0_1, seeds, report)
+    first = {s: [_dsaa_iteration(steps, s) for steps in (ARM10_BETA25[:2], [ARM10_INDEPENDENT_SEEDS0_1])]
+             for s in seeds}  # iteration 0 with the earlier seeding, then with the fixed one
+    same_data = [s for s in seeds if _same_data(*first[s])]
+    same_run = [s for s in seeds if _iteration_fingerprint(first[s][0]) == _iteration_fingerprint(first[s][1])]
     assert same_data == seeds  # MuJoCo repeats the uniform data on any machine
     assert (f"iteration 0's abstraction came out as committed on {len(same_run)} of the 2 seeds"
             if same_run != seeds else "iteration 0 came out as committed on both seeds") in text
