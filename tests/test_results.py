@@ -539,7 +539,8 @@ def test_centred_pixel_sentences_match_the_committed_per_seed_runs():
     with open(ROOT / "docs" / "results" / "probe_pixels" / "fourrooms.csv") as handle:
         probe = [{k: float(v) for k, v in row.items() if k != "task"} for row in csv.DictReader(handle)]
     blind = sum(row["probe_ari"] < 0.005 for row in probe)
-    summary = next(line for line in report.split("| 6 | ")[1:] if line.startswith("Appendix A.5"))
+    (summary,) = [line for line in (ROOT / "docs" / "results.md").read_text().splitlines()
+                  if line.startswith("| 6a | Appendix A.5: abstractions from pixels | ")]
     assert (f"cannot tell the point mass's rooms apart (ARI 0 on {blind} of {len(probe)} seeds), and with the "
             f"mean image subtracted it can (ARI 1)") in summary and all(row["centred_ari"] == 1 for row in probe)
     assert (f"collapses on none of the point mass's {len(mass)} seeds but finds no rooms, and still collapses on "
@@ -918,7 +919,7 @@ def test_arm10_beta25_sentences_match_the_committed_runs():
     assert f"did no better than soft Q (P = {p_better})" in text
     episodes = sum(len(high[s]["rewarded"]) for s in seeds)
     assert (f"DSAA with beta 25 on {len(rewarded)} ({episodes} of {20 * len(seeds)}, by the random actions of its "
-            f"self-loop: its graph is empty; P(DSAA better) = {p_better})") in text  # the summary's row 6
+            f"self-loop: its graph is empty; P(DSAA better) = {p_better})") in text  # the summary's row 6c
     assert f"did no better than soft Q (P = {p_better};" in " ".join((ROOT / "README.md").read_text().split())
 
 
@@ -983,7 +984,7 @@ def _pooled_arm10(text: str, pool: str, n_seeds: int, over: str,
 
 def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
     """Section 6's check of the 5-seed beta-2 result on seeds 5-7 (DSAA with beta 2, soft Q and random): its
-    per-seed table, its sentences on those seeds and on the pool of seeds 0-7, the summary's row 6 and the
+    per-seed table, its sentences on those seeds and on the pool of seeds 0-7, the summary's row 6c and the
     README's sentence are read off the committed CSVs."""
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
@@ -1025,7 +1026,7 @@ def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
 def test_arm10_beta2_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed_runs():
     """Section 6's last two seeds (DSAA with beta 2, soft Q and random on seeds 8-9): their per-seed table and
     sentences, the pool of the paper's 10 seeds, the option counts of rewarded and other episodes, and what the
-    summary's row 6, its prose, the discussion and the README say of seeds 5-9, read off the committed CSVs."""
+    summary's row 6c, its prose, the discussion and the README say of seeds 5-9, read off the committed CSVs."""
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     seeds = [8, 9]
@@ -1062,7 +1063,7 @@ def test_arm10_beta2_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed_
             f"{other[0]} other episodes ({rewarded[2]:,} of {rewarded[1]:,}, {rewarded[3]}, against {other[2]:,} of "
             f"{other[1]:,}, {other[3]};") in text
 
-    # seeds 5-9 in the summary's row 6 and prose, the discussion and the README
+    # seeds 5-9 in the summary's row 6c and prose, the discussion and the README
     checked = {}
     for step, random_step in ((ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7), (ARM10_BETA2_SEEDS8_9,
                                                                             ARM10_RANDOM_SEEDS8_9)):
@@ -1074,7 +1075,7 @@ def test_arm10_beta2_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed_
     summary = (f"on seeds 5 to 9, a check run after the 5-seed result was written, DSAA with beta 2 on {n['dsaa']} "
                f"of 5, soft Q on {n['soft_q']}, random on {n['random']}; over the paper's 10 seeds, P(DSAA with beta "
                f"2 better) = {p_better['soft_q']} against soft Q and {p_better['random']} against random")
-    assert summary in text, summary  # the summary's row 6
+    assert summary in text, summary  # the summary's row 6c
     assert (f"held it: over the paper's 10 seeds, DSAA with beta 2 on {solved['dsaa']} of 10, soft Q on "
             f"{solved['soft_q']}.") in text
     assert (f"so did seeds 5 to 9 (DSAA {n['dsaa']} of 5, soft Q {n['soft_q']}, random {n['random']}; over the "
@@ -1271,7 +1272,7 @@ def test_arm10_beta25_on_seeds_5_to_7_matches_the_committed_runs():
     assert f"where beta 2 on the same seeds is (P = {beta2['soft_q']} and {beta2['random']})" in text
     assert (f"DSAA with beta 25 on seeds 5 to 7, run later, on {sum(bool(by_seed[s]) for s in seeds)} of 3 (over seeds "
             f"0 to 7, P(DSAA with beta 25 better) = {p_better['soft_q']} against soft Q and {p_better['random']} "
-            "against random)") in text  # the summary's row 6
+            "against random)") in text  # the summary's row 6c
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert (f"three more seeds of it left that so (over seeds 0 to 7, P = {p_better['soft_q']} against soft Q and "
             f"{p_better['random']} against random;") in readme
@@ -1345,7 +1346,7 @@ def test_arm10_beta25_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed
     assert f"where beta 2 is (P = {beta2['soft_q']} against soft Q and {beta2['random']} against random" in text
     assert (f"and on seeds 8 and 9 on {sum(bool(high[s]['rewarded']) for s in seeds)} of 2, seed 9 keeping it over "
             f"its last {best} episodes (over the paper's 10 seeds, P(DSAA with beta 25 better) = {p_better['soft_q']} "
-            f"against soft Q and {p_better['random']} against random)") in text  # the summary's row 6
+            f"against soft Q and {p_better['random']} against random)") in text  # the summary's row 6c
     assert f"(P(DSAA better) = 0.56; {p_better['soft_q']} on the paper's 10 seeds, on one of which, seed 9," in text
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert (f"although seed 9 kept the reward over its last {best} episodes, the only arm run here that did (over "
@@ -1427,7 +1428,7 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert f"{copies} of the ten seeds' {len(rows)} exploration iterations are copies of another seed's" in readme
     summary = f"a seeding flaw makes {copies} of beta 25's {len(rows)} exploration iterations copies of another seed's"
-    assert summary in text  # the summary's row 6
+    assert summary in text  # the summary's row 6d
 
 
 ARM2D_HARD_WALK = ("arm2d_hard_walk_seeds0_1", "arm2d_hard_walk_seed7")  # seeds 0, 1 and 7 with epsilon 1
@@ -1500,7 +1501,7 @@ def test_the_fixed_seeding_on_seeds_8_and_9_matches_the_committed_runs():
     assert f"seed 8's last rewarded episode is its {last}th of {len(fixed[8]['returns'])}" in text
     assert (f"seed 8 did in {len(fixed[8]['rewarded'])} episodes, none of its last {kept} (section 6)") in text
     assert (f"with it fixed, seeds 8 and 9 swap outcomes (seed 8 rewarded in {len(fixed[8]['rewarded'])} episodes, "
-            "seed 9, the run that kept the reward, in none), and DSAA with beta 2") in text  # the summary's row 6
+            "seed 9, the run that kept the reward, in none), and DSAA with beta 2") in text  # the summary's row 6d
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert (f"seed 9 never reached the reward and seed 8 did in {len(fixed[8]['rewarded'])} episodes, none of its "
             f"last {kept}: the one kept reward came from seed 9's random streams") in readme
@@ -1550,7 +1551,7 @@ def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
                                        if int(r["seed"]) == s]) for s in seeds]
     assert streaks == [0, 1] and "and seed 9's last episode is rewarded" in text
     assert (f"and DSAA with beta 2 still reaches it on both ({episodes['fixed']} of 40 episodes; "
-            f"{episodes['earlier']} of 40 before) | partial |") in text  # the summary's row 6
+            f"{episodes['earlier']} of 40 before) | partial |") in text  # the summary's row 6d
     assert (f"seeds 8 and 9 of DSAA with beta 2, rerun, reached the reward on 2 of 2 again ({episodes['fixed']} of 40 "
             "episodes; section 6)") in text  # the discussion
     readme = " ".join((ROOT / "README.md").read_text().split())
@@ -1661,7 +1662,7 @@ def test_arm2d_random_floor_table_and_sentences_match_the_committed_runs():
 
 
 def test_arm10_random_floor_sentences_match_the_committed_runs():
-    """Section 6's paragraph on random actions on arm10_easy, the summary's row 6 and the README's sentence."""
+    """Section 6's paragraph on random actions on arm10_easy, the summary's row 6c and the README's sentence."""
     text = " ".join((ROOT / "docs" / "results.md").read_text().split())
     rewarded, n = _random_rewarded("arm10_easy_random")
     assert n == 5 and len(rewarded) == 2 and all(len(cells) == 1 for cells in rewarded.values())
@@ -1676,7 +1677,7 @@ def test_arm10_random_floor_sentences_match_the_committed_runs():
     assert beta2["soft_q"] == _committed_improvements("arm10_easy_beta2_seeds0_4")["soft_q"]
     assert (f"P(DSAA better than random) is {beta25['random']} with beta 25 and {beta2['random']} with beta 2") in text
     assert (f"random actions on {len(rewarded)} ({len(rewarded)} of {20 * n}; P(DSAA better than random) = "
-            f"{beta25['random']} with beta 25, {beta2['random']} with beta 2)") in text  # the summary's row 6
+            f"{beta25['random']} with beta 25, {beta2['random']} with beta 2)") in text  # the summary's row 6c
     hard_beta2 = _committed_improvements("arm2d_hard_beta2_and_random")["random"]
     assert f"which on `arm2d_hard` it was not (P = {hard_beta2})" in text
     readme = " ".join((ROOT / "README.md").read_text().split())
