@@ -54,7 +54,10 @@ def _scores(runs: list[dict]) -> tuple[str, np.ndarray, int]:
 
 
 def _never_rewarded(runs: list[dict]) -> int:
-    return int(sum(run["metrics"]["steps_to_first_success"] is None for run in runs))
+    """Runs that earned no reward in any episode. Counted from the returns, not from the episodes' success
+    (the ball below the line at an episode's last step): an arm can push the ball below the line and back
+    above it, earning a reward in an episode that does not end in success."""
+    return int(sum(not any(value > 0 for value in run["metrics"]["return"]) for run in runs))
 
 
 def _mean_returns(runs: list[dict]) -> np.ndarray:

@@ -517,6 +517,18 @@ def test_arm_leaderboard_reports_the_last_and_the_mean_episode_return(tmp_path):
     assert "returns.png" in result["pictures"]
 
 
+def test_a_run_rewarded_in_an_episode_that_ends_above_the_line_is_not_unsolved(tmp_path):
+    store = ResultsStore(tmp_path)
+    store.put(RunKey("arm2d_hard", "fair", "quick", "dsaa", 0, "h"),  # the ball below the line, then back above
+              {**RECORD, "metrics": {"return": [0.0, 37.0], "final_return": 37.0, "steps_to_first_success": None},
+               "episodes": [[{"env_steps": 1000 * (i + 1), "episode_return": r, "success": False, "options_run": 0,
+                              "option_successes": 0} for i, r in enumerate([0.0, 37.0])]]})
+    _put_arm_run(store, "dsaa", 1, [0.0, 0.0])
+    store.close()
+    rows = {row["metric"]: row for row in leaderboard.build(tmp_path)["rows"]}
+    assert rows["final_return"]["unsolved"] == rows["mean_return"]["unsolved"] == 1  # seed 1 alone
+
+
 def test_arm_leaderboard_gives_the_probability_that_dsaa_earns_a_higher_mean_return(tmp_path):
     store = ResultsStore(tmp_path)
     for seed, returns in enumerate(([0.0, 300.0, 0.0], [0.0, 0.0, 0.0])):  # DSAA: one rewarded seed of two
