@@ -366,13 +366,13 @@ arm10_easy_independent_seeds2_3() {
   python -m eval.run --task arm10_easy --preset paper --first-seed 2 --seeds 2 --methods dsaa \
     --out $RUNS/arm10_easy_independent_seeds2_3 --workers "$WORKERS" --no-video
   export_leaderboard arm10_easy_independent_seeds2_3
+  arm10_easy_independent_pools
 }
 # The same on seeds 0 and 1 (committed with the earlier seeding on other CPUs: not a paired comparison)
 arm10_easy_independent_seeds0_1() {
   python -m eval.run --task arm10_easy --preset paper --first-seed 0 --seeds 2 --methods dsaa \
     --out $RUNS/arm10_easy_independent_seeds0_1 --workers "$WORKERS" --no-video
   export_leaderboard arm10_easy_independent_seeds0_1
-  arm10_easy_independent_pools
 }
 # DSAA with beta 2 on seeds 8 and 9 with the fixed seeding: against the committed beta-2 runs of those seeds
 # (arm10_easy_beta2_seeds8_9, the earlier seeding, made on another machine: the same uniform data, another first
@@ -382,17 +382,19 @@ arm10_easy_beta2_independent_seeds8_9() {
     --set dsaa.abstraction.beta=2 --out $RUNS/arm10_easy_beta2_independent_seeds8_9 --workers "$WORKERS" --no-video
   export_leaderboard arm10_easy_beta2_independent_seeds8_9
 }
-# Those four seeds against soft Q and random on the same seeds, and the earlier seeding's runs of the same seeds
-# against the same baselines (seconds, from the committed exports)
+# Those six seeds (0-3, 8 and 9) against soft Q and random on the same seeds, and the earlier seeding's runs of
+# the same seeds against the same baselines (seconds, from the committed exports)
 arm10_easy_independent_pools() {
   pool_exports arm10_easy_independent_and_random docs/results/arm10_easy_independent_seeds0_1 \
-    docs/results/arm10_easy_independent_seeds8_9 docs/results/arm10_easy_beta2:soft_q \
+    docs/results/arm10_easy_independent_seeds2_3 docs/results/arm10_easy_independent_seeds8_9 \
+    docs/results/arm10_easy_beta2:soft_q docs/results/arm10_easy_beta2_seeds3_4:soft_q \
     docs/results/arm10_easy_beta2_seeds8_9:soft_q docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds8_9 \
-    --seeds 0 1 8 9
-  pool_exports arm10_easy_offset_seeds0_1_8_9_and_random docs/results/arm10_easy:dsaa docs/results/arm10_easy_seed1 \
-    docs/results/arm10_easy_seeds8_9 docs/results/arm10_easy_beta2:soft_q \
+    --seeds 0 1 2 3 8 9
+  pool_exports arm10_easy_offset_seeds0_3_8_9_and_random docs/results/arm10_easy:dsaa docs/results/arm10_easy_seed1 \
+    docs/results/arm10_easy_seeds2_4 docs/results/arm10_easy_seeds8_9 \
+    docs/results/arm10_easy_beta2:soft_q docs/results/arm10_easy_beta2_seeds3_4:soft_q \
     docs/results/arm10_easy_beta2_seeds8_9:soft_q docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds8_9 \
-    --seeds 0 1 8 9
+    --seeds 0 1 2 3 8 9
 }
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations

@@ -1391,8 +1391,10 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
     and the report's spans, copies and counts of collapsed iterations are read off the committed rows."""
     text = " ".join((ROOT / "docs" / "results.md").read_text().split())
     # the same seed in two steps is the same run (arm2d_easy and _hard share their reward-free iterations,
-    # the walk ablation its beta-2 runs), so only other seeds count as copies
-    shared = [group for group in _runs_by_fingerprint().values() if len({seed for _, seed, _ in group}) > 1]
+    # the walk ablation its beta-2 runs), so only other seeds count as copies; the fixed seeding's reruns
+    # have tests of their own (_fixed_seeding_table)
+    earlier = ({run for run in group if run[0] not in ARM10_FIXED_SEEDING} for group in _runs_by_fingerprint().values())
+    shared = [group for group in earlier if len({seed for _, seed, _ in group}) > 1]
     assert shared
     beta25 = {*ARM10_BETA25_ALL, *ARM2D_HARD_WALK}  # the walk runs: beta 25, made on another machine
     for group in shared:
@@ -1434,9 +1436,14 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
 ARM2D_HARD_WALK = ("arm2d_hard_walk_seeds0_1", "arm2d_hard_walk_seed7")  # seeds 0, 1 and 7 with epsilon 1
 ARM10_INDEPENDENT_SEEDS8_9 = "arm10_easy_independent_seeds8_9"  # beta 25 with the fixed seeding (2026-12-17)
 ARM10_INDEPENDENT_SEEDS0_1 = "arm10_easy_independent_seeds0_1"
+ARM10_INDEPENDENT_SEEDS2_3 = "arm10_easy_independent_seeds2_3"
 ARM10_BETA2_INDEPENDENT_SEEDS8_9 = "arm10_easy_beta2_independent_seeds8_9"  # beta 2 with the fixed seeding
-ARM10_BASELINES_0_1_8_9 = ("arm10_easy_beta2:soft_q", f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
-                           ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's seeds, pooled with --seeds 0 1 8 9
+ARM10_FIXED_SEEDING = (ARM10_INDEPENDENT_SEEDS8_9, ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
+                       ARM10_BETA2_INDEPENDENT_SEEDS8_9)
+ARM10_BASELINES_0_3_8_9 = ("arm10_easy_beta2:soft_q", "arm10_easy_beta2_seeds3_4:soft_q",
+                           f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
+                           ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's seeds, pooled with --seeds 0 1 2 3 8 9
+ARM10_RERUN_SEEDS = [0, 1, 2, 3, 8, 9]  # beta 25's seeds rerun with the fixed seeding
 
 
 def _cells_of_both_seedings(earlier: dict, fixed: dict) -> list[str]:
@@ -1446,13 +1453,13 @@ def _cells_of_both_seedings(earlier: dict, fixed: dict) -> list[str]:
                                                           _rewarded_episodes_cell(run["rewarded"]), _reached_cell(run))]
 
 
-def _fixed_seeding_table(step: str, seeds: list[int], report: str,
-                         earlier_steps=ARM10_BETA25_ALL) -> tuple[dict, dict]:
+def _fixed_seeding_table(step: str, seeds: list[int], report: str, earlier_steps=ARM10_BETA25_ALL,
+                         shared=()) -> tuple[dict, dict]:
     """arm10_easy seeds rerun with the fixed seeding (docs/results/STEP), against their runs with the earlier
     one (EARLIER_STEPS; beta 25's unless named): asserts that each ran 10 iterations, that every record names
-    the seeding, that no iteration repeats another seed's in any committed step, and that the report's table
-    row of each seed is read off both seedings' runs. Returns the earlier seeding's seeds and the fixed one's
-    (_dsaa_by_seed)."""
+    the seeding, that no iteration but the (seed, iteration) pairs SHARED has the fingerprint of another
+    seed's in any committed step, and that the report's table row of each seed is read off both seedings'
+    runs. Returns the earlier seeding's seeds and the fixed one's (_dsaa_by_seed)."""
     earlier, fixed = _pooled_dsaa_by_seed(earlier_steps), _dsaa_by_seed(step)
     assert sorted(fixed) == seeds and all(len(fixed[s]["balance"]) == 10 for s in seeds)
     rows = [r for r in _committed_iterations(step) if r["method"] == "dsaa"]
@@ -1460,7 +1467,8 @@ def _fixed_seeding_table(step: str, seeds: list[int], report: str,
     for seed in seeds:
         assert f"| {seed} | " + " | ".join(_cells_of_both_seedings(earlier[seed], fixed[seed])) + " |" in report
     runs = _runs_by_fingerprint()
-    assert all({seed for _, seed, _ in runs[_iteration_fingerprint(r)]} == {int(r["seed"])} for r in rows)
+    assert {(int(r["seed"]), int(r["iteration"])) for r in rows
+            if {seed for _, seed, _ in runs[_iteration_fingerprint(r)]} != {int(r["seed"])}} == set(shared)
     return earlier, fixed
 
 
@@ -1551,7 +1559,7 @@ def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
                                        if int(r["seed"]) == s]) for s in seeds]
     assert streaks == [0, 1] and "and seed 9's last episode is rewarded" in text
     assert (f"and DSAA with beta 2 still reaches it on both ({episodes['fixed']} of 40 episodes; "
-            f"{episodes['earlier']} of 40 before) | partial |") in text  # the summary's row 6d
+            f"{episodes['earlier']} of 40 before); over the six seeds") in text  # the summary's row 6d
     assert (f"seeds 8 and 9 of DSAA with beta 2, rerun, reached the reward on 2 of 2 again ({episodes['fixed']} of 40 "
             "episodes; section 6)") in text  # the discussion
     readme = " ".join((ROOT / "README.md").read_text().split())
@@ -1709,14 +1717,15 @@ def _assert_pool_rebuilds(pool: str, sources, seeds: list[int], tmp_path) -> Non
 
 
 @pytest.mark.parametrize("pool, sources", [
-    ("arm10_easy_independent_and_random", (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS8_9,
-                                           *ARM10_BASELINES_0_1_8_9)),
-    ("arm10_easy_offset_seeds0_1_8_9_and_random", ("arm10_easy:dsaa", "arm10_easy_seed1", ARM10_BETA25_SEEDS8_9,
-                                                   *ARM10_BASELINES_0_1_8_9))])
-def test_the_four_seed_pools_of_both_seedings_are_the_pools_reproduce_sh_names(pool, sources, tmp_path):
-    """The fixed and the earlier seeding's DSAA on seeds 0, 1, 8 and 9, each against soft Q and random on
-    those seeds (`--seeds 0 1 8 9` keeps them of random's seeds 0-4 and soft Q's 0-2)."""
-    _assert_pool_rebuilds(pool, sources, [0, 1, 8, 9], tmp_path)
+    ("arm10_easy_independent_and_random", (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
+                                           ARM10_INDEPENDENT_SEEDS8_9, *ARM10_BASELINES_0_3_8_9)),
+    ("arm10_easy_offset_seeds0_3_8_9_and_random", ("arm10_easy:dsaa", "arm10_easy_seed1", "arm10_easy_seeds2_4",
+                                                   ARM10_BETA25_SEEDS8_9, *ARM10_BASELINES_0_3_8_9))])
+def test_the_six_seed_pools_of_both_seedings_are_the_pools_reproduce_sh_names(pool, sources, tmp_path):
+    """The fixed and the earlier seeding's DSAA on seeds 0 to 3, 8 and 9, each against soft Q and random on
+    those seeds (`--seeds 0 1 2 3 8 9` keeps them of random's seeds 0-4, soft Q's 0-2 and 3-4, and the
+    earlier seeding's DSAA seeds 2-4)."""
+    _assert_pool_rebuilds(pool, sources, ARM10_RERUN_SEEDS, tmp_path)
 
 
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
@@ -1724,7 +1733,8 @@ def test_the_four_seed_pools_of_both_seedings_are_the_pools_reproduce_sh_names(p
                                   ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7, ARM10_BETA2_SEEDS8_9,
                                   ARM10_RANDOM_SEEDS8_9, ARM10_BETA2_WALK, ARM10_BETA25_SEEDS5_7,
                                   ARM10_BETA25_SEEDS8_9, *ARM2D_HARD_WALK, ARM10_INDEPENDENT_SEEDS8_9,
-                                  ARM10_INDEPENDENT_SEEDS0_1, ARM10_BETA2_INDEPENDENT_SEEDS8_9])
+                                  ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
+                                  ARM10_BETA2_INDEPENDENT_SEEDS8_9])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
@@ -1747,10 +1757,9 @@ def test_a_pool_of_committed_exports_refuses_two_betas_of_dsaa(capsys, tmp_path)
         capsys.readouterr().err
 
 
-def test_the_fixed_seeding_on_seeds_0_and_1_and_the_four_seed_pools_match_the_committed_runs():
+def test_the_fixed_seeding_on_seeds_0_and_1_matches_the_committed_runs():
     """Section 6's seeds 0 and 1 with the fixed seeding (committed with the earlier one on other machines),
-    and the pools of seeds 0, 1, 8 and 9 under each seeding against soft Q and random, read off the committed
-    CSVs."""
+    read off the committed CSVs."""
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     seeds = [0, 1]
@@ -1766,17 +1775,70 @@ def test_the_fixed_seeding_on_seeds_0_and_1_and_the_four_seed_pools_match_the_co
     collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
     assert (f"nearly collapsed in {collapsed['fixed']} of seeds 0 and 1's 20 fixed-seeding iterations, against "
             f"{collapsed['earlier']} of 20 with the earlier seeding") in text
-
-    for pool, over in (("arm10_easy_independent_and_random", "Over seeds 0, 1, 8 and 9 with the fixed seeding"),
-                       ("arm10_easy_offset_seeds0_1_8_9_and_random", "With the earlier seeding, over the same seeds")):
-        _pooled_arm10(text, pool, 4, over, beta=25)
-    fixed_p = _committed_improvements("arm10_easy_independent_and_random")["soft_q"]
-    assert fixed_p == _committed_improvements("arm10_easy_offset_seeds0_1_8_9_and_random")["soft_q"]
     assert not any(run["rewarded"] for runs in (earlier, fixed) for s, run in runs.items() if s in seeds)
     readme = " ".join((ROOT / "README.md").read_text().split())
-    assert (f"On seeds 0 and 1 neither seeding reached it, and over those four seeds P(DSAA better) = {fixed_p} "
-            "against soft Q with either seeding") in readme
-    eight_nine = _dsaa_by_seed(ARM10_INDEPENDENT_SEEDS8_9)
-    fixed_rewarded = sum(bool(run["rewarded"]) for run in (*fixed.values(), *eight_nine.values()))
-    assert fixed_rewarded == int(committed_rows("arm10_easy_independent_and_random", "mean_return")["dsaa"]["n"]) - \
-        int(committed_rows("arm10_easy_independent_and_random", "mean_return")["dsaa"]["unsolved"])
+    assert "On seeds 0 and 1 neither seeding reached it" in readme
+
+
+def test_the_fixed_seeding_on_seeds_2_and_3_and_the_six_seed_pools_match_the_committed_runs():
+    """Section 6's seeds 2 and 3 with the fixed seeding (their committed runs came from the 2026-12-16
+    machine), and the pools of the six seeds rerun under each seeding against soft Q and random, read off
+    the committed CSVs (and the summary's, the discussion's and the README's sentences)."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    seeds = [2, 3]
+    earlier, fixed = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS2_3, seeds, report, shared=[(2, 1)])
+    before, after = ({s: _dsaa_iteration(steps, s) for s in seeds} for steps in (ARM10_BETA25,
+                                                                                 [ARM10_INDEPENDENT_SEEDS2_3]))
+    assert all(_same_data(before[s], after[s]) for s in seeds)
+    assert _iteration_fingerprint(before[2]) == _iteration_fingerprint(after[2]) and after[2]["balance"] == "0.0"
+    assert before[3]["balance"] != after[3]["balance"]
+    assert (f"(data balance {float(after[3]['balance']):.4f} against the committed {float(before[3]['balance']):.4f}, "
+            f"{after[3]['edges']} edges against {before[3]['edges']})") in text
+    # seed 2's one shared iteration: iteration 1's data, the earlier seeding's, which copied seed 1's iteration 2
+    shared = _runs_by_fingerprint()[_iteration_fingerprint(_dsaa_iteration([ARM10_INDEPENDENT_SEEDS2_3], 2, 1))]
+    assert shared == {(ARM10_INDEPENDENT_SEEDS2_3, 2, 1), ("arm10_easy_seeds2_4", 2, 1), ("arm10_easy_seed1", 1, 2)}
+    assert _dsaa_iteration([ARM10_INDEPENDENT_SEEDS2_3], 2, 1)["edges"] == "0"
+    assert "Seed 2's iteration 1 has the fingerprint of another seed's" in text
+    collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
+    assert (f"nearly collapsed in {collapsed['fixed']} of seeds 2 and 3's 20 fixed-seeding iterations, against "
+            f"{collapsed['earlier']} of 20 with the earlier seeding") in text
+    assert [len(fixed[s]["rewarded"]) for s in seeds] == [3, 3] and not earlier[2]["rewarded"]
+    assert len(earlier[3]["rewarded"]) == 1 and "both seeds reached the reward, in 3 episodes each" in text
+    means = [f"{np.mean(runs[s]['returns']):.2f}" for runs in (fixed, earlier) for s in seeds]
+    assert f"was {means[0]} and {means[1]} (seeds 2 and 3) against {means[2]} and {means[3]}" in text
+    episodes = _committed_episodes(ARM10_INDEPENDENT_SEEDS2_3)
+    assert [_final_rewarded_streak([r for r in episodes if int(r["seed"]) == s]) for s in seeds] == [0, 0]
+
+    solved = {}
+    for pool, over in (("arm10_easy_independent_and_random", "Over seeds 0 to 3, 8 and 9 with the fixed seeding"),
+                       ("arm10_easy_offset_seeds0_3_8_9_and_random", "With the earlier seeding, over the same seeds")):
+        solved[pool], _ = _pooled_arm10(text, pool, len(ARM10_RERUN_SEEDS), over, beta=25)
+    p_fixed, p_earlier = (_committed_improvements(pool)["soft_q"] for pool in solved)
+    reruns = {**_dsaa_by_seed(ARM10_INDEPENDENT_SEEDS0_1), **fixed, **_dsaa_by_seed(ARM10_INDEPENDENT_SEEDS8_9)}
+    assert sorted(reruns) == ARM10_RERUN_SEEDS
+    assert sum(bool(run["rewarded"]) for run in reruns.values()) == solved["arm10_easy_independent_and_random"]["dsaa"]
+    assert f"fixed seeding does better against soft Q (P = {p_fixed} against {p_earlier}) and random" in text
+    assert all(float(committed_rows(pool, "mean_return")["dsaa"]["ci_low"]) == 0 for pool in solved)
+    assert (f"over the six seeds of beta 25 rerun (0 to 3, 8 and 9), P(DSAA better than soft Q) = {p_fixed} with "
+            f"the fix, {p_earlier} before | fixed;") in text  # the summary's row 6d
+    assert (f"the fix reached the reward on {solved['arm10_easy_independent_and_random']['dsaa']} and the earlier "
+            f"seeding on {solved['arm10_easy_offset_seeds0_3_8_9_and_random']['dsaa']}, with P(DSAA better than "
+            f"soft Q) = {p_fixed} against {p_earlier}") in text  # the discussion
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"Over those six seeds P(DSAA better) = {p_fixed} against soft Q with the fix and {p_earlier} with the "
+            "earlier seeding, and DSAA's IQM interval still reaches 0 under both") in readme
+
+
+def test_the_episodes_rewarded_without_ending_in_success_are_the_two_the_report_names():
+    """Section 6: a rewarded episode, in the report's tables, ends with the ball below the line; the report
+    names every committed arm episode that earned a reward without it, and the leaderboards count those
+    runs as rewarded (eval.leaderboard counts from the returns)."""
+    text = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    odd = sorted((path.parent.name, row["seed"], row["episode"], row["episode_return"])
+                 for path in (ROOT / "docs" / "results").glob("*/per_episode.csv")
+                 for row in _committed_episodes(path.parent.name)
+                 if float(row["episode_return"]) > 0 and row["success"] != "True")
+    assert odd == [(ARM10_BETA2_WALK, "2", "13", "37.0"), (ARM10_INDEPENDENT_SEEDS2_3, "3", "20", "1724.0")]
+    assert ("Seed 3's 20th episode earned a return of 1,724 but ended with the ball above the line again" in text
+            and "only it and one of the walk ablation's (seed 2's 13th, return 37) earned a reward" in text)
