@@ -241,8 +241,25 @@ class DSAARewardAgent(DSAA):
         self._reward_options()
         return result
 
+    def save(self, directory) -> None:
+        """DSAA's checkpoint, and smdp.json: the SMDP values and the visit counts, which pretraining starts
+        from the data's abstract states and the lazy walk reads (the options' replay buffer is not saved)."""
+        super().save(directory)
+        (Path(directory) / "smdp.json").write_text(json.dumps({"q": self.q.tolist(), "visits": self.visits.tolist()}))
+
     def load(self, directory) -> None:
+        """Restores what `save` wrote; a missing, corrupt or mismatched file raises ValueError."""
+        path = Path(directory) / "smdp.json"
+        try:
+            values = json.loads(path.read_text())
+            q, visits = np.array(values["q"], dtype=np.float64), np.array(values["visits"], dtype=np.int64)
+        except (OSError, KeyError, TypeError, ValueError) as error:
+            raise ValueError(f"DSAA checkpoint in {directory} has no reward agent's {path.name}: {error}") from error
+        if q.shape != self.q.shape or visits.shape != self.visits.shape:
+            raise ValueError(f"DSAA checkpoint in {directory} does not match this agent: SMDP values of shape "
+                             f"{q.shape} and visits of {visits.shape}, expected {self.q.shape} and {self.visits.shape}")
         super().load(directory)
+        self.q, self.visits = q, visits
         self._reward_options()
 
     def _reward_options(self) -> None:

@@ -313,6 +313,32 @@ def test_iterative_dsaa_explores_with_its_options():
         iterative_dsaa("arm2d_easy", n_iterations=2, steps_per_iteration=1500, config=config, seed=0, seeding="offst")
 
 
+def test_reward_agent_checkpoint_keeps_its_smdp_values_and_visit_counts(tmp_path):
+    from agents.dsaa import DSAARewardAgent
+
+    data = collect("arm2d_easy", "uniform", n_steps=300, seed=0)
+    n_actions = int(suite.make("arm2d_easy").action_space.n)
+    config = DSAAConfig.for_task("arm2d_easy")
+    config = replace(config, abstraction=replace(config.abstraction, n_updates=20),
+                     options=replace(config.options, n_updates=5))
+    agent = DSAARewardAgent(data.obs_space, n_actions, config, seed=0)
+    agent.pretrain(data)
+    agent.q[0, 1] = 2.5  # as if learned online
+    agent.save(tmp_path)
+    restored = DSAARewardAgent(data.obs_space, n_actions, config, seed=0)
+    restored.load(tmp_path)
+    np.testing.assert_array_equal(restored.q, agent.q)
+    np.testing.assert_array_equal(restored.visits, agent.visits)  # the data's abstract states, counted
+    assert restored.visits.sum() == len(data) and restored.options.config.rewarded
+    (tmp_path / "smdp.json").unlink()  # a goal agent's checkpoint has none
+    with pytest.raises(ValueError, match="has no reward agent's smdp.json"):
+        DSAARewardAgent(data.obs_space, n_actions, config, seed=0).load(tmp_path)
+    agent.save(tmp_path)
+    wider = replace(config, abstraction=replace(config.abstraction, n_states=config.abstraction.n_states + 1))
+    with pytest.raises(ValueError, match="SMDP values of shape"):
+        DSAARewardAgent(data.obs_space, n_actions, wider, seed=0).load(tmp_path)
+
+
 @pytest.mark.slow
 def test_agent_checkpoint_round_trip(agent, tmp_path, grid_cells):
     _, obs, _ = grid_cells
