@@ -1796,9 +1796,10 @@ def test_the_fixed_seeding_on_seeds_2_and_3_and_the_six_seed_pools_match_the_com
     assert (f"(data balance {float(after[3]['balance']):.4f} against the committed {float(before[3]['balance']):.4f}, "
             f"{after[3]['edges']} edges against {before[3]['edges']})") in text
     # seed 2's one shared iteration: iteration 1's data, the earlier seeding's, which copied seed 1's iteration 2
-    shared = _runs_by_fingerprint()[_iteration_fingerprint(_dsaa_iteration([ARM10_INDEPENDENT_SEEDS2_3], 2, 1))]
+    second = _dsaa_iteration([ARM10_INDEPENDENT_SEEDS2_3], 2, 1)
+    shared = _runs_by_fingerprint()[_iteration_fingerprint(second)]
     assert shared == {(ARM10_INDEPENDENT_SEEDS2_3, 2, 1), ("arm10_easy_seeds2_4", 2, 1), ("arm10_easy_seed1", 1, 2)}
-    assert _dsaa_iteration([ARM10_INDEPENDENT_SEEDS2_3], 2, 1)["edges"] == "0"
+    assert second["edges"] == "0"
     assert "Seed 2's iteration 1 has the fingerprint of another seed's" in text
     collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
     assert (f"nearly collapsed in {collapsed['fixed']} of seeds 2 and 3's 20 fixed-seeding iterations, against "
@@ -1835,10 +1836,8 @@ def test_the_episodes_rewarded_without_ending_in_success_are_the_two_the_report_
     names every committed arm episode that earned a reward without it, and the leaderboards count those
     runs as rewarded (eval.leaderboard counts from the returns)."""
     text = " ".join((ROOT / "docs" / "results.md").read_text().split())
-    odd = sorted((path.parent.name, row["seed"], row["episode"], row["episode_return"])
-                 for path in (ROOT / "docs" / "results").glob("*/per_episode.csv")
-                 for row in _committed_episodes(path.parent.name)
-                 if float(row["episode_return"]) > 0 and row["success"] != "True")
+    odd = sorted((step, seed, row["episode"], row["episode_return"]) for (step, _, seed), rows in _arm_runs().items()
+                 for row in rows if float(row["episode_return"]) > 0 and row["success"] != "True")
     assert odd == [(ARM10_BETA2_WALK, "2", "13", "37.0"), (ARM10_INDEPENDENT_SEEDS2_3, "3", "20", "1724.0")]
     assert ("Seed 3's 20th episode earned a return of 1,724 but ended with the ball above the line again" in text
             and "only it and one of the walk ablation's (seed 2's 13th, return 37) earned a reward" in text)
