@@ -2,6 +2,8 @@
 
 Pretraining (reward-free, `DSAA.pretrain`): train M(phi, psi) on the dataset, build the abstract graph
 from the dataset's abstract transitions, train the options off-policy on the same transitions.
+`DSAA.from_pretrained` copies one agent's pretraining into an agent of the other kind (goal reaching
+or reward maximization) without training again.
 
 Goal reaching (`DSAAGoalAgent.solve`: a start and a goal, episode after episode, learning throughout):
 - the goal's abstract state is phi(goal_obs), from the observation the env reports for the goal;
@@ -12,7 +14,7 @@ Goal reaching (`DSAAGoalAgent.solve`: a start and a goal, episode after episode,
   from the sparse task reward (leaving the abstract state ends its sub-episode without reward);
 - with no path to the goal's abstract state, a uniformly random primitive action.
 
-Reward maximization (`DSAARewardAgent.run`): SMDP Q-learning over (abstract state, abstract action),
+Reward maximization (`DSAARewardAgent.solve`): SMDP Q-learning over (abstract state, abstract action),
 where an abstract action is an option to a neighbour on the graph or the self-loop (explore inside the
 abstract state with random actions); it acts greedily on its Q-values, and by the authors' lazy random
 walk (stay 25%, least-visited neighbour 25%, random neighbour 50%) with probability epsilon and wherever
@@ -26,6 +28,7 @@ visited abstract states, collect the next dataset, retrain abstraction, graph an
 
 from __future__ import annotations
 
+import copy
 import json
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
@@ -118,8 +121,33 @@ class DSAA(Method):
         self.options.add(dataset.obs, dataset.actions, dataset.next_obs, states, next_states,
                          np.zeros(len(dataset), np.float32), dataset.terminated)
         option_losses = self.options.train()
+        self._pretrained(states)
         return {"abstraction_seconds": result.seconds, "abstraction_history": result.history,
                 "option_loss": option_losses[-1], "edges": self.graph.edges(), "states": states}
+
+    def _pretrained(self, states: np.ndarray) -> None:
+        """What a kind of agent adds once pretraining is done; `states` are the data's abstract states."""
+
+    @classmethod
+    def from_pretrained(cls, agent: DSAA) -> DSAA:
+        """A new agent of this class on a copy of `agent`'s pretraining, with nothing trained again.
+
+        One reward-free pretraining can so serve both settings, goal reaching and reward maximization.
+        The copy is of the abstraction, graph and options as they are now: taken before `agent` solves
+        anything, it is the agent that `cls(...).pretrain(agent.dataset)` builds; taken after, it keeps
+        the outcomes that solving recorded on the graph and what it drew from the options' random streams.
+        """
+        if agent.abstraction is None or agent.dataset is None:
+            why = "was never pretrained" if agent.abstraction is None else (
+                "has no dataset (a checkpoint keeps none: load it into an agent of the class you need)")
+            raise ValueError(f"from_pretrained needs an agent that pretrain(dataset) trained; this "
+                             f"{type(agent).__name__} {why}")
+        new = cls(agent.obs_space, agent.n_actions, agent.config, agent.seed)
+        new.abstraction, new.graph, new.options = copy.deepcopy((agent.abstraction, agent.graph, agent.options))
+        new.options.config = agent.config.options  # not the reward agent's rewarded copy: _pretrained sets that
+        new.dataset = agent.dataset  # read only, so shared
+        new._pretrained(new.abstraction.assign(agent.dataset.obs))
+        return new
 
     def assign(self, obs) -> int:
         return int(self.abstraction.assign(obs))
@@ -235,11 +263,9 @@ class DSAARewardAgent(DSAA):
         self.q = np.zeros((n, n))  # Q[s, t]: abstract action "go to t" (t == s: explore inside s)
         self.visits = np.zeros(n, dtype=np.int64)
 
-    def pretrain(self, dataset) -> dict:
-        result = super().pretrain(dataset)
-        self.visits += np.bincount(result["states"], minlength=len(self.visits))
+    def _pretrained(self, states: np.ndarray) -> None:
+        self.visits += np.bincount(states, minlength=len(self.visits))
         self._reward_options()
-        return result
 
     def save(self, directory) -> None:
         """DSAA's checkpoint, and smdp.json: the SMDP values and the visit counts, which pretraining starts

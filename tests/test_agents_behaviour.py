@@ -120,12 +120,18 @@ def test_a_centred_cnn_subtracts_the_data_mean_image_and_keeps_it_in_its_checkpo
 
 
 @pytest.fixture(scope="module")
-def agent(uniform_data):
+def pretrained(uniform_data):
+    """DSAA pretrained once for the module; solving changes an agent, so tests take copies (from_pretrained)."""
     config = DSAAConfig.for_task("fourrooms_grid")
     config = replace(config, abstraction=replace(config.abstraction, **SMALL))
     agent = DSAAGoalAgent(uniform_data.obs_space, 4, config, seed=0)
     agent.pretrain(uniform_data)
     return agent
+
+
+@pytest.fixture(scope="module")
+def agent(pretrained):
+    return DSAAGoalAgent.from_pretrained(pretrained)
 
 
 @pytest.mark.slow
@@ -272,13 +278,10 @@ def test_abstraction_cli_on_an_arm(tmp_path):
 
 
 @pytest.mark.slow
-def test_reward_maximization_learns_to_reach_the_reward(uniform_data):
+def test_reward_maximization_learns_to_reach_the_reward(pretrained):
     from agents.dsaa import DSAARewardAgent
 
-    config = DSAAConfig.for_task("fourrooms_grid")
-    config = replace(config, abstraction=replace(config.abstraction, **SMALL))
-    agent = DSAARewardAgent(uniform_data.obs_space, 4, config, seed=0)
-    agent.pretrain(uniform_data)
+    agent = DSAARewardAgent.from_pretrained(pretrained)  # the agent that its own pretraining would build
     env = suite.make("fourrooms_grid")
     task = {"start": (2, 2), "goal": (15, 15)}  # two rooms away
     records = agent.solve(env, n_episodes=15, reset_options=task, seed=0)
@@ -313,14 +316,20 @@ def test_iterative_dsaa_explores_with_its_options():
         iterative_dsaa("arm2d_easy", n_iterations=2, steps_per_iteration=1500, config=config, seed=0, seeding="offst")
 
 
-def test_reward_agent_checkpoint_keeps_its_smdp_values_and_visit_counts(tmp_path):
-    from agents.dsaa import DSAARewardAgent
-
+def _tiny_arm_setup():
+    """Data, action count and a DSAA config on arm2d_easy small enough for a unit test."""
     data = collect("arm2d_easy", "uniform", n_steps=300, seed=0)
     n_actions = int(suite.make("arm2d_easy").action_space.n)
     config = DSAAConfig.for_task("arm2d_easy")
     config = replace(config, abstraction=replace(config.abstraction, n_updates=20),
-                     options=replace(config.options, n_updates=5))
+                     options=replace(config.options, n_updates=5, soft_q=replace(config.options.soft_q, batch_size=32)))
+    return data, n_actions, config
+
+
+def test_reward_agent_checkpoint_keeps_its_smdp_values_and_visit_counts(tmp_path):
+    from agents.dsaa import DSAARewardAgent
+
+    data, n_actions, config = _tiny_arm_setup()
     agent = DSAARewardAgent(data.obs_space, n_actions, config, seed=0)
     agent.pretrain(data)
     agent.q[0, 1] = 2.5  # as if learned online
@@ -337,6 +346,36 @@ def test_reward_agent_checkpoint_keeps_its_smdp_values_and_visit_counts(tmp_path
     wider = replace(config, abstraction=replace(config.abstraction, n_states=config.abstraction.n_states + 1))
     with pytest.raises(ValueError, match="SMDP values of shape"):
         DSAARewardAgent(data.obs_space, n_actions, wider, seed=0).load(tmp_path)
+
+
+def test_an_agent_from_another_kinds_pretraining_is_the_agent_its_own_pretraining_builds(tmp_path):
+    from agents.dsaa import DSAA, DSAARewardAgent
+
+    data, n_actions, config = _tiny_arm_setup()
+    goal = DSAAGoalAgent(data.obs_space, n_actions, config, seed=3)
+    goal.pretrain(data)
+    pretrained = DSAARewardAgent(data.obs_space, n_actions, config, seed=3)
+    pretrained.pretrain(data)
+    copied = DSAARewardAgent.from_pretrained(goal)
+    np.testing.assert_array_equal(copied.visits, pretrained.visits)
+    assert copied.options.config.rewarded and not goal.options.config.rewarded  # the source is left as it was
+    before = {k: v.clone() for k, v in goal.options.net.state_dict().items()}
+    env = suite.make("arm2d_easy", max_episode_steps=100)
+    solved = [[vars(r) for r in agent.solve(env, 2, None, seed=0)] for agent in (copied, pretrained)]
+    assert solved[0] == solved[1]  # the same networks, graph and random streams: the same episodes
+    assert copied.options.updates > config.options.n_updates  # it learned online, on its own networks:
+    for name, weights in goal.options.net.state_dict().items():
+        torch.testing.assert_close(weights, before[name], rtol=0, atol=0, msg=name)
+    back = DSAAGoalAgent.from_pretrained(copied)  # a copy of a reward agent that has solved: as it is now
+    assert not back.options.config.rewarded and back.graph.to_json() == copied.graph.to_json()
+
+    with pytest.raises(ValueError, match="this DSAAGoalAgent was never pretrained"):
+        DSAA.from_pretrained(DSAAGoalAgent(data.obs_space, n_actions, config, seed=0))
+    goal.save(tmp_path)
+    loaded = DSAAGoalAgent(data.obs_space, n_actions, config, seed=0)
+    loaded.load(tmp_path)
+    with pytest.raises(ValueError, match="has no dataset"):
+        DSAARewardAgent.from_pretrained(loaded)
 
 
 @pytest.mark.slow
