@@ -15,7 +15,8 @@ def test_sb3_check_env(task, obs_type):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("task_name, steps", [("fourrooms_grid", 3000), ("arm2d_easy", 3000)])
-def test_sb3_dqn_runs(task_name, steps):
+def test_sb3_dqn_runs(task_name, steps, monkeypatch, tmp_path):
+    monkeypatch.setenv("SB3_LOGDIR", str(tmp_path))  # SB3 makes its log folder even when it logs nothing
     env = suite.make(task_name, max_episode_steps=500)
     model = DQN("MlpPolicy", env, learning_starts=500, buffer_size=5000, seed=0, device="cpu")
     model.learn(total_timesteps=steps)
