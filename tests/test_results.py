@@ -1437,13 +1437,14 @@ ARM2D_HARD_WALK = ("arm2d_hard_walk_seeds0_1", "arm2d_hard_walk_seed7")  # seeds
 ARM10_INDEPENDENT_SEEDS8_9 = "arm10_easy_independent_seeds8_9"  # beta 25 with the fixed seeding (2026-12-17)
 ARM10_INDEPENDENT_SEEDS0_1 = "arm10_easy_independent_seeds0_1"
 ARM10_INDEPENDENT_SEEDS2_3 = "arm10_easy_independent_seeds2_3"
+ARM10_INDEPENDENT_SEEDS4_5 = "arm10_easy_independent_seeds4_5"
 ARM10_BETA2_INDEPENDENT_SEEDS8_9 = "arm10_easy_beta2_independent_seeds8_9"  # beta 2 with the fixed seeding
 ARM10_FIXED_SEEDING = (ARM10_INDEPENDENT_SEEDS8_9, ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
-                       ARM10_BETA2_INDEPENDENT_SEEDS8_9)
-ARM10_BASELINES_0_3_8_9 = ("arm10_easy_beta2:soft_q", "arm10_easy_beta2_seeds3_4:soft_q",
-                           f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
-                           ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's seeds, pooled with --seeds 0 1 2 3 8 9
-ARM10_RERUN_SEEDS = [0, 1, 2, 3, 8, 9]  # beta 25's seeds rerun with the fixed seeding
+                       ARM10_INDEPENDENT_SEEDS4_5, ARM10_BETA2_INDEPENDENT_SEEDS8_9)
+ARM10_RERUN_BASELINES = ("arm10_easy_beta2:soft_q", "arm10_easy_beta2_seeds3_4:soft_q",
+                         f"{ARM10_BETA2_SEEDS5_7}:soft_q", f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
+                         ARM10_RANDOM_SEEDS5_7, ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's, on the reruns' seeds
+ARM10_RERUN_SEEDS = [0, 1, 2, 3, 4, 5, 8, 9]  # beta 25's seeds rerun with the fixed seeding
 
 
 def _cells_of_both_seedings(earlier: dict, fixed: dict) -> list[str]:
@@ -1559,7 +1560,7 @@ def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
                                        if int(r["seed"]) == s]) for s in seeds]
     assert streaks == [0, 1] and "and seed 9's last episode is rewarded" in text
     assert (f"and DSAA with beta 2 still reaches it on both ({episodes['fixed']} of 40 episodes; "
-            f"{episodes['earlier']} of 40 before); over the six seeds") in text  # the summary's row 6d
+            f"{episodes['earlier']} of 40 before); over the eight seeds") in text  # the summary's row 6d
     assert (f"seeds 8 and 9 of DSAA with beta 2, rerun, reached the reward on 2 of 2 again ({episodes['fixed']} of 40 "
             "episodes; section 6)") in text  # the discussion
     readme = " ".join((ROOT / "README.md").read_text().split())
@@ -1718,13 +1719,15 @@ def _assert_pool_rebuilds(pool: str, sources, seeds: list[int], tmp_path) -> Non
 
 @pytest.mark.parametrize("pool, sources", [
     ("arm10_easy_independent_and_random", (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
-                                           ARM10_INDEPENDENT_SEEDS8_9, *ARM10_BASELINES_0_3_8_9)),
-    ("arm10_easy_offset_seeds0_3_8_9_and_random", ("arm10_easy:dsaa", "arm10_easy_seed1", "arm10_easy_seeds2_4",
-                                                   ARM10_BETA25_SEEDS8_9, *ARM10_BASELINES_0_3_8_9))])
-def test_the_six_seed_pools_of_both_seedings_are_the_pools_reproduce_sh_names(pool, sources, tmp_path):
-    """The fixed and the earlier seeding's DSAA on seeds 0 to 3, 8 and 9, each against soft Q and random on
-    those seeds (`--seeds 0 1 2 3 8 9` keeps them of random's seeds 0-4, soft Q's 0-2 and 3-4, and the
-    earlier seeding's DSAA seeds 2-4)."""
+                                           ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS8_9,
+                                           *ARM10_RERUN_BASELINES)),
+    ("arm10_easy_offset_seeds0_5_8_9_and_random", ("arm10_easy:dsaa", "arm10_easy_seed1", "arm10_easy_seeds2_4",
+                                                   ARM10_BETA25_SEEDS5_7, ARM10_BETA25_SEEDS8_9,
+                                                   *ARM10_RERUN_BASELINES))])
+def test_the_eight_seed_pools_of_both_seedings_are_the_pools_reproduce_sh_names(pool, sources, tmp_path):
+    """The fixed and the earlier seeding's DSAA on seeds 0 to 5, 8 and 9, each against soft Q and random on
+    those seeds (`--seeds 0 1 2 3 4 5 8 9` keeps them of random's seeds 0-4 and 5-7, soft Q's 3-4 and 5-7, and
+    the earlier seeding's DSAA seeds 5-7)."""
     _assert_pool_rebuilds(pool, sources, ARM10_RERUN_SEEDS, tmp_path)
 
 
@@ -1733,7 +1736,7 @@ def test_the_six_seed_pools_of_both_seedings_are_the_pools_reproduce_sh_names(po
                                   ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7, ARM10_BETA2_SEEDS8_9,
                                   ARM10_RANDOM_SEEDS8_9, ARM10_BETA2_WALK, ARM10_BETA25_SEEDS5_7,
                                   ARM10_BETA25_SEEDS8_9, *ARM2D_HARD_WALK, ARM10_INDEPENDENT_SEEDS8_9,
-                                  ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
+                                  ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3, ARM10_INDEPENDENT_SEEDS4_5,
                                   ARM10_BETA2_INDEPENDENT_SEEDS8_9])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
@@ -1780,10 +1783,9 @@ def test_the_fixed_seeding_on_seeds_0_and_1_matches_the_committed_runs():
     assert "On seeds 0 and 1 neither seeding reached it" in readme
 
 
-def test_the_fixed_seeding_on_seeds_2_and_3_and_the_six_seed_pools_match_the_committed_runs():
+def test_the_fixed_seeding_on_seeds_2_and_3_matches_the_committed_runs():
     """Section 6's seeds 2 and 3 with the fixed seeding (their committed runs came from the 2026-12-16
-    machine), and the pools of the six seeds rerun under each seeding against soft Q and random, read off
-    the committed CSVs (and the summary's, the discussion's and the README's sentences)."""
+    machine), read off the committed CSVs."""
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     seeds = [2, 3]
@@ -1811,24 +1813,69 @@ def test_the_fixed_seeding_on_seeds_2_and_3_and_the_six_seed_pools_match_the_com
     episodes = _committed_episodes(ARM10_INDEPENDENT_SEEDS2_3)
     assert [_final_rewarded_streak([r for r in episodes if int(r["seed"]) == s]) for s in seeds] == [0, 0]
 
+
+def test_the_fixed_seeding_on_seeds_4_and_5_and_the_eight_seed_pools_match_the_committed_runs():
+    """Section 6's seeds 4 and 5 with the fixed seeding (their committed runs came from other machines), and
+    the pools of the eight seeds rerun under each seeding against soft Q and random, read off the committed
+    CSVs (and the summary's, the discussion's and the README's sentences)."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    seeds = [4, 5]
+    earlier, fixed = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS4_5, seeds, report)
+    before, after = ({s: _dsaa_iteration(steps, s) for s in seeds} for steps in (ARM10_BETA25_ALL,
+                                                                                 [ARM10_INDEPENDENT_SEEDS4_5]))
+    assert all(_same_data(before[s], after[s]) for s in seeds)
+    assert not any(_iteration_fingerprint(before[s]) == _iteration_fingerprint(after[s]) for s in seeds)
+    first = [f"data balance {float(after[s]['balance']):.4f} against the committed {float(before[s]['balance']):.4f}"
+             for s in seeds]
+    assert f"(seed 4: {first[0]}, {after[4]['edges']} edges against {before[4]['edges']}; seed 5: 0.0086" in text
+    assert first[1] == "data balance 0.0086 against the committed 0.0000" and after[5]["edges"] == before[5]["edges"]
+    assert "No iteration of these runs repeats another seed's." in text
+    collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
+    assert (f"nearly collapsed in {collapsed['fixed']} of seeds 4 and 5's 20 fixed-seeding iterations, against "
+            f"{collapsed['earlier']} of 20 with the earlier seeding") in text
+    assert all(run[s]["edges"][-1] == 0 for run in (earlier, fixed) for s in seeds)
+    assert not any(fixed[s]["rewarded"] for s in seeds) and all(len(earlier[s]["rewarded"]) == 1 for s in seeds)
+    assert all(earlier[s]["options"] == 0 for s in seeds)  # "by the self-loop's random actions (no option ran)"
+    means = [f"{np.mean(runs[s]['returns']):.2f}" for runs in (earlier, fixed) for s in seeds]
+    assert (f"for a mean return per episode of {means[0]} and {means[1]} (seeds 4 and 5) against {means[2]} and "
+            f"{means[3]}") in text
+
     solved = {}
-    for pool, over in (("arm10_easy_independent_and_random", "Over seeds 0 to 3, 8 and 9 with the fixed seeding"),
-                       ("arm10_easy_offset_seeds0_3_8_9_and_random", "With the earlier seeding, over the same seeds")):
+    for pool, over in (("arm10_easy_independent_and_random", "Over seeds 0 to 5, 8 and 9 with the fixed seeding"),
+                       ("arm10_easy_offset_seeds0_5_8_9_and_random", "With the earlier seeding, over the same seeds")):
         solved[pool], _ = _pooled_arm10(text, pool, len(ARM10_RERUN_SEEDS), over, beta=25)
     p_fixed, p_earlier = (_committed_improvements(pool)["soft_q"] for pool in solved)
-    reruns = {**_dsaa_by_seed(ARM10_INDEPENDENT_SEEDS0_1), **fixed, **_dsaa_by_seed(ARM10_INDEPENDENT_SEEDS8_9)}
+    reruns = {seed: run for step in (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
+                                     ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS8_9)
+              for seed, run in _dsaa_by_seed(step).items()}
     assert sorted(reruns) == ARM10_RERUN_SEEDS
     assert sum(bool(run["rewarded"]) for run in reruns.values()) == solved["arm10_easy_independent_and_random"]["dsaa"]
-    assert f"fixed seeding does better against soft Q (P = {p_fixed} against {p_earlier}) and random" in text
+    from eval.metrics import probability_of_improvement
+
+    soft_q = {}  # the six seeds rerun before these two, against soft Q: the sentence that quotes them
+    for step in (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7, ARM10_BETA2_SEEDS8_9):
+        for row in _committed_episodes(step):
+            if row["method"] == "soft_q":
+                soft_q.setdefault(int(row["seed"]), []).append(float(row["episode_return"]))
+    six = [s for s in ARM10_RERUN_SEEDS if s not in seeds]
+    p_six = [probability_of_improvement([np.mean(runs[s]["returns"]) for s in six], [np.mean(soft_q[s]) for s in six],
+                                        lower_is_better=False) for runs in (reruns, earlier)]
+    assert (f"On six of these seeds (0 to 3, 8 and 9) the fixed seeding had done better against soft Q (P = "
+            f"{p_six[0]:.2f} against {p_six[1]:.2f}); with seeds 4 and 5") in text
+    assert all(soft_q[s] for s in seeds) and all(any(r > 0 for r in soft_q[s]) for s in seeds)  # soft Q reached it
+    assert f"the two are level against soft Q (P = {p_fixed} against {p_earlier})" in text
     assert all(float(committed_rows(pool, "mean_return")["dsaa"]["ci_low"]) == 0 for pool in solved)
-    assert (f"over the six seeds of beta 25 rerun (0 to 3, 8 and 9), P(DSAA better than soft Q) = {p_fixed} with "
+    assert (f"over the eight seeds of beta 25 rerun (0 to 5, 8 and 9), P(DSAA better than soft Q) = {p_fixed} with "
             f"the fix, {p_earlier} before | fixed;") in text  # the summary's row 6d
     assert (f"the fix reached the reward on {solved['arm10_easy_independent_and_random']['dsaa']} and the earlier "
-            f"seeding on {solved['arm10_easy_offset_seeds0_3_8_9_and_random']['dsaa']}, with P(DSAA better than "
+            f"seeding on {solved['arm10_easy_offset_seeds0_5_8_9_and_random']['dsaa']}, with P(DSAA better than "
             f"soft Q) = {p_fixed} against {p_earlier}") in text  # the discussion
     readme = " ".join((ROOT / "README.md").read_text().split())
-    assert (f"Over those six seeds P(DSAA better) = {p_fixed} against soft Q with the fix and {p_earlier} with the "
+    assert "on seeds 4 and 5 the fix reached it on neither, the earlier seeding once on each, by random" in readme
+    assert (f"Over those eight seeds P(DSAA better) = {p_fixed} against soft Q with the fix and {p_earlier} with the "
             "earlier seeding, and DSAA's IQM interval still reaches 0 under both") in readme
+
 
 
 def test_the_episodes_rewarded_without_ending_in_success_are_the_two_the_report_names():
