@@ -374,6 +374,12 @@ arm10_easy_independent_seeds4_5() {
   export_leaderboard arm10_easy_independent_seeds4_5
   arm10_easy_independent_pools
 }
+# The same on seeds 6 and 7: against the committed seeds 6 and 7 of arm10_easy_seeds5_7 (the earlier seeding)
+arm10_easy_independent_seeds6_7() {
+  python -m eval.run --task arm10_easy --preset paper --first-seed 6 --seeds 2 --methods dsaa \
+    --out $RUNS/arm10_easy_independent_seeds6_7 --workers "$WORKERS" --no-video
+  export_leaderboard arm10_easy_independent_seeds6_7
+}
 # The same on seeds 0 and 1 (committed with the earlier seeding on other CPUs: not a paired comparison)
 arm10_easy_independent_seeds0_1() {
   python -m eval.run --task arm10_easy --preset paper --first-seed 0 --seeds 2 --methods dsaa \
@@ -414,7 +420,8 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm10_easy_beta2_seeds8_9 arm10_easy_beta2_seeds0_9 arm10_easy_beta2_walk
        arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7 arm10_easy_seeds8_9 arm10_easy_seeds0_9
        arm2d_hard_walk arm10_easy_independent_seeds8_9 arm10_easy_independent_seeds0_1 arm10_easy_independent_seeds2_3
-       arm10_easy_independent_seeds4_5 arm10_easy_beta2_independent_seeds8_9
+       arm10_easy_independent_seeds4_5 arm10_easy_independent_seeds6_7
+       arm10_easy_beta2_independent_seeds8_9
        arm10_easy_independent_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
