@@ -372,13 +372,13 @@ arm10_easy_independent_seeds4_5() {
   python -m eval.run --task arm10_easy --preset paper --first-seed 4 --seeds 2 --methods dsaa \
     --out $RUNS/arm10_easy_independent_seeds4_5 --workers "$WORKERS" --no-video
   export_leaderboard arm10_easy_independent_seeds4_5
-  arm10_easy_independent_pools
 }
 # The same on seeds 6 and 7: against the committed seeds 6 and 7 of arm10_easy_seeds5_7 (the earlier seeding)
 arm10_easy_independent_seeds6_7() {
   python -m eval.run --task arm10_easy --preset paper --first-seed 6 --seeds 2 --methods dsaa \
     --out $RUNS/arm10_easy_independent_seeds6_7 --workers "$WORKERS" --no-video
   export_leaderboard arm10_easy_independent_seeds6_7
+  arm10_easy_independent_pools
 }
 # The same on seeds 0 and 1 (committed with the earlier seeding on other CPUs: not a paired comparison)
 arm10_easy_independent_seeds0_1() {
@@ -394,22 +394,15 @@ arm10_easy_beta2_independent_seeds8_9() {
     --set dsaa.abstraction.beta=2 --out $RUNS/arm10_easy_beta2_independent_seeds8_9 --workers "$WORKERS" --no-video
   export_leaderboard arm10_easy_beta2_independent_seeds8_9
 }
-# Those eight seeds (0-5, 8 and 9) against soft Q and random on the same seeds, and the earlier seeding's runs of
-# the same seeds against the same baselines (seconds, from the committed exports)
+# The paper's ten seeds with the fixed seeding against soft Q and random (seconds, from the committed exports);
+# the earlier seeding's pool of the same seeds and baselines is arm10_easy_seeds0_9 above
 arm10_easy_independent_pools() {
   pool_exports arm10_easy_independent_and_random docs/results/arm10_easy_independent_seeds0_1 \
     docs/results/arm10_easy_independent_seeds2_3 docs/results/arm10_easy_independent_seeds4_5 \
-    docs/results/arm10_easy_independent_seeds8_9 \
+    docs/results/arm10_easy_independent_seeds6_7 docs/results/arm10_easy_independent_seeds8_9 \
     docs/results/arm10_easy_beta2:soft_q docs/results/arm10_easy_beta2_seeds3_4:soft_q \
     docs/results/arm10_easy_beta2_seeds5_7:soft_q docs/results/arm10_easy_beta2_seeds8_9:soft_q \
-    docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds5_7 docs/results/arm10_easy_random_seeds8_9 \
-    --seeds 0 1 2 3 4 5 8 9
-  pool_exports arm10_easy_offset_seeds0_5_8_9_and_random docs/results/arm10_easy:dsaa docs/results/arm10_easy_seed1 \
-    docs/results/arm10_easy_seeds2_4 docs/results/arm10_easy_seeds5_7 docs/results/arm10_easy_seeds8_9 \
-    docs/results/arm10_easy_beta2:soft_q docs/results/arm10_easy_beta2_seeds3_4:soft_q \
-    docs/results/arm10_easy_beta2_seeds5_7:soft_q docs/results/arm10_easy_beta2_seeds8_9:soft_q \
-    docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds5_7 docs/results/arm10_easy_random_seeds8_9 \
-    --seeds 0 1 2 3 4 5 8 9
+    docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds5_7 docs/results/arm10_easy_random_seeds8_9
 }
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from agents.abstraction import abstraction_metrics, room_purity
+from agents.dsaa import iteration_seeds
 from eval import abstraction_sweep
 from eval.sr_distance import (
     cell_successor_representation,
@@ -1438,13 +1439,14 @@ ARM10_INDEPENDENT_SEEDS8_9 = "arm10_easy_independent_seeds8_9"  # beta 25 with t
 ARM10_INDEPENDENT_SEEDS0_1 = "arm10_easy_independent_seeds0_1"
 ARM10_INDEPENDENT_SEEDS2_3 = "arm10_easy_independent_seeds2_3"
 ARM10_INDEPENDENT_SEEDS4_5 = "arm10_easy_independent_seeds4_5"
+ARM10_INDEPENDENT_SEEDS6_7 = "arm10_easy_independent_seeds6_7"
 ARM10_BETA2_INDEPENDENT_SEEDS8_9 = "arm10_easy_beta2_independent_seeds8_9"  # beta 2 with the fixed seeding
 ARM10_FIXED_SEEDING = (ARM10_INDEPENDENT_SEEDS8_9, ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
-                       ARM10_INDEPENDENT_SEEDS4_5, ARM10_BETA2_INDEPENDENT_SEEDS8_9)
+                       ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9)
 ARM10_RERUN_BASELINES = ("arm10_easy_beta2:soft_q", "arm10_easy_beta2_seeds3_4:soft_q",
                          f"{ARM10_BETA2_SEEDS5_7}:soft_q", f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
                          ARM10_RANDOM_SEEDS5_7, ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's, on the reruns' seeds
-ARM10_RERUN_SEEDS = [0, 1, 2, 3, 4, 5, 8, 9]  # beta 25's seeds rerun with the fixed seeding
+ARM10_RERUN_SEEDS = list(range(10))  # beta 25's seeds rerun with the fixed seeding: the paper's ten
 
 
 def _cells_of_both_seedings(earlier: dict, fixed: dict) -> list[str]:
@@ -1560,7 +1562,7 @@ def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
                                        if int(r["seed"]) == s]) for s in seeds]
     assert streaks == [0, 1] and "and seed 9's last episode is rewarded" in text
     assert (f"and DSAA with beta 2 still reaches it on both ({episodes['fixed']} of 40 episodes; "
-            f"{episodes['earlier']} of 40 before); over the eight seeds") in text  # the summary's row 6d
+            f"{episodes['earlier']} of 40 before); over the paper's ten seeds") in text  # the summary's row 6d
     assert (f"seeds 8 and 9 of DSAA with beta 2, rerun, reached the reward on 2 of 2 again ({episodes['fixed']} of 40 "
             "episodes; section 6)") in text  # the discussion
     readme = " ".join((ROOT / "README.md").read_text().split())
@@ -1717,18 +1719,12 @@ def _assert_pool_rebuilds(pool: str, sources, seeds: list[int], tmp_path) -> Non
         assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / pool / name).read_text(), name
 
 
-@pytest.mark.parametrize("pool, sources", [
-    ("arm10_easy_independent_and_random", (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
-                                           ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS8_9,
-                                           *ARM10_RERUN_BASELINES)),
-    ("arm10_easy_offset_seeds0_5_8_9_and_random", ("arm10_easy:dsaa", "arm10_easy_seed1", "arm10_easy_seeds2_4",
-                                                   ARM10_BETA25_SEEDS5_7, ARM10_BETA25_SEEDS8_9,
-                                                   *ARM10_RERUN_BASELINES))])
-def test_the_eight_seed_pools_of_both_seedings_are_the_pools_reproduce_sh_names(pool, sources, tmp_path):
-    """The fixed and the earlier seeding's DSAA on seeds 0 to 5, 8 and 9, each against soft Q and random on
-    those seeds (`--seeds 0 1 2 3 4 5 8 9` keeps them of random's seeds 0-4 and 5-7, soft Q's 3-4 and 5-7, and
-    the earlier seeding's DSAA seeds 5-7)."""
-    _assert_pool_rebuilds(pool, sources, ARM10_RERUN_SEEDS, tmp_path)
+def test_the_ten_seed_pool_of_the_fixed_seeding_is_the_pool_reproduce_sh_names(tmp_path):
+    """The fixed seeding's DSAA on the paper's ten seeds against soft Q and random (the earlier seeding's pool of
+    the same seeds is arm10_easy_seeds0_9_and_random, rebuilt by another test)."""
+    sources = (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3, ARM10_INDEPENDENT_SEEDS4_5,
+               ARM10_INDEPENDENT_SEEDS6_7, ARM10_INDEPENDENT_SEEDS8_9, *ARM10_RERUN_BASELINES)
+    _assert_pool_rebuilds("arm10_easy_independent_and_random", sources, [], tmp_path)
 
 
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
@@ -1737,7 +1733,7 @@ def test_the_eight_seed_pools_of_both_seedings_are_the_pools_reproduce_sh_names(
                                   ARM10_RANDOM_SEEDS8_9, ARM10_BETA2_WALK, ARM10_BETA25_SEEDS5_7,
                                   ARM10_BETA25_SEEDS8_9, *ARM2D_HARD_WALK, ARM10_INDEPENDENT_SEEDS8_9,
                                   ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3, ARM10_INDEPENDENT_SEEDS4_5,
-                                  ARM10_BETA2_INDEPENDENT_SEEDS8_9])
+                                  ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
@@ -1814,10 +1810,9 @@ def test_the_fixed_seeding_on_seeds_2_and_3_matches_the_committed_runs():
     assert [_final_rewarded_streak([r for r in episodes if int(r["seed"]) == s]) for s in seeds] == [0, 0]
 
 
-def test_the_fixed_seeding_on_seeds_4_and_5_and_the_eight_seed_pools_match_the_committed_runs():
-    """Section 6's seeds 4 and 5 with the fixed seeding (their committed runs came from other machines), and
-    the pools of the eight seeds rerun under each seeding against soft Q and random, read off the committed
-    CSVs (and the summary's, the discussion's and the README's sentences)."""
+def test_the_fixed_seeding_on_seeds_4_and_5_matches_the_committed_runs():
+    """Section 6's seeds 4 and 5 with the fixed seeding (their committed runs came from other machines), read
+    off the committed CSVs."""
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     seeds = [4, 5]
@@ -1840,42 +1835,84 @@ def test_the_fixed_seeding_on_seeds_4_and_5_and_the_eight_seed_pools_match_the_c
     means = [f"{np.mean(runs[s]['returns']):.2f}" for runs in (earlier, fixed) for s in seeds]
     assert (f"for a mean return per episode of {means[0]} and {means[1]} (seeds 4 and 5) against {means[2]} and "
             f"{means[3]}") in text
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert "on seeds 4 and 5 the fix reached it on neither, the earlier seeding once on each, by random" in readme
 
-    solved = {}
-    for pool, over in (("arm10_easy_independent_and_random", "Over seeds 0 to 5, 8 and 9 with the fixed seeding"),
-                       ("arm10_easy_offset_seeds0_5_8_9_and_random", "With the earlier seeding, over the same seeds")):
-        solved[pool], _ = _pooled_arm10(text, pool, len(ARM10_RERUN_SEEDS), over, beta=25)
-    p_fixed, p_earlier = (_committed_improvements(pool)["soft_q"] for pool in solved)
-    reruns = {seed: run for step in (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
-                                     ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS8_9)
-              for seed, run in _dsaa_by_seed(step).items()}
-    assert sorted(reruns) == ARM10_RERUN_SEEDS
-    assert sum(bool(run["rewarded"]) for run in reruns.values()) == solved["arm10_easy_independent_and_random"]["dsaa"]
+
+def _p_better_than_soft_q(seeds: list[int], *dsaa_by_seed: dict) -> list[str]:
+    """P(DSAA better than soft Q) on arm10_easy SEEDS, printed as the leaderboards print it, for each DSAA's
+    runs (by seed; soft Q's from the beta-2 steps, which ran it on seeds 0-9)."""
     from eval.metrics import probability_of_improvement
 
-    soft_q = {}  # the six seeds rerun before these two, against soft Q: the sentence that quotes them
+    soft_q = {}
     for step in (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7, ARM10_BETA2_SEEDS8_9):
         for row in _committed_episodes(step):
             if row["method"] == "soft_q":
                 soft_q.setdefault(int(row["seed"]), []).append(float(row["episode_return"]))
-    six = [s for s in ARM10_RERUN_SEEDS if s not in seeds]
-    p_six = [probability_of_improvement([np.mean(runs[s]["returns"]) for s in six], [np.mean(soft_q[s]) for s in six],
-                                        lower_is_better=False) for runs in (reruns, earlier)]
-    assert (f"On six of these seeds (0 to 3, 8 and 9) the fixed seeding had done better against soft Q (P = "
-            f"{p_six[0]:.2f} against {p_six[1]:.2f}); with seeds 4 and 5") in text
-    assert all(soft_q[s] for s in seeds) and all(any(r > 0 for r in soft_q[s]) for s in seeds)  # soft Q reached it
-    assert f"the two are level against soft Q (P = {p_fixed} against {p_earlier})" in text
-    assert all(float(committed_rows(pool, "mean_return")["dsaa"]["ci_low"]) == 0 for pool in solved)
-    assert (f"over the eight seeds of beta 25 rerun (0 to 5, 8 and 9), P(DSAA better than soft Q) = {p_fixed} with "
-            f"the fix, {p_earlier} before | fixed;") in text  # the summary's row 6d
-    assert (f"the fix reached the reward on {solved['arm10_easy_independent_and_random']['dsaa']} and the earlier "
-            f"seeding on {solved['arm10_easy_offset_seeds0_5_8_9_and_random']['dsaa']}, with P(DSAA better than "
-            f"soft Q) = {p_fixed} against {p_earlier}") in text  # the discussion
-    readme = " ".join((ROOT / "README.md").read_text().split())
-    assert "on seeds 4 and 5 the fix reached it on neither, the earlier seeding once on each, by random" in readme
-    assert (f"Over those eight seeds P(DSAA better) = {p_fixed} against soft Q with the fix and {p_earlier} with the "
-            "earlier seeding, and DSAA's IQM interval still reaches 0 under both") in readme
+    theirs = [np.mean(soft_q[s]) for s in seeds]
+    ours = ([np.mean(runs[s]["returns"]) for s in seeds] for runs in dsaa_by_seed)
+    return [f"{probability_of_improvement(mine, theirs, lower_is_better=False):.2f}" for mine in ours]
 
+
+def test_the_fixed_seeding_on_seeds_6_and_7_and_the_ten_seed_pool_match_the_committed_runs():
+    """Section 6's seeds 6 and 7 with the fixed seeding, and the pool of all ten seeds rerun against soft Q
+    and random beside the earlier seeding's pool of the same seeds, read off the committed CSVs (and the
+    summary's, the discussion's and the README's sentences)."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    seeds = [6, 7]
+    earlier, fixed = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS6_7, seeds, report, shared=[(7, 1)])
+    before, after = ({s: _dsaa_iteration(steps, s) for s in seeds} for steps in (ARM10_BETA25_ALL,
+                                                                                 [ARM10_INDEPENDENT_SEEDS6_7]))
+    assert all(_same_data(before[s], after[s]) for s in seeds)
+    assert _iteration_fingerprint(before[6]) == _iteration_fingerprint(after[6]) and after[6]["balance"] == "0.0"
+    assert (f"(data balance {float(after[7]['balance']):.4f} against the committed {float(before[7]['balance']):.4f}, "
+            f"no edges against {before[7]['edges']})") in text and after[7]["edges"] == "0"
+    # seed 7's one shared iteration: data from an agent seeded 7 (fully collapsed) under both seedings
+    second = _dsaa_iteration([ARM10_INDEPENDENT_SEEDS6_7], 7, 1)
+    shared = _runs_by_fingerprint()[_iteration_fingerprint(second)]
+    assert shared == {(ARM10_INDEPENDENT_SEEDS6_7, 7, 1), (ARM10_BETA25_SEEDS5_7, 6, 2)}
+    assert second["edges"] == "0" and second["balance"] == "0.0" and after[7]["balance"] == "0.0"
+    assert iteration_seeds(7, 0)[0] == 7 == iteration_seeds(6, 1, "offset")[0]  # the agent seeded 7 of both
+    assert "Seed 7's iteration 1 has the fingerprint of the earlier seeding's seed 6 iteration 2" in text
+    collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
+    assert (f"nearly collapsed in {collapsed['fixed']} of seeds 6 and 7's 20 fixed-seeding iterations, against "
+            f"{collapsed['earlier']} of 20 with the earlier seeding") in text
+    assert all(len(fixed[s]["rewarded"]) == 1 and fixed[s]["options"] == 0 and fixed[s]["edges"][-1] == 0
+               for s in seeds)
+    assert not earlier[6]["rewarded"] and len(earlier[7]["rewarded"]) == 4
+    means = [f"{np.mean(runs[s]['returns']):.2f}" for runs in (fixed, earlier) for s in seeds]
+    assert (f"for a mean return per episode of {means[0]} and {means[1]} (seeds 6 and 7) against {means[2]} and "
+            f"{means[3]}") in text
+
+    fixed_pool, earlier_pool = "arm10_easy_independent_and_random", "arm10_easy_seeds0_9_and_random"
+    solved, p_fixed_all = _pooled_arm10(text, fixed_pool, 10, "Over the paper's 10 seeds with the fixed seeding",
+                                        beta=25)
+    solved_earlier, p_earlier_all = _pooled_arm10(text, earlier_pool, 10, "With the earlier seeding, over the "
+                                                  "same seeds (the pool above)", beta=25)
+    p_fixed, p_earlier = p_fixed_all["soft_q"], p_earlier_all["soft_q"]
+    reruns = {seed: run for step in (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3, ARM10_INDEPENDENT_SEEDS4_5,
+                                     ARM10_INDEPENDENT_SEEDS6_7, ARM10_INDEPENDENT_SEEDS8_9)
+              for seed, run in _dsaa_by_seed(step).items()}
+    assert sorted(reruns) == ARM10_RERUN_SEEDS == list(range(10))
+    assert sum(bool(run["rewarded"]) for run in reruns.values()) == solved["dsaa"]
+    assert _p_better_than_soft_q(ARM10_RERUN_SEEDS, reruns, earlier) == [p_fixed, p_earlier]  # the pools agree
+    six, eight = ([0, 1, 2, 3, 8, 9], [0, 1, 2, 3, 4, 5, 8, 9])
+    p_six, p_eight = (_p_better_than_soft_q(subset, reruns, earlier) for subset in (six, eight))
+    assert (f"On the first six seeds rerun (0 to 3, 8 and 9) the fixed seeding had done better against soft Q (P = "
+            f"{p_six[0]} against {p_six[1]}), on eight (with 4 and 5) the two were level ({p_eight[0]} against "
+            f"{p_eight[1]})") in text
+    assert float(committed_rows(fixed_pool, "mean_return")["dsaa"]["ci_low"]) == 0
+    assert float(committed_rows(earlier_pool, "mean_return")["dsaa"]["ci_low"]) == 0
+    assert (f"over the paper's ten seeds of beta 25, P(DSAA better than soft Q) = {p_fixed} with the fix, {p_earlier} "
+            "before | fixed;") in text  # the summary's row 6d
+    assert (f"the fix reached the reward on {solved['dsaa']} and the earlier seeding on {solved_earlier['dsaa']}, "
+            f"with P(DSAA better than soft Q) = {p_fixed} against {p_earlier}") in text  # the discussion
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"on seeds 6 and 7 the fix reached it once on each, by random actions, the earlier seeding on seed 7 in "
+            f"{len(earlier[7]['rewarded'])} episodes") in readme
+    assert (f"Over the ten seeds P(DSAA better) = {p_fixed} against soft Q with the fix and {p_earlier} with the "
+            "earlier seeding, and DSAA's IQM interval still reaches 0 under both") in readme
 
 
 def test_the_episodes_rewarded_without_ending_in_success_are_the_two_the_report_names():
