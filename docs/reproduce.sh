@@ -354,46 +354,33 @@ arm2d_hard_walk() {
   export_leaderboard arm2d_hard_walk_seed7
 }
 
-# The paper's DSAA on arm10_easy seeds 8 and 9 again, with independent seeds per iteration (the fix of the seeding
-# flaw, 2026-12-17); against the committed seeds 8 and 9, made with the earlier seeding on the same kind of CPU
-arm10_easy_independent_seeds8_9() {
-  python -m eval.run --task arm10_easy --preset paper --first-seed 8 --seeds 2 --methods dsaa \
-    --out $RUNS/arm10_easy_independent_seeds8_9 --workers "$WORKERS" --no-video
-  export_leaderboard arm10_easy_independent_seeds8_9
+# DSAA on arm10_easy seeds FIRST and FIRST+1 with the fixed seeding (independent seeds per iteration, 2026-12-17),
+# the paper's beta 25 unless PREFIX and --set arguments follow: runs/results/arm10_easy_[PREFIX]independent_seedsA_B
+arm10_independent_pair() {
+  local first=$1 prefix=${2:-}
+  local step=arm10_easy_${prefix}independent_seeds$1_$(($1 + 1))
+  shift $(($# < 2 ? $# : 2))
+  python -m eval.run --task arm10_easy --preset paper --first-seed "$first" --seeds 2 --methods dsaa "$@" \
+    --out $RUNS/$step --workers "$WORKERS" --no-video
+  export_leaderboard $step
 }
-# The same on seeds 2 and 3: against the committed seeds 2 and 3 of arm10_easy_seeds2_4 (the earlier seeding)
-arm10_easy_independent_seeds2_3() {
-  python -m eval.run --task arm10_easy --preset paper --first-seed 2 --seeds 2 --methods dsaa \
-    --out $RUNS/arm10_easy_independent_seeds2_3 --workers "$WORKERS" --no-video
-  export_leaderboard arm10_easy_independent_seeds2_3
-}
-# The same on seeds 4 and 5: against the committed seeds 4 (arm10_easy_seeds2_4) and 5 (arm10_easy_seeds5_7)
-arm10_easy_independent_seeds4_5() {
-  python -m eval.run --task arm10_easy --preset paper --first-seed 4 --seeds 2 --methods dsaa \
-    --out $RUNS/arm10_easy_independent_seeds4_5 --workers "$WORKERS" --no-video
-  export_leaderboard arm10_easy_independent_seeds4_5
-}
-# The same on seeds 6 and 7: against the committed seeds 6 and 7 of arm10_easy_seeds5_7 (the earlier seeding)
+# Seeds 8 and 9: against the committed seeds 8 and 9, made with the earlier seeding on the same kind of CPU
+arm10_easy_independent_seeds8_9() { arm10_independent_pair 8; }
+# Seeds 2 and 3: against the committed seeds 2 and 3 of arm10_easy_seeds2_4 (the earlier seeding)
+arm10_easy_independent_seeds2_3() { arm10_independent_pair 2; }
+# Seeds 4 and 5: against the committed seeds 4 (arm10_easy_seeds2_4) and 5 (arm10_easy_seeds5_7)
+arm10_easy_independent_seeds4_5() { arm10_independent_pair 4; }
+# Seeds 6 and 7: against the committed seeds 6 and 7 of arm10_easy_seeds5_7 (the earlier seeding), then the pool
 arm10_easy_independent_seeds6_7() {
-  python -m eval.run --task arm10_easy --preset paper --first-seed 6 --seeds 2 --methods dsaa \
-    --out $RUNS/arm10_easy_independent_seeds6_7 --workers "$WORKERS" --no-video
-  export_leaderboard arm10_easy_independent_seeds6_7
+  arm10_independent_pair 6
   arm10_easy_independent_pools
 }
-# The same on seeds 0 and 1 (committed with the earlier seeding on other CPUs: not a paired comparison)
-arm10_easy_independent_seeds0_1() {
-  python -m eval.run --task arm10_easy --preset paper --first-seed 0 --seeds 2 --methods dsaa \
-    --out $RUNS/arm10_easy_independent_seeds0_1 --workers "$WORKERS" --no-video
-  export_leaderboard arm10_easy_independent_seeds0_1
-}
+# Seeds 0 and 1 (committed with the earlier seeding on other CPUs: not a paired comparison)
+arm10_easy_independent_seeds0_1() { arm10_independent_pair 0; }
 # DSAA with beta 2 on seeds 8 and 9 with the fixed seeding: against the committed beta-2 runs of those seeds
 # (arm10_easy_beta2_seeds8_9, the earlier seeding, made on another machine: the same uniform data, another first
 # abstraction), the runs behind section 6's DSAA-with-beta-2 result
-arm10_easy_beta2_independent_seeds8_9() {
-  python -m eval.run --task arm10_easy --preset paper --first-seed 8 --seeds 2 --methods dsaa \
-    --set dsaa.abstraction.beta=2 --out $RUNS/arm10_easy_beta2_independent_seeds8_9 --workers "$WORKERS" --no-video
-  export_leaderboard arm10_easy_beta2_independent_seeds8_9
-}
+arm10_easy_beta2_independent_seeds8_9() { arm10_independent_pair 8 beta2_ --set dsaa.abstraction.beta=2; }
 # The paper's ten seeds with the fixed seeding against soft Q and random (seconds, from the committed exports);
 # the earlier seeding's pool of the same seeds and baselines is arm10_easy_seeds0_9 above
 arm10_easy_independent_pools() {
