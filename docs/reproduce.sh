@@ -381,6 +381,17 @@ arm10_easy_independent_seeds0_1() { arm10_independent_pair 0; }
 # (arm10_easy_beta2_seeds8_9, the earlier seeding, made on another machine: the same uniform data, another first
 # abstraction), the runs behind section 6's DSAA-with-beta-2 result
 arm10_easy_beta2_independent_seeds8_9() { arm10_independent_pair 8 beta2_ --set dsaa.abstraction.beta=2; }
+# DSAA on an Arm2D task with the fixed seeding: COUNT seeds from FIRST, against section 5's committed runs (the
+# earlier seeding, made on other machines): runs/results/TASK_independent_seedsFIRST_LAST
+arm2d_independent() {
+  local task=$1 first=$2 count=$3
+  local step=${task}_independent_seeds${first}_$((first + count - 1))
+  python -m eval.run --task "$task" --preset paper --first-seed "$first" --seeds "$count" --methods dsaa \
+    --out $RUNS/$step --workers "$WORKERS" --no-video
+  export_leaderboard $step
+}
+# Seeds 0 to 5 of arm2d_easy (about 25 min a seed, two side by side)
+arm2d_easy_independent_seeds0_5() { arm2d_independent arm2d_easy 0 6; }
 # The paper's ten seeds with the fixed seeding against soft Q and random (seconds, from the committed exports);
 # the earlier seeding's pool of the same seeds and baselines is arm10_easy_seeds0_9 above
 arm10_easy_independent_pools() {
@@ -401,7 +412,7 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7 arm10_easy_seeds8_9 arm10_easy_seeds0_9
        arm2d_hard_walk arm10_easy_independent_seeds8_9 arm10_easy_independent_seeds0_1 arm10_easy_independent_seeds2_3
        arm10_easy_independent_seeds4_5 arm10_easy_independent_seeds6_7
-       arm10_easy_beta2_independent_seeds8_9
+       arm10_easy_beta2_independent_seeds8_9 arm2d_easy_independent_seeds0_5
        arm10_easy_independent_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
