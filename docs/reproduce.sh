@@ -390,8 +390,8 @@ arm2d_independent() {
     --out $RUNS/$step --workers "$WORKERS" --no-video
   export_leaderboard $step
 }
-# Seeds 0 to 5 of arm2d_easy (about 25 min a seed, two side by side)
-arm2d_easy_independent_seeds0_5() { arm2d_independent arm2d_easy 0 6; }
+# Seeds 0 to 3 of arm2d_easy (about 51 min a seed on the 2-core AMD EPYC VM, two side by side)
+arm2d_easy_independent_seeds0_3() { arm2d_independent arm2d_easy 0 4; }
 # The paper's ten seeds with the fixed seeding against soft Q and random (seconds, from the committed exports);
 # the earlier seeding's pool of the same seeds and baselines is arm10_easy_seeds0_9 above
 arm10_easy_independent_pools() {
@@ -412,7 +412,7 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7 arm10_easy_seeds8_9 arm10_easy_seeds0_9
        arm2d_hard_walk arm10_easy_independent_seeds8_9 arm10_easy_independent_seeds0_1 arm10_easy_independent_seeds2_3
        arm10_easy_independent_seeds4_5 arm10_easy_independent_seeds6_7
-       arm10_easy_beta2_independent_seeds8_9 arm2d_easy_independent_seeds0_5
+       arm10_easy_beta2_independent_seeds8_9 arm2d_easy_independent_seeds0_3
        arm10_easy_independent_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2

@@ -697,8 +697,6 @@ def _dsaa_by_seed(step: str) -> dict[int, dict]:
 
 def test_arm2d_beta2_table_and_sentence_match_the_committed_runs():
     """Section 5's beta-2 table (per seed, both betas) and its totals are read off the committed CSVs."""
-    from eval.metrics import probability_of_improvement
-
     report = (ROOT / "docs" / "results.md").read_text()
     low, high = _dsaa_by_seed("arm2d_hard_beta2"), _dsaa_by_seed("arm2d_hard")
     seeds = sorted(low)
@@ -713,13 +711,7 @@ def test_arm2d_beta2_table_and_sentence_match_the_committed_runs():
         return (sum(b < COLLAPSED for b in balance), len(balance), sum(bool(runs[s]["rewarded"]) for s in seeds),
                 sum(len(runs[s]["rewarded"]) for s in seeds))
 
-    soft_q = {}
-    for row in _committed_episodes("arm2d_hard"):
-        if row["method"] == "soft_q" and int(row["seed"]) in seeds:
-            soft_q.setdefault(int(row["seed"]), []).append(float(row["episode_return"]))
-    theirs = [np.mean(soft_q[s]) for s in seeds]
-    p_better = [probability_of_improvement([np.mean(runs[s]["returns"]) for s in seeds], theirs,
-                                           lower_is_better=False) for runs in (low, high)]
+    p_better = _p_better_than_soft_q(seeds, low, high, soft_q_steps=("arm2d_hard",))
     text = " ".join(report.split())
     low_collapsed, n, low_seeds, low_episodes = totals(low)
     high_collapsed, _, high_seeds, high_episodes = totals(high)
@@ -727,7 +719,7 @@ def test_arm2d_beta2_table_and_sentence_match_the_committed_runs():
             f"against {high_collapsed} with beta 25") in text
     assert (f"beta 2 reached the reward on {low_seeds} of the {len(seeds)} seeds ({low_episodes} episodes), beta 25 "
             f"on {high_seeds} ({high_episodes} episodes)") in text
-    assert f"P(DSAA better than soft Q) on these seeds is {p_better[0]:.2f} with beta 2 and {p_better[1]:.2f}" in text
+    assert f"P(DSAA better than soft Q) on these seeds is {p_better[0]} with beta 2 and {p_better[1]}" in text
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert (f"on seeds 0-{seeds[-1]} DSAA's abstraction nearly collapsed in {low_collapsed} of {n} exploration "
             f"iterations instead of {high_collapsed}, and DSAA reached the reward on {low_seeds} of the "
@@ -1394,7 +1386,7 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
     # the same seed in two steps is the same run (arm2d_easy and _hard share their reward-free iterations,
     # the walk ablation its beta-2 runs), so only other seeds count as copies; the fixed seeding's reruns
     # have tests of their own (_fixed_seeding_table)
-    earlier = ({run for run in group if run[0] not in ARM10_FIXED_SEEDING} for group in _runs_by_fingerprint().values())
+    earlier = ({run for run in group if run[0] not in FIXED_SEEDING} for group in _runs_by_fingerprint().values())
     shared = [group for group in earlier if len({seed for _, seed, _ in group}) > 1]
     assert shared
     beta25 = {*ARM10_BETA25_ALL, *ARM2D_HARD_WALK}  # the walk runs: beta 25, made on another machine
@@ -1443,6 +1435,8 @@ ARM10_INDEPENDENT_SEEDS6_7 = "arm10_easy_independent_seeds6_7"
 ARM10_BETA2_INDEPENDENT_SEEDS8_9 = "arm10_easy_beta2_independent_seeds8_9"  # beta 2 with the fixed seeding
 ARM10_FIXED_SEEDING = (ARM10_INDEPENDENT_SEEDS8_9, ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
                        ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9)
+ARM2D_EASY_INDEPENDENT = "arm2d_easy_independent_seeds0_3"  # section 5's DSAA with the fixed seeding, seeds 0-3
+FIXED_SEEDING = (*ARM10_FIXED_SEEDING, ARM2D_EASY_INDEPENDENT)
 ARM10_RERUN_BASELINES = ("arm10_easy_beta2:soft_q", "arm10_easy_beta2_seeds3_4:soft_q",
                          f"{ARM10_BETA2_SEEDS5_7}:soft_q", f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
                          ARM10_RANDOM_SEEDS5_7, ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's, on the reruns' seeds
@@ -1839,13 +1833,14 @@ def test_the_fixed_seeding_on_seeds_4_and_5_matches_the_committed_runs():
     assert "on seeds 4 and 5 the fix reached it on neither, the earlier seeding once on each, by random" in readme
 
 
-def _p_better_than_soft_q(seeds: list[int], *dsaa_by_seed: dict) -> list[str]:
-    """P(DSAA better than soft Q) on arm10_easy SEEDS, printed as the leaderboards print it, for each DSAA's
-    runs (by seed; soft Q's from the beta-2 steps, which ran it on seeds 0-9)."""
+def _p_better_than_soft_q(seeds: list[int], *dsaa_by_seed: dict,
+                          soft_q_steps=(*ARM10_BETA2, ARM10_BETA2_SEEDS5_7, ARM10_BETA2_SEEDS8_9)) -> list[str]:
+    """P(DSAA better than soft Q) on SEEDS, printed as the leaderboards print it, for each DSAA's runs (by
+    seed) against soft Q's in SOFT_Q_STEPS (arm10_easy's unless named: the beta-2 steps ran it on seeds 0-9)."""
     from eval.metrics import probability_of_improvement
 
     soft_q = {}
-    for step in (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7, ARM10_BETA2_SEEDS8_9):
+    for step in soft_q_steps:
         for row in _committed_episodes(step):
             if row["method"] == "soft_q":
                 soft_q.setdefault(int(row["seed"]), []).append(float(row["episode_return"]))
@@ -1905,7 +1900,7 @@ def test_the_fixed_seeding_on_seeds_6_and_7_and_the_ten_seed_pool_match_the_comm
     assert float(committed_rows(fixed_pool, "mean_return")["dsaa"]["ci_low"]) == 0
     assert float(committed_rows(earlier_pool, "mean_return")["dsaa"]["ci_low"]) == 0
     assert (f"over the paper's ten seeds of beta 25, P(DSAA better than soft Q) = {p_fixed} with the fix, {p_earlier} "
-            "before | fixed;") in text  # the summary's row 6d
+            "before;") in text  # the summary's row 6d
     assert (f"the fix reached the reward on {solved['dsaa']} and the earlier seeding on {solved_earlier['dsaa']}, "
             f"with P(DSAA better than soft Q) = {p_fixed} against {p_earlier}") in text  # the discussion
     readme = " ".join((ROOT / "README.md").read_text().split())
@@ -1913,6 +1908,59 @@ def test_the_fixed_seeding_on_seeds_6_and_7_and_the_ten_seed_pool_match_the_comm
             f"{len(earlier[7]['rewarded'])} episodes") in readme
     assert (f"Over the ten seeds P(DSAA better) = {p_fixed} against soft Q with the fix and {p_earlier} with the "
             "earlier seeding, and DSAA's IQM interval still reaches 0 under both") in readme
+
+
+def test_the_fixed_seeding_on_arm2d_easy_matches_the_committed_runs():
+    """Section 5's rerun of DSAA on arm2d_easy's first seeds with the fixed seeding (the committed runs came
+    from other machines: the same uniform data, another first abstraction, which on seeds 0 and 1 is the walk
+    runs' of this machine); its table, counts and sentences (and the summary's and the README's) are read off
+    the committed CSVs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    seeds = [0, 1, 2, 3]
+    earlier, fixed = _fixed_seeding_table(ARM2D_EASY_INDEPENDENT, seeds, report, earlier_steps=("arm2d_easy",))
+    assert "`e3cf0b7740d3`" in (ROOT / "docs" / "results" / ARM2D_EASY_INDEPENDENT / "leaderboard.md").read_text()
+    for seed in seeds:
+        before, after = (_dsaa_iteration([step], seed) for step in ("arm2d_easy", ARM2D_EASY_INDEPENDENT))
+        assert _same_data(before, after) and before["balance"] != after["balance"]
+    for seed in (0, 1):  # the walk runs' iteration 0: this machine's abstraction of the same data
+        walk = _dsaa_iteration([ARM2D_HARD_WALK[0]], seed)
+        assert _iteration_fingerprint(walk) == _iteration_fingerprint(_dsaa_iteration([ARM2D_EASY_INDEPENDENT], seed))
+    assert ("on every seed iteration 0's data came out as committed and its abstraction did not, and on seeds 0 "
+            "and 1 iteration 0 is the walk runs' (the same machine, seed and data)") in text
+
+    collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
+    assert (f"nearly collapsed in {collapsed['fixed']} of the four seeds' 40 fixed-seeding iterations, against "
+            f"{collapsed['earlier']} of 40 with the earlier seeding") in text
+    soft_q = {}
+    for row in _committed_episodes("arm2d_easy"):
+        if row["method"] == "soft_q" and int(row["seed"]) in seeds:
+            soft_q.setdefault(int(row["seed"]), []).append(row["success"] == "True")
+    counts = [(sum(bool(runs[s]["rewarded"]) for s in seeds), sum(len(runs[s]["rewarded"]) for s in seeds))
+              for runs in (fixed, earlier)]
+    counts.append((sum(any(soft_q[s]) for s in seeds), sum(sum(soft_q[s]) for s in seeds)))
+    (fixed_seeds, fixed_episodes), (earlier_seeds, earlier_episodes), (soft_q_seeds, soft_q_episodes) = counts
+    assert (f"DSAA reached the reward on {fixed_seeds} of the 4 seeds ({fixed_episodes} episodes) with the fixed "
+            f"seeding and on {earlier_seeds} ({earlier_episodes} episodes) with the earlier one; soft Q, on the same "
+            f"seeds, on {soft_q_seeds} ({soft_q_episodes} episodes)") in text
+    p_fixed, p_earlier = _p_better_than_soft_q(seeds, fixed, earlier, soft_q_steps=("arm2d_easy",))
+    assert (f"P(DSAA better than soft Q) on seeds 0 to 3 is {p_fixed} with the fixed seeding and {p_earlier} with the "
+            "earlier one") in text
+    means = [f"{np.mean(runs[s]['returns']):.2f}" for runs in (fixed, earlier) for s in seeds]
+    assert f"mean return per episode of {', '.join(means[:4])} (seeds 0 to 3) against {', '.join(means[4:])}" in text
+    last = {(r["method"], r["seed"]): float(r["episode_return"]) for r in _committed_episodes("arm2d_easy")
+            if r["episode"] == "20"}
+    assert len(last) == 20 and not any(last.values())  # no committed run's last episode is rewarded
+    (seed3_last,) = [float(r["episode_return"]) for r in _committed_episodes(ARM2D_EASY_INDEPENDENT)
+                     if r["episode"] == "20" and float(r["episode_return"]) > 0 and r["seed"] == "3"]
+    assert (f"Seed 3's 20th episode is rewarded (return {seed3_last:,.0f}): no committed `arm2d_easy` run's last "
+            "episode is") in text
+    assert float(committed_rows(ARM2D_EASY_INDEPENDENT, "final_return")["dsaa"]["mean"]) == seed3_last / 4
+    assert (f"on `arm2d_easy` seeds 0 to 3 (other machines' runs before), DSAA reached the reward on {fixed_seeds} of "
+            f"4 with the fix and {earlier_seeds} before | fixed;") in text  # the summary's row 6d
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"On `arm2d_easy` seeds 0 to 3 the fix reached the reward on {fixed_seeds} of 4 seeds, the earlier "
+            f"seeding on {earlier_seeds} (P(DSAA better than soft Q) = {p_fixed} against {p_earlier}") in readme
 
 
 def test_the_episodes_rewarded_without_ending_in_success_are_the_two_the_report_names():
