@@ -136,6 +136,8 @@ class DSAA(Method):
         The copy is of the abstraction, graph and options as they are now: taken before `agent` solves
         anything, it is the agent that `cls(...).pretrain(agent.dataset)` builds; taken after, it keeps
         the outcomes that solving recorded on the graph and what it drew from the options' random streams.
+        What only one kind keeps (the reward agent's SMDP values and visit counts) starts afresh from the
+        data, as its own pretraining starts it; the source agent's are not copied.
         """
         if agent.abstraction is None or agent.dataset is None:
             why = "was never pretrained" if agent.abstraction is None else (
