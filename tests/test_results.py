@@ -1378,6 +1378,14 @@ def _same_data(earlier: dict[str, str], later: dict[str, str]) -> bool:
     return (earlier["distinct_poses"], earlier["ball_pushed"]) == (later["distinct_poses"], later["ball_pushed"])
 
 
+def _first_iterations(earlier_steps, step: str, seeds: list[int]) -> tuple[dict, dict]:
+    """Iteration 0 of each seed with the earlier seeding (EARLIER_STEPS) and with the fixed one (STEP), by seed;
+    asserts that both collected the same data (the seed's uniform walk, which MuJoCo repeats on any machine)."""
+    before, after = ({s: _dsaa_iteration(steps, s) for s in seeds} for steps in (earlier_steps, [step]))
+    assert all(_same_data(before[s], after[s]) for s in seeds), seeds
+    return before, after
+
+
 def test_the_seeding_flaw_section_matches_the_committed_iterations():
     """Section 6's seeding flaw: every committed exploration iteration that repeats another's (the same data
     coverage, balance and graph) is DSAA with beta 25 on arm10_easy, on another seed s' with s' + k' = s + k,
@@ -1533,11 +1541,8 @@ def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
                                              earlier_steps=(ARM10_BETA2_SEEDS8_9,))
     assert "made with `--set dsaa.abstraction.beta=2`" in \
         (ROOT / "docs" / "results" / ARM10_BETA2_INDEPENDENT_SEEDS8_9 / "leaderboard.md").read_text()
-    for seed in seeds:
-        before, after = (_dsaa_iteration([step], seed) for step in (ARM10_BETA2_SEEDS8_9,
-                                                                     ARM10_BETA2_INDEPENDENT_SEEDS8_9))
-        assert _same_data(before, after)
-        assert before["balance"] != after["balance"]  # another machine's first abstraction of the same data
+    before, after = _first_iterations([ARM10_BETA2_SEEDS8_9], ARM10_BETA2_INDEPENDENT_SEEDS8_9, seeds)
+    assert all(before[s]["balance"] != after[s]["balance"] for s in seeds)  # another machine's first abstraction
     collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
     assert (f"nearly collapsed in {collapsed['fixed']} of the 20 fixed-seeding iterations, against "
             f"{collapsed['earlier']} of 20 with the earlier seeding") in text
@@ -1757,11 +1762,8 @@ def test_the_fixed_seeding_on_seeds_0_and_1_matches_the_committed_runs():
     text = " ".join(report.split())
     seeds = [0, 1]
     earlier, fixed = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS0_1, seeds, report)
-    first = {s: [_dsaa_iteration(steps, s) for steps in (ARM10_BETA25[:2], [ARM10_INDEPENDENT_SEEDS0_1])]
-             for s in seeds}  # iteration 0 with the earlier seeding, then with the fixed one
-    same_data = [s for s in seeds if _same_data(*first[s])]
-    same_run = [s for s in seeds if _iteration_fingerprint(first[s][0]) == _iteration_fingerprint(first[s][1])]
-    assert same_data == seeds  # MuJoCo repeats the uniform data on any machine
+    before, after = _first_iterations(ARM10_BETA25[:2], ARM10_INDEPENDENT_SEEDS0_1, seeds)
+    same_run = [s for s in seeds if _iteration_fingerprint(before[s]) == _iteration_fingerprint(after[s])]
     assert (f"iteration 0's abstraction came out as committed on {len(same_run)} of the 2 seeds"
             if same_run != seeds else "iteration 0 came out as committed on both seeds") in text
     assert "none of their iterations repeats another seed's either" in text
@@ -1780,9 +1782,7 @@ def test_the_fixed_seeding_on_seeds_2_and_3_matches_the_committed_runs():
     text = " ".join(report.split())
     seeds = [2, 3]
     earlier, fixed = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS2_3, seeds, report, shared=[(2, 1)])
-    before, after = ({s: _dsaa_iteration(steps, s) for s in seeds} for steps in (ARM10_BETA25,
-                                                                                 [ARM10_INDEPENDENT_SEEDS2_3]))
-    assert all(_same_data(before[s], after[s]) for s in seeds)
+    before, after = _first_iterations(ARM10_BETA25, ARM10_INDEPENDENT_SEEDS2_3, seeds)
     assert _iteration_fingerprint(before[2]) == _iteration_fingerprint(after[2]) and after[2]["balance"] == "0.0"
     assert before[3]["balance"] != after[3]["balance"]
     assert (f"(data balance {float(after[3]['balance']):.4f} against the committed {float(before[3]['balance']):.4f}, "
@@ -1811,9 +1811,7 @@ def test_the_fixed_seeding_on_seeds_4_and_5_matches_the_committed_runs():
     text = " ".join(report.split())
     seeds = [4, 5]
     earlier, fixed = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS4_5, seeds, report)
-    before, after = ({s: _dsaa_iteration(steps, s) for s in seeds} for steps in (ARM10_BETA25_ALL,
-                                                                                 [ARM10_INDEPENDENT_SEEDS4_5]))
-    assert all(_same_data(before[s], after[s]) for s in seeds)
+    before, after = _first_iterations(ARM10_BETA25_ALL, ARM10_INDEPENDENT_SEEDS4_5, seeds)
     assert not any(_iteration_fingerprint(before[s]) == _iteration_fingerprint(after[s]) for s in seeds)
     first = [f"data balance {float(after[s]['balance']):.4f} against the committed {float(before[s]['balance']):.4f}"
              for s in seeds]
@@ -1857,9 +1855,7 @@ def test_the_fixed_seeding_on_seeds_6_and_7_and_the_ten_seed_pool_match_the_comm
     text = " ".join(report.split())
     seeds = [6, 7]
     earlier, fixed = _fixed_seeding_table(ARM10_INDEPENDENT_SEEDS6_7, seeds, report, shared=[(7, 1)])
-    before, after = ({s: _dsaa_iteration(steps, s) for s in seeds} for steps in (ARM10_BETA25_ALL,
-                                                                                 [ARM10_INDEPENDENT_SEEDS6_7]))
-    assert all(_same_data(before[s], after[s]) for s in seeds)
+    before, after = _first_iterations(ARM10_BETA25_ALL, ARM10_INDEPENDENT_SEEDS6_7, seeds)
     assert _iteration_fingerprint(before[6]) == _iteration_fingerprint(after[6]) and after[6]["balance"] == "0.0"
     assert (f"(data balance {float(after[7]['balance']):.4f} against the committed {float(before[7]['balance']):.4f}, "
             f"no edges against {before[7]['edges']})") in text and after[7]["edges"] == "0"
@@ -1920,12 +1916,10 @@ def test_the_fixed_seeding_on_arm2d_easy_matches_the_committed_runs():
     seeds = [0, 1, 2, 3]
     earlier, fixed = _fixed_seeding_table(ARM2D_EASY_INDEPENDENT, seeds, report, earlier_steps=("arm2d_easy",))
     assert "`e3cf0b7740d3`" in (ROOT / "docs" / "results" / ARM2D_EASY_INDEPENDENT / "leaderboard.md").read_text()
-    for seed in seeds:
-        before, after = (_dsaa_iteration([step], seed) for step in ("arm2d_easy", ARM2D_EASY_INDEPENDENT))
-        assert _same_data(before, after) and before["balance"] != after["balance"]
-    for seed in (0, 1):  # the walk runs' iteration 0: this machine's abstraction of the same data
-        walk = _dsaa_iteration([ARM2D_HARD_WALK[0]], seed)
-        assert _iteration_fingerprint(walk) == _iteration_fingerprint(_dsaa_iteration([ARM2D_EASY_INDEPENDENT], seed))
+    before, after = _first_iterations(["arm2d_easy"], ARM2D_EASY_INDEPENDENT, seeds)
+    assert all(before[s]["balance"] != after[s]["balance"] for s in seeds)
+    walk = {s: _dsaa_iteration([ARM2D_HARD_WALK[0]], s) for s in (0, 1)}  # this machine's, of the same data
+    assert all(_iteration_fingerprint(walk[s]) == _iteration_fingerprint(after[s]) for s in walk)
     assert ("on every seed iteration 0's data came out as committed and its abstraction did not, and on seeds 0 "
             "and 1 iteration 0 is the walk runs' (the same machine, seed and data)") in text
 
