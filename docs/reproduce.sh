@@ -395,6 +395,17 @@ arm2d_easy_independent_seeds0_3() { arm2d_independent arm2d_easy 0 4; }
 # Seeds 4 to 7, a pair at a time (about 51 min a pair here), so a pair that finished stands on its own
 arm2d_easy_independent_seeds4_5() { arm2d_independent arm2d_easy 4 2; }
 arm2d_easy_independent_seeds6_7() { arm2d_independent arm2d_easy 6 2; }
+# Seeds 8 and 9, then the paper's ten seeds with the fixed seeding against soft Q and random
+arm2d_easy_independent_seeds8_9() {
+  arm2d_independent arm2d_easy 8 2
+  arm2d_easy_independent_pool
+}
+# The pool alone (seconds, from the committed exports); the earlier seeding's is arm2d_easy_and_random above
+arm2d_easy_independent_pool() {
+  pool_exports arm2d_easy_independent_and_random docs/results/arm2d_easy_independent_seeds0_3 \
+    docs/results/arm2d_easy_independent_seeds4_5 docs/results/arm2d_easy_independent_seeds6_7 \
+    docs/results/arm2d_easy_independent_seeds8_9 docs/results/arm2d_easy:soft_q docs/results/arm2d_easy_random
+}
 # The paper's ten seeds with the fixed seeding against soft Q and random (seconds, from the committed exports);
 # the earlier seeding's pool of the same seeds and baselines is arm10_easy_seeds0_9 above
 arm10_easy_independent_pools() {
@@ -416,7 +427,8 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm2d_hard_walk arm10_easy_independent_seeds8_9 arm10_easy_independent_seeds0_1 arm10_easy_independent_seeds2_3
        arm10_easy_independent_seeds4_5 arm10_easy_independent_seeds6_7
        arm10_easy_beta2_independent_seeds8_9 arm2d_easy_independent_seeds0_3
-       arm2d_easy_independent_seeds4_5 arm2d_easy_independent_seeds6_7
+       arm2d_easy_independent_seeds4_5 arm2d_easy_independent_seeds6_7 arm2d_easy_independent_seeds8_9
+       arm2d_easy_independent_pool
        arm10_easy_independent_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
