@@ -392,7 +392,7 @@ arm2d_independent() {
 }
 # Seeds 0 to 3 of arm2d_easy (about 51 min a seed on the 2-core AMD EPYC VM, two side by side)
 arm2d_easy_independent_seeds0_3() { arm2d_independent arm2d_easy 0 4; }
-# Seeds 4 to 7, a pair at a time (about 51 min a pair here), so a pair that finished stands on its own
+# Seeds 4 to 7, a pair at a time (35 to 37 min a pair here), so a pair that finished stands on its own
 arm2d_easy_independent_seeds4_5() { arm2d_independent arm2d_easy 4 2; }
 arm2d_easy_independent_seeds6_7() { arm2d_independent arm2d_easy 6 2; }
 # Seeds 8 and 9, then the paper's ten seeds with the fixed seeding against soft Q and random

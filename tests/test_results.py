@@ -953,11 +953,11 @@ def _rewarded_seeds_and_episodes(runs: dict[int, list[str]]) -> tuple[int, int]:
     return sum(bool(cells) for cells in runs.values()), sum(len(cells) for cells in runs.values())
 
 
-def _pooled_arm10(text: str, pool: str, n_seeds: int, over: str,
-                  beta: int = 2) -> tuple[dict[str, int], dict[str, str]]:
-    """Asserts the report's sentence on a committed pool of arm10_easy seeds (DSAA with this beta, soft Q,
-    random): seeds rewarded, IQM [CI] of the mean return and P(DSAA better). Returns the seeds rewarded and P
-    by method."""
+def _pooled_arm(text: str, pool: str, n_seeds: int, over: str,
+                beta: int = 2) -> tuple[dict[str, int], dict[str, str]]:
+    """Asserts the report's sentence on a committed pool of an arm task's seeds (arm10_easy's or arm2d_easy's:
+    DSAA with this beta, soft Q, random): seeds rewarded, IQM [CI] of the mean return and P(DSAA better).
+    Returns the seeds rewarded and P by method."""
     rows = committed_rows(pool, "mean_return")
     assert all(int(rows[m]["n"]) == n_seeds for m in ("dsaa", "soft_q", "random"))
     solved = {m: int(rows[m]["n"]) - int(rows[m]["unsolved"]) for m in ("dsaa", "soft_q", "random")}
@@ -994,7 +994,7 @@ def test_arm10_beta2_check_on_seeds_5_to_7_matches_the_committed_runs():
     share = f"{reached / options:.2f}"
     assert f"{reached:,} of the {options:,} options it ran online reached their target ({share})" in text
 
-    _pooled_arm10(text, "arm10_easy_beta2_seeds0_7_and_random", 8, "Over seeds 0 to 7")
+    _pooled_arm(text, "arm10_easy_beta2_seeds0_7_and_random", 8, "Over seeds 0 to 7")
 
     # the two ways seeds 5-7 differ: one run ends rewarded, the first on this arm; one final abstraction collapsed
     finals = {(step, r["method"], int(r["seed"])): float(r["episode_return"])
@@ -1038,8 +1038,8 @@ def test_arm10_beta2_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed_
               for r in _committed_episodes(step) if r["episode"] == "20"]
     assert len(finals) == 6 and max(finals) == 0 and "No run ended on a rewarded episode." in text
 
-    solved, p_better = _pooled_arm10(text, "arm10_easy_beta2_seeds0_9_and_random", 10,
-                                           "Over the paper's 10 seeds")
+    solved, p_better = _pooled_arm(text, "arm10_easy_beta2_seeds0_9_and_random", 10,
+                                   "Over the paper's 10 seeds")
 
     # the options of DSAA's rewarded episodes against those of its other episodes, over the 10 seeds
     episodes = [r for step in ARM10_BETA2_SEEDS0_9_POOL for r in _committed_episodes(step) if r["method"] == "dsaa"]
@@ -1260,7 +1260,7 @@ def test_arm10_beta25_on_seeds_5_to_7_matches_the_committed_runs():
     assert (f"Seed 7 kept {high[7]['edges'][-1]} edges and earned {len(by_seed[7])} rewarded episodes, but none of "
             f"the {run} options run in those episodes reached its target") in text
 
-    solved, p_better = _pooled_arm10(text, "arm10_easy_seeds0_7_and_random", 8, "Over seeds 0 to 7", beta=25)
+    solved, p_better = _pooled_arm(text, "arm10_easy_seeds0_7_and_random", 8, "Over seeds 0 to 7", beta=25)
     beta2 = _committed_improvements("arm10_easy_beta2_seeds0_7_and_random")
     assert f"where beta 2 on the same seeds is (P = {beta2['soft_q']} and {beta2['random']})" in text
     assert (f"DSAA with beta 25 on seeds 5 to 7, run later, on {sum(bool(by_seed[s]) for s in seeds)} of 3 (over seeds "
@@ -1333,8 +1333,8 @@ def test_arm10_beta25_on_seeds_8_and_9_and_the_ten_seed_pool_match_the_committed
     assert (f"{reached:,} of the {run:,} options run in those {len(nine['rewarded'])} episodes reached their target "
             f"({reached / run:.2f})") in text
 
-    solved, p_better = _pooled_arm10(text, "arm10_easy_seeds0_9_and_random", 10, "Over the paper's 10 seeds",
-                                     beta=25)
+    solved, p_better = _pooled_arm(text, "arm10_easy_seeds0_9_and_random", 10, "Over the paper's 10 seeds",
+                                   beta=25)
     beta2 = _committed_improvements("arm10_easy_beta2_seeds0_9_and_random")
     assert f"where beta 2 is (P = {beta2['soft_q']} against soft Q and {beta2['random']} against random" in text
     assert (f"and on seeds 8 and 9 on {sum(bool(high[s]['rewarded']) for s in seeds)} of 2, seed 9 keeping it over "
@@ -1443,8 +1443,11 @@ ARM10_INDEPENDENT_SEEDS6_7 = "arm10_easy_independent_seeds6_7"
 ARM10_BETA2_INDEPENDENT_SEEDS8_9 = "arm10_easy_beta2_independent_seeds8_9"  # beta 2 with the fixed seeding
 ARM10_FIXED_SEEDING = (ARM10_INDEPENDENT_SEEDS8_9, ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
                        ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9)
-ARM2D_EASY_INDEPENDENT = "arm2d_easy_independent_seeds0_3"  # section 5's DSAA with the fixed seeding, seeds 0-3
-FIXED_SEEDING = (*ARM10_FIXED_SEEDING, ARM2D_EASY_INDEPENDENT)
+ARM2D_EASY_INDEPENDENT = {  # section 5's DSAA with the fixed seeding: each step's seeds
+    "arm2d_easy_independent_seeds0_3": [0, 1, 2, 3], "arm2d_easy_independent_seeds4_5": [4, 5],
+    "arm2d_easy_independent_seeds6_7": [6, 7], "arm2d_easy_independent_seeds8_9": [8, 9]}
+ARM2D_EASY_INDEPENDENT_POOL = "arm2d_easy_independent_and_random"  # its ten seeds, soft Q's and random's
+FIXED_SEEDING = (*ARM10_FIXED_SEEDING, *ARM2D_EASY_INDEPENDENT)
 ARM10_RERUN_BASELINES = ("arm10_easy_beta2:soft_q", "arm10_easy_beta2_seeds3_4:soft_q",
                          f"{ARM10_BETA2_SEEDS5_7}:soft_q", f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
                          ARM10_RANDOM_SEEDS5_7, ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's, on the reruns' seeds
@@ -1718,12 +1721,16 @@ def _assert_pool_rebuilds(pool: str, sources, seeds: list[int], tmp_path) -> Non
         assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / pool / name).read_text(), name
 
 
-def test_the_ten_seed_pool_of_the_fixed_seeding_is_the_pool_reproduce_sh_names(tmp_path):
-    """The fixed seeding's DSAA on the paper's ten seeds against soft Q and random (the earlier seeding's pool of
-    the same seeds is arm10_easy_seeds0_9_and_random, rebuilt by another test)."""
-    sources = (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3, ARM10_INDEPENDENT_SEEDS4_5,
-               ARM10_INDEPENDENT_SEEDS6_7, ARM10_INDEPENDENT_SEEDS8_9, *ARM10_RERUN_BASELINES)
-    _assert_pool_rebuilds("arm10_easy_independent_and_random", sources, [], tmp_path)
+@pytest.mark.parametrize("pool, sources", [
+    ("arm10_easy_independent_and_random", (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
+                                           ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS6_7,
+                                           ARM10_INDEPENDENT_SEEDS8_9, *ARM10_RERUN_BASELINES)),
+    (ARM2D_EASY_INDEPENDENT_POOL, (*ARM2D_EASY_INDEPENDENT, "arm2d_easy:soft_q", "arm2d_easy_random"))])
+def test_the_ten_seed_pools_of_the_fixed_seeding_are_the_pools_reproduce_sh_names(pool, sources, tmp_path):
+    """The fixed seeding's DSAA on the paper's ten seeds against soft Q and random, on arm10_easy and arm2d_easy
+    (the earlier seeding's pools of the same seeds, arm10_easy_seeds0_9_and_random and arm2d_easy_and_random,
+    are rebuilt by another test)."""
+    _assert_pool_rebuilds(pool, sources, [], tmp_path)
 
 
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
@@ -1732,7 +1739,8 @@ def test_the_ten_seed_pool_of_the_fixed_seeding_is_the_pool_reproduce_sh_names(t
                                   ARM10_RANDOM_SEEDS8_9, ARM10_BETA2_WALK, ARM10_BETA25_SEEDS5_7,
                                   ARM10_BETA25_SEEDS8_9, *ARM2D_HARD_WALK, ARM10_INDEPENDENT_SEEDS8_9,
                                   ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3, ARM10_INDEPENDENT_SEEDS4_5,
-                                  ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9])
+                                  ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9,
+                                  *ARM2D_EASY_INDEPENDENT])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
@@ -1877,10 +1885,10 @@ def test_the_fixed_seeding_on_seeds_6_and_7_and_the_ten_seed_pool_match_the_comm
             f"{means[3]}") in text
 
     fixed_pool, earlier_pool = "arm10_easy_independent_and_random", "arm10_easy_seeds0_9_and_random"
-    solved, p_fixed_all = _pooled_arm10(text, fixed_pool, 10, "Over the paper's 10 seeds with the fixed seeding",
-                                        beta=25)
-    solved_earlier, p_earlier_all = _pooled_arm10(text, earlier_pool, 10, "With the earlier seeding, over the "
-                                                  "same seeds (the pool above)", beta=25)
+    solved, p_fixed_all = _pooled_arm(text, fixed_pool, 10, "Over the paper's 10 seeds with the fixed seeding",
+                                      beta=25)
+    solved_earlier, p_earlier_all = _pooled_arm(text, earlier_pool, 10, "With the earlier seeding, over the "
+                                                "same seeds (the pool above)", beta=25)
     p_fixed, p_earlier = p_fixed_all["soft_q"], p_earlier_all["soft_q"]
     reruns = {seed: run for step in (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3, ARM10_INDEPENDENT_SEEDS4_5,
                                      ARM10_INDEPENDENT_SEEDS6_7, ARM10_INDEPENDENT_SEEDS8_9)
@@ -1906,55 +1914,79 @@ def test_the_fixed_seeding_on_seeds_6_and_7_and_the_ten_seed_pool_match_the_comm
             "earlier seeding, and DSAA's IQM interval still reaches 0 under both") in readme
 
 
-def test_the_fixed_seeding_on_arm2d_easy_matches_the_committed_runs():
-    """Section 5's rerun of DSAA on arm2d_easy's first seeds with the fixed seeding (the committed runs came
-    from other machines: the same uniform data, another first abstraction, which on seeds 0 and 1 is the walk
-    runs' of this machine); its table, counts and sentences (and the summary's and the README's) are read off
-    the committed CSVs."""
+def test_the_fixed_seeding_on_arm2d_easy_and_its_ten_seed_pool_match_the_committed_runs():
+    """Section 5's rerun of DSAA on arm2d_easy's ten seeds with the fixed seeding (the committed runs came
+    from other machines: the same uniform data, another first abstraction, which on seeds 0, 1 and 7 is the
+    walk runs' of this machine), and its pool against soft Q and random beside the earlier seeding's: the
+    table, counts and sentences (and the summary's and the README's) are read off the committed CSVs."""
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
-    seeds = [0, 1, 2, 3]
-    earlier, fixed = _fixed_seeding_table(ARM2D_EASY_INDEPENDENT, seeds, report, earlier_steps=("arm2d_easy",))
-    assert "`e3cf0b7740d3`" in (ROOT / "docs" / "results" / ARM2D_EASY_INDEPENDENT / "leaderboard.md").read_text()
-    before, after = _first_iterations(["arm2d_easy"], ARM2D_EASY_INDEPENDENT, seeds)
-    assert all(before[s]["balance"] != after[s]["balance"] for s in seeds)
-    walk = {s: _dsaa_iteration([ARM2D_HARD_WALK[0]], s) for s in (0, 1)}  # this machine's, of the same data
-    assert all(_iteration_fingerprint(walk[s]) == _iteration_fingerprint(after[s]) for s in walk)
-    assert ("on every seed iteration 0's data came out as committed and its abstraction did not, and on seeds 0 "
-            "and 1 iteration 0 is the walk runs' (the same machine, seed and data)") in text
+    fixed, last_rewarded, first_as_committed = {}, [], {}
+    for step, step_seeds in ARM2D_EASY_INDEPENDENT.items():
+        earlier, more = _fixed_seeding_table(step, step_seeds, report, earlier_steps=("arm2d_easy",))
+        fixed.update(more)
+        assert "`e3cf0b7740d3`" in (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
+        before, after = _first_iterations(["arm2d_easy"], step, step_seeds)
+        first_as_committed.update({s: after[s] for s in step_seeds
+                                   if _iteration_fingerprint(before[s]) == _iteration_fingerprint(after[s])})
+        last = {int(r["seed"]): float(r["episode_return"]) for r in _committed_episodes(step) if r["episode"] == "20"}
+        assert sorted(last) == step_seeds
+        assert float(committed_rows(step, "final_return")["dsaa"]["mean"]) == pytest.approx(np.mean([*last.values()]),
+                                                                                             abs=0.005)
+        last_rewarded += [(s, r) for s, r in last.items() if r > 0]
+    seeds = sorted(fixed)
+    assert seeds == list(range(10))
+    walk = {s: _dsaa_iteration(ARM2D_HARD_WALK, s) for s in (0, 1, 7)}  # this machine's, of the same data
+    assert all(_iteration_fingerprint(walk[s]) == _iteration_fingerprint(_dsaa_iteration(ARM2D_EASY_INDEPENDENT, s))
+               for s in walk)
+    assert list(first_as_committed) == [8] and first_as_committed[8]["balance"] == "0.0"
+    assert first_as_committed[8]["edges"] == "0"
+    assert ("on every seed iteration 0's data came out as committed, and on seeds 0, 1 and 7 iteration 0 is the "
+            "walk runs' (the same machine, seed and data); its abstraction came out as committed on seed 8 only, "
+            "where both are fully collapsed (data balance 0, no edges)") in text
 
     collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
-    assert (f"nearly collapsed in {collapsed['fixed']} of the four seeds' 40 fixed-seeding iterations, against "
-            f"{collapsed['earlier']} of 40 with the earlier seeding") in text
+    assert (f"nearly collapsed in {collapsed['fixed']} of the ten seeds' 100 fixed-seeding iterations, against "
+            f"{collapsed['earlier']} of 100 with the earlier seeding") in text
     soft_q = {}
     for row in _committed_episodes("arm2d_easy"):
-        if row["method"] == "soft_q" and int(row["seed"]) in seeds:
+        if row["method"] == "soft_q":
             soft_q.setdefault(int(row["seed"]), []).append(row["success"] == "True")
     counts = [(sum(bool(runs[s]["rewarded"]) for s in seeds), sum(len(runs[s]["rewarded"]) for s in seeds))
               for runs in (fixed, earlier)]
     counts.append((sum(any(soft_q[s]) for s in seeds), sum(sum(soft_q[s]) for s in seeds)))
     (fixed_seeds, fixed_episodes), (earlier_seeds, earlier_episodes), (soft_q_seeds, soft_q_episodes) = counts
-    assert (f"DSAA reached the reward on {fixed_seeds} of the 4 seeds ({fixed_episodes} episodes) with the fixed "
-            f"seeding and on {earlier_seeds} ({earlier_episodes} episodes) with the earlier one; soft Q, on the same "
-            f"seeds, on {soft_q_seeds} ({soft_q_episodes} episodes)") in text
-    p_fixed, p_earlier = _p_better_than_soft_q(seeds, fixed, earlier, soft_q_steps=("arm2d_easy",))
-    assert (f"P(DSAA better than soft Q) on seeds 0 to 3 is {p_fixed} with the fixed seeding and {p_earlier} with the "
-            "earlier one") in text
+    assert (f"DSAA reached the reward on {fixed_seeds} of the 10 seeds ({fixed_episodes} episodes) with the fixed "
+            f"seeding and on {earlier_seeds} ({earlier_episodes} episodes) with the earlier one; soft Q, on the "
+            f"same seeds, on {soft_q_seeds} ({soft_q_episodes} episodes)") in text
     means = [f"{np.mean(runs[s]['returns']):.2f}" for runs in (fixed, earlier) for s in seeds]
-    assert f"mean return per episode of {', '.join(means[:4])} (seeds 0 to 3) against {', '.join(means[4:])}" in text
-    last = {(r["method"], r["seed"]): float(r["episode_return"]) for r in _committed_episodes("arm2d_easy")
-            if r["episode"] == "20"}
-    assert len(last) == 20 and not any(last.values())  # no committed run's last episode is rewarded
-    (seed3_last,) = [float(r["episode_return"]) for r in _committed_episodes(ARM2D_EASY_INDEPENDENT)
-                     if r["episode"] == "20" and float(r["episode_return"]) > 0 and r["seed"] == "3"]
-    assert (f"Seed 3's 20th episode is rewarded (return {seed3_last:,.0f}): no committed `arm2d_easy` run's last "
-            "episode is") in text
-    assert float(committed_rows(ARM2D_EASY_INDEPENDENT, "final_return")["dsaa"]["mean"]) == seed3_last / 4
-    assert (f"on `arm2d_easy` seeds 0 to 3 (other machines' runs before), DSAA reached the reward on {fixed_seeds} of "
-            f"4 with the fix and {earlier_seeds} before | fixed;") in text  # the summary's row 6d
+    assert f"mean return per episode of {', '.join(means[:10])} (seeds 0 to 9) against {', '.join(means[10:])}" in text
+    empty = [s for s in seeds if not fixed[s]["edges"][-1] and not fixed[s]["options"] and not fixed[s]["rewarded"]]
+    assert f"Seeds {_listed(empty)} ended with an empty graph, ran no option and earned nothing" in text
+    assert f"seed 9 ran {fixed[9]['options']:,} options and earned nothing" in text and not fixed[9]["rewarded"]
+    committed_last = [float(r["episode_return"]) for r in _committed_episodes("arm2d_easy") if r["episode"] == "20"]
+    assert len(committed_last) == 20 and not any(committed_last)  # no committed run's last episode is rewarded
+    assert last_rewarded == [(3, 3391.0)]
+    assert ("Seed 3's 20th episode is rewarded (return 3,391), the one last episode of the ten: no committed "
+            "`arm2d_easy` run's last episode is") in text
+
+    solved, p_fixed = _pooled_arm(text, ARM2D_EASY_INDEPENDENT_POOL, 10, "Over the ten seeds with the fixed "
+                                  "seeding", beta=25)
+    solved_earlier, p_earlier = _pooled_arm(text, "arm2d_easy_and_random", 10, "With the earlier seeding "
+                                            "(the pool above)", beta=25)
+    assert (solved["dsaa"], solved_earlier["dsaa"], solved["soft_q"]) == (fixed_seeds, earlier_seeds, soft_q_seeds)
+    assert _p_better_than_soft_q(seeds, fixed, earlier, soft_q_steps=("arm2d_easy",)) == [
+        p_fixed["soft_q"], p_earlier["soft_q"]]  # the pools agree with the per-seed means
+    assert (f"on `arm2d_easy`'s ten seeds (other machines' runs before), DSAA reached the reward on {fixed_seeds} "
+            f"of 10 with the fix and {earlier_seeds} before, P(DSAA better than soft Q) = {p_fixed['soft_q']} "
+            f"against {p_earlier['soft_q']} | fixed;") in text  # the summary's row 6d
+    assert (f"On `arm2d_easy`'s ten seeds (section 5, against other machines' runs) the fix reached the reward on "
+            f"{fixed_seeds} and the earlier seeding on {earlier_seeds}, with P(DSAA better than soft Q) = "
+            f"{p_fixed['soft_q']} against {p_earlier['soft_q']}: the same") in text  # the discussion
     readme = " ".join((ROOT / "README.md").read_text().split())
-    assert (f"On `arm2d_easy` seeds 0 to 3 the fix reached the reward on {fixed_seeds} of 4 seeds, the earlier "
-            f"seeding on {earlier_seeds} (P(DSAA better than soft Q) = {p_fixed} against {p_earlier}") in readme
+    assert (f"On `arm2d_easy`'s ten seeds the fix reached the reward on {fixed_seeds} of 10 seeds, the earlier "
+            f"seeding on {earlier_seeds} (P(DSAA better than soft Q) = {p_fixed['soft_q']} against "
+            f"{p_earlier['soft_q']}") in readme
 
 
 def test_the_episodes_rewarded_without_ending_in_success_are_the_two_the_report_names():
