@@ -1921,10 +1921,9 @@ def test_the_fixed_seeding_on_arm2d_easy_and_its_ten_seed_pool_match_the_committ
     table, counts and sentences (and the summary's and the README's) are read off the committed CSVs."""
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
-    fixed, last_rewarded, first_as_committed = {}, [], {}
+    earlier, fixed, last_rewarded, first_as_committed = _dsaa_by_seed("arm2d_easy"), {}, [], {}
     for step, step_seeds in ARM2D_EASY_INDEPENDENT.items():
-        earlier, more = _fixed_seeding_table(step, step_seeds, report, earlier_steps=("arm2d_easy",))
-        fixed.update(more)
+        fixed.update(_fixed_seeding_table(step, step_seeds, report, earlier_steps=("arm2d_easy",))[1])
         assert "`e3cf0b7740d3`" in (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
         before, after = _first_iterations(["arm2d_easy"], step, step_seeds)
         first_as_committed.update({s: after[s] for s in step_seeds
@@ -1948,14 +1947,11 @@ def test_the_fixed_seeding_on_arm2d_easy_and_its_ten_seed_pool_match_the_committ
     collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
     assert (f"nearly collapsed in {collapsed['fixed']} of the ten seeds' 100 fixed-seeding iterations, against "
             f"{collapsed['earlier']} of 100 with the earlier seeding") in text
-    soft_q = {}
-    for row in _committed_episodes("arm2d_easy"):
-        if row["method"] == "soft_q":
-            soft_q.setdefault(int(row["seed"]), []).append(row["success"] == "True")
-    counts = [(sum(bool(runs[s]["rewarded"]) for s in seeds), sum(len(runs[s]["rewarded"]) for s in seeds))
-              for runs in (fixed, earlier)]
-    counts.append((sum(any(soft_q[s]) for s in seeds), sum(sum(soft_q[s]) for s in seeds)))
-    (fixed_seeds, fixed_episodes), (earlier_seeds, earlier_episodes), (soft_q_seeds, soft_q_episodes) = counts
+    soft_q = _rewarded_by_seed(_committed_episodes("arm2d_easy"), "soft_q")
+    assert sorted(earlier) == sorted(soft_q) == seeds
+    (fixed_seeds, fixed_episodes), (earlier_seeds, earlier_episodes), (soft_q_seeds, soft_q_episodes) = (
+        _rewarded_seeds_and_episodes(runs) for runs in ({s: fixed[s]["rewarded"] for s in seeds},
+                                                        {s: earlier[s]["rewarded"] for s in seeds}, soft_q))
     assert (f"DSAA reached the reward on {fixed_seeds} of the 10 seeds ({fixed_episodes} episodes) with the fixed "
             f"seeding and on {earlier_seeds} ({earlier_episodes} episodes) with the earlier one; soft Q, on the "
             f"same seeds, on {soft_q_seeds} ({soft_q_episodes} episodes)") in text
