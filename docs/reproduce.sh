@@ -406,6 +406,11 @@ arm2d_easy_independent_pool() {
     docs/results/arm2d_easy_independent_seeds4_5 docs/results/arm2d_easy_independent_seeds6_7 \
     docs/results/arm2d_easy_independent_seeds8_9 docs/results/arm2d_easy:soft_q docs/results/arm2d_easy_random
 }
+# arm2d_hard with the fixed seeding, a pair of seeds at a time (a seed's reward-free iterations are arm2d_easy's;
+# the online phase, on the harder line, runs anew)
+arm2d_hard_independent_seeds0_1() { arm2d_independent arm2d_hard 0 2; }
+arm2d_hard_independent_seeds2_3() { arm2d_independent arm2d_hard 2 2; }
+arm2d_hard_independent_seeds4_5() { arm2d_independent arm2d_hard 4 2; }
 # The paper's ten seeds with the fixed seeding against soft Q and random (seconds, from the committed exports);
 # the earlier seeding's pool of the same seeds and baselines is arm10_easy_seeds0_9 above
 arm10_easy_independent_pools() {
@@ -428,7 +433,8 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm10_easy_independent_seeds4_5 arm10_easy_independent_seeds6_7
        arm10_easy_beta2_independent_seeds8_9 arm2d_easy_independent_seeds0_3
        arm2d_easy_independent_seeds4_5 arm2d_easy_independent_seeds6_7 arm2d_easy_independent_seeds8_9
-       arm2d_easy_independent_pool
+       arm2d_easy_independent_pool arm2d_hard_independent_seeds0_1 arm2d_hard_independent_seeds2_3
+       arm2d_hard_independent_seeds4_5
        arm10_easy_independent_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
