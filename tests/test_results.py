@@ -349,6 +349,35 @@ def test_arm2d_per_seed_table_matches_the_committed_episodes():
         assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
 
 
+def _without_task(rows: list[dict[str, str]]) -> list[dict[str, str]]:
+    return [{k: v for k, v in row.items() if k != "task"} for row in rows]
+
+
+def _assert_the_tasks_agree_until_easys_first_reward(easy_step: str, hard_step: str) -> None:
+    """arm2d_easy's and arm2d_hard's runs of the same seeds (committed by EASY_STEP and HARD_STEP): the
+    reward-free phase does not see the task line, so DSAA's exploration iterations are the same row for row;
+    online, both tasks reward nothing until the ball is below y = 11, so every method's episodes are the same
+    up to the first one arm2d_easy rewards, and that one differs (its reward is learnt from)."""
+    assert _without_task(_committed_iterations(easy_step)) == _without_task(_committed_iterations(hard_step))
+    easy, hard = (_without_task(_committed_episodes(step)) for step in (easy_step, hard_step))
+    runs = sorted({(r["method"], r["seed"]) for r in hard})
+    assert runs == sorted({(r["method"], r["seed"]) for r in easy})
+    for method, seed in runs:
+        mine = [[r for r in rows if (r["method"], r["seed"]) == (method, seed)] for rows in (easy, hard)]
+        first = next((i for i, r in enumerate(mine[0]) if float(r["episode_return"]) > 0), len(mine[0]))
+        assert mine[0][:first] == mine[1][:first], (method, seed)
+        assert first == len(mine[0]) or mine[0][first] != mine[1][first], (method, seed)
+
+
+def test_arm2d_easy_and_hard_runs_agree_until_easys_first_reward():
+    """Section 5's determinism check: the tasks' runs of a seed are one run until arm2d_easy's first reward."""
+    _assert_the_tasks_agree_until_easys_first_reward("arm2d_easy", "arm2d_hard")
+    text = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    assert ("for all 10 seeds, `per_iteration.csv` is the same on both tasks, apart from the task column. The "
+            "online episodes are identical too until the first episode with the ball below y = 11 (`arm2d_easy`'s "
+            "reward), for both methods") in text
+
+
 def _improvements(folder: Path) -> dict[str, str]:
     """P(DSAA better) by baseline, two decimals as the report shows it, from FOLDER/improvements.csv."""
     with open(folder / "improvements.csv") as handle:
