@@ -353,15 +353,18 @@ def _without_task(rows: list[dict[str, str]]) -> list[dict[str, str]]:
     return [{k: v for k, v in row.items() if k != "task"} for row in rows]
 
 
-def _assert_the_tasks_agree_until_easys_first_reward(easy_step: str, hard_step: str) -> None:
-    """arm2d_easy's and arm2d_hard's runs of the same seeds (committed by EASY_STEP and HARD_STEP): the
+def _assert_the_tasks_agree_until_easys_first_reward(easy_steps, hard_step: str) -> None:
+    """arm2d_hard's runs committed by HARD_STEP against arm2d_easy's of the same seeds (in EASY_STEPS): the
     reward-free phase does not see the task line, so DSAA's exploration iterations are the same row for row;
     online, both tasks reward nothing until the ball is below y = 11, so every method's episodes are the same
     up to the first one arm2d_easy rewards, and that one differs (its reward is learnt from)."""
-    assert _without_task(_committed_iterations(easy_step)) == _without_task(_committed_iterations(hard_step))
-    easy, hard = (_without_task(_committed_episodes(step)) for step in (easy_step, hard_step))
+    hard = _without_task(_committed_episodes(hard_step))
     runs = sorted({(r["method"], r["seed"]) for r in hard})
+    easy = _without_task([r for step in easy_steps for r in _committed_episodes(step)
+                          if (r["method"], r["seed"]) in runs])
     assert runs == sorted({(r["method"], r["seed"]) for r in easy})
+    assert _without_task([r for step in easy_steps for r in _committed_iterations(step)
+                          if (r["method"], r["seed"]) in runs]) == _without_task(_committed_iterations(hard_step))
     for method, seed in runs:
         mine = [[r for r in rows if (r["method"], r["seed"]) == (method, seed)] for rows in (easy, hard)]
         first = next((i for i, r in enumerate(mine[0]) if float(r["episode_return"]) > 0), len(mine[0]))
@@ -371,7 +374,7 @@ def _assert_the_tasks_agree_until_easys_first_reward(easy_step: str, hard_step: 
 
 def test_arm2d_easy_and_hard_runs_agree_until_easys_first_reward():
     """Section 5's determinism check: the tasks' runs of a seed are one run until arm2d_easy's first reward."""
-    _assert_the_tasks_agree_until_easys_first_reward("arm2d_easy", "arm2d_hard")
+    _assert_the_tasks_agree_until_easys_first_reward(["arm2d_easy"], "arm2d_hard")
     text = " ".join((ROOT / "docs" / "results.md").read_text().split())
     assert ("for all 10 seeds, `per_iteration.csv` is the same on both tasks, apart from the task column. The "
             "online episodes are identical too until the first episode with the ball below y = 11 (`arm2d_easy`'s "
@@ -1476,7 +1479,13 @@ ARM2D_EASY_INDEPENDENT = {  # section 5's DSAA with the fixed seeding: each step
     "arm2d_easy_independent_seeds0_3": [0, 1, 2, 3], "arm2d_easy_independent_seeds4_5": [4, 5],
     "arm2d_easy_independent_seeds6_7": [6, 7], "arm2d_easy_independent_seeds8_9": [8, 9]}
 ARM2D_EASY_INDEPENDENT_POOL = "arm2d_easy_independent_and_random"  # its ten seeds, soft Q's and random's
-FIXED_SEEDING = (*ARM10_FIXED_SEEDING, *ARM2D_EASY_INDEPENDENT)
+ARM2D_HARD_INDEPENDENT = {  # section 5's DSAA on arm2d_hard with the fixed seeding: each step's seeds
+    "arm2d_hard_independent_seeds0_1": [0, 1], "arm2d_hard_independent_seeds2_3": [2, 3],
+    "arm2d_hard_independent_seeds4_5": [4, 5]}
+ARM2D_HARD_SEEDS = [0, 1, 2, 3, 4, 5]  # the seeds rerun so far, and the pools' (--seeds)
+ARM2D_HARD_INDEPENDENT_POOL = "arm2d_hard_independent_seeds0_5_and_random"  # with soft Q's and random's
+ARM2D_HARD_EARLIER_POOL = "arm2d_hard_seeds0_5_and_random"  # the earlier seeding's, the same seeds
+FIXED_SEEDING = (*ARM10_FIXED_SEEDING, *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT)
 ARM10_RERUN_BASELINES = ("arm10_easy_beta2:soft_q", "arm10_easy_beta2_seeds3_4:soft_q",
                          f"{ARM10_BETA2_SEEDS5_7}:soft_q", f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
                          ARM10_RANDOM_SEEDS5_7, ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's, on the reruns' seeds
@@ -1762,6 +1771,15 @@ def test_the_ten_seed_pools_of_the_fixed_seeding_are_the_pools_reproduce_sh_name
     _assert_pool_rebuilds(pool, sources, [], tmp_path)
 
 
+@pytest.mark.parametrize("pool, sources", [
+    (ARM2D_HARD_INDEPENDENT_POOL, (*ARM2D_HARD_INDEPENDENT, "arm2d_hard:soft_q", "arm2d_hard_random")),
+    (ARM2D_HARD_EARLIER_POOL, ("arm2d_hard", "arm2d_hard_random"))])
+def test_the_arm2d_hard_pools_of_the_seeds_rerun_are_the_pools_reproduce_sh_names(pool, sources, tmp_path):
+    """arm2d_hard's seeds rerun with the fixed seeding, and the earlier seeding's runs of the same seeds, each
+    against soft Q and random on those seeds."""
+    _assert_pool_rebuilds(pool, sources, ARM2D_HARD_SEEDS, tmp_path)
+
+
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
                                   "arm10_easy_seeds2_4", "arm2d_easy_random", "arm2d_hard_random", "arm10_easy_random",
                                   ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7, ARM10_BETA2_SEEDS8_9,
@@ -1769,7 +1787,7 @@ def test_the_ten_seed_pools_of_the_fixed_seeding_are_the_pools_reproduce_sh_name
                                   ARM10_BETA25_SEEDS8_9, *ARM2D_HARD_WALK, ARM10_INDEPENDENT_SEEDS8_9,
                                   ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3, ARM10_INDEPENDENT_SEEDS4_5,
                                   ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9,
-                                  *ARM2D_EASY_INDEPENDENT])
+                                  *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
@@ -2004,12 +2022,79 @@ def test_the_fixed_seeding_on_arm2d_easy_and_its_ten_seed_pool_match_the_committ
         p_fixed["soft_q"], p_earlier["soft_q"]]  # the pools agree with the per-seed means
     assert (f"on `arm2d_easy`'s ten seeds (other machines' runs before), DSAA reached the reward on {fixed_seeds} "
             f"of 10 with the fix and {earlier_seeds} before, P(DSAA better than soft Q) = {p_fixed['soft_q']} "
-            f"against {p_earlier['soft_q']} | fixed;") in text  # the summary's row 6d
+            f"against {p_earlier['soft_q']};") in text  # the summary's row 6d
     assert (f"On `arm2d_easy`'s ten seeds (section 5, against other machines' runs) the fix reached the reward on "
             f"{fixed_seeds} and the earlier seeding on {earlier_seeds}, with P(DSAA better than soft Q) = "
             f"{p_fixed['soft_q']} against {p_earlier['soft_q']}: the same") in text  # the discussion
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert (f"On `arm2d_easy`'s ten seeds the fix reached the reward on {fixed_seeds} of 10 seeds, the earlier "
+            f"seeding on {earlier_seeds} (P(DSAA better than soft Q) = {p_fixed['soft_q']} against "
+            f"{p_earlier['soft_q']}") in readme
+
+
+def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
+    """Section 5's rerun of DSAA on arm2d_hard with the fixed seeding, on the seeds rerun so far: each run is
+    the arm2d_easy rerun of its seed until that one's first reward, and the table, counts, sentences and pools
+    (and the summary's and the README's) are read off the committed CSVs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    earlier, fixed = _dsaa_by_seed("arm2d_hard"), {}
+    for step, step_seeds in ARM2D_HARD_INDEPENDENT.items():
+        _assert_the_tasks_agree_until_easys_first_reward(ARM2D_EASY_INDEPENDENT, step)
+        more = _dsaa_by_seed(step)
+        assert sorted(more) == step_seeds and all(len(more[s]["balance"]) == 10 for s in step_seeds)
+        assert {r["seeding"] for r in _committed_iterations(step)} == {"independent"}
+        assert "`e3cf0b7740d3`" in (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
+        fixed.update(more)
+    seeds = sorted(fixed)
+    assert seeds == ARM2D_HARD_SEEDS
+    for seed in seeds:
+        cells = [cell for run in (earlier[seed], fixed[seed])
+                 for cell in (_rewarded_episodes_cell(run["rewarded"]), _reached_cell(run))]
+        assert f"| {seed} | " + " | ".join(cells) + " |" in report, seed
+
+    soft_q = _rewarded_by_seed(_committed_episodes("arm2d_hard"), "soft_q")
+    random = _rewarded_by_seed(_committed_episodes("arm2d_hard_random"), "random")
+    (fixed_seeds, fixed_episodes), (earlier_seeds, earlier_episodes), soft_q_counts, random_counts = (
+        _rewarded_seeds_and_episodes({s: runs[s] for s in seeds}) for runs in (
+            {s: fixed[s]["rewarded"] for s in seeds}, {s: earlier[s]["rewarded"] for s in seeds}, soft_q, random))
+    n = len(seeds)
+    assert (f"DSAA reached the reward on {fixed_seeds} of the {n} seeds ({fixed_episodes} episodes) with the fixed "
+            f"seeding and on {earlier_seeds} ({earlier_episodes} episodes) with the earlier one; soft Q, on the same "
+            f"seeds, on {soft_q_counts[0]} ({soft_q_counts[1]} episode{'s' * (soft_q_counts[1] != 1)}) and random "
+            f"actions on {random_counts[0]} ({random_counts[1]} episode{'s' * (random_counts[1] != 1)})") in text
+    means = [f"{np.mean(runs[s]['returns']):.2f}" for runs in (fixed, earlier) for s in seeds]
+    assert (f"mean return per episode of {', '.join(means[:n])} (seeds 0 to {seeds[-1]}) against "
+            f"{', '.join(means[n:])}") in text
+    options, reached = (sum(fixed[s][key] for s in seeds) for key in ("options", "reached"))
+    before, before_reached = (sum(earlier[s][key] for s in seeds) for key in ("options", "reached"))
+    share, before_share = f"{reached / options:.2f}", f"{before_reached / before:.2f}"
+    assert options > before and (f"{reached:,} of the {options:,} options it ran online reached their target "
+                                 f"({share}), against {before_reached:,} of {before:,} ({before_share})") in text
+    easy = _pooled_dsaa_by_seed(ARM2D_EASY_INDEPENDENT)
+    whole = [s for s in seeds if not easy[s]["rewarded"]]  # so the run is arm2d_easy's, all 20 episodes
+    assert whole == [4, 5] and not any(fixed[s]["options"] or fixed[s]["edges"][-1] for s in whole)
+    assert ("On seeds 4 and 5 the run is the `arm2d_easy` rerun's, all 20 episodes: that one never reached its "
+            "line, and with an empty graph ran no option") in text
+    assert [s for s in seeds if fixed[s]["returns"][-1] > 0] == [] and [
+        s for s in seeds if earlier[s]["returns"][-1] > 0] == [1]
+    assert "none of the fixed runs' 20th episodes is rewarded (the earlier seeding's seed 1's is)" in text
+
+    over = f"Over seeds 0 to {seeds[-1]}"
+    solved, p_fixed = _pooled_arm(text, ARM2D_HARD_INDEPENDENT_POOL, n, f"{over} with the fixed seeding", beta=25)
+    solved_earlier, p_earlier = _pooled_arm(text, ARM2D_HARD_EARLIER_POOL, n, f"{over} with the earlier seeding",
+                                            beta=25)
+    assert (solved["dsaa"], solved_earlier["dsaa"], solved["soft_q"], solved["random"]) == (
+        fixed_seeds, earlier_seeds, soft_q_counts[0], random_counts[0])
+    assert _p_better_than_soft_q(seeds, fixed, earlier, soft_q_steps=("arm2d_hard",)) == [
+        p_fixed["soft_q"], p_earlier["soft_q"]]  # the pools agree with the per-seed means
+    assert (f"on `arm2d_hard`'s seeds 0 to {seeds[-1]}, {fixed_seeds} of {n} with the fix and {earlier_seeds} "
+            f"before (P = {p_fixed['soft_q']} against {p_earlier['soft_q']}) | fixed;") in text  # the summary's 6d
+    assert (f"On `arm2d_hard`'s seeds 0 to {seeds[-1]} (section 5) the fix reached the reward on {fixed_seeds} and "
+            f"the earlier seeding on {earlier_seeds}, with P(DSAA better than soft Q) = {p_fixed['soft_q']} against "
+            f"{p_earlier['soft_q']}: the same again") in text  # the discussion
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"On `arm2d_hard`'s seeds 0 to {seeds[-1]} the fix reached it on {fixed_seeds} of {n}, the earlier "
             f"seeding on {earlier_seeds} (P(DSAA better than soft Q) = {p_fixed['soft_q']} against "
             f"{p_earlier['soft_q']}") in readme
 
