@@ -1506,16 +1506,24 @@ def _fixed_seeding_table(step: str, seeds: list[int], report: str, earlier_steps
     the seeding, that no iteration but the (seed, iteration) pairs SHARED has the fingerprint of another
     seed's in any committed step, and that the report's table row of each seed is read off both seedings'
     runs. Returns the earlier seeding's seeds and the fixed one's (_dsaa_by_seed)."""
-    earlier, fixed = _pooled_dsaa_by_seed(earlier_steps), _dsaa_by_seed(step)
+    earlier, fixed = _pooled_dsaa_by_seed(earlier_steps), _fixed_seeding_runs(step, seeds, shared)
+    for seed in seeds:
+        assert f"| {seed} | " + " | ".join(_cells_of_both_seedings(earlier[seed], fixed[seed])) + " |" in report
+    return earlier, fixed
+
+
+def _fixed_seeding_runs(step: str, seeds: list[int], shared=()) -> dict:
+    """DSAA's seeds run with the fixed seeding in docs/results/STEP (_dsaa_by_seed): asserts that each ran 10
+    iterations, that every record names the seeding, and that no iteration but the (seed, iteration) pairs
+    SHARED has the fingerprint of another seed's in any committed step."""
+    fixed = _dsaa_by_seed(step)
     assert sorted(fixed) == seeds and all(len(fixed[s]["balance"]) == 10 for s in seeds)
     rows = [r for r in _committed_iterations(step) if r["method"] == "dsaa"]
     assert {r["seeding"] for r in rows} == {"independent"}  # the records name their seeding
-    for seed in seeds:
-        assert f"| {seed} | " + " | ".join(_cells_of_both_seedings(earlier[seed], fixed[seed])) + " |" in report
     runs = _runs_by_fingerprint()
     assert {(int(r["seed"]), int(r["iteration"])) for r in rows
             if {seed for _, seed, _ in runs[_iteration_fingerprint(r)]} != {int(r["seed"])}} == set(shared)
-    return earlier, fixed
+    return fixed
 
 
 def _collapsed_under_both_seedings(earlier: dict, fixed: dict, seeds: list[int]) -> dict[str, int]:
@@ -2041,11 +2049,8 @@ def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
     earlier, fixed = _dsaa_by_seed("arm2d_hard"), {}
     for step, step_seeds in ARM2D_HARD_INDEPENDENT.items():
         _assert_the_tasks_agree_until_easys_first_reward(ARM2D_EASY_INDEPENDENT, step)
-        more = _dsaa_by_seed(step)
-        assert sorted(more) == step_seeds and all(len(more[s]["balance"]) == 10 for s in step_seeds)
-        assert {r["seeding"] for r in _committed_iterations(step)} == {"independent"}
+        fixed.update(_fixed_seeding_runs(step, step_seeds))
         assert "`e3cf0b7740d3`" in (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
-        fixed.update(more)
     seeds = sorted(fixed)
     assert seeds == ARM2D_HARD_SEEDS
     for seed in seeds:
