@@ -413,12 +413,13 @@ arm2d_hard_independent_seeds2_3() { arm2d_independent arm2d_hard 2 2; }
 arm2d_hard_independent_seeds4_5() { arm2d_independent arm2d_hard 4 2; }
 arm2d_hard_independent_seeds6_7() { arm2d_independent arm2d_hard 6 2; }
 arm2d_hard_independent_seeds8_9() { arm2d_independent arm2d_hard 8 2; }
-# Seeds 0 to 5 against soft Q and random on the same seeds, and the earlier seeding's runs of them (seconds)
-arm2d_hard_independent_seeds0_5_pools() {
-  pool_exports arm2d_hard_independent_seeds0_5_and_random docs/results/arm2d_hard_independent_seeds0_1 \
+# The paper's ten seeds with the fixed seeding against soft Q and random (seconds, from the committed exports);
+# the earlier seeding's pool of the same seeds and baselines is arm2d_hard_and_random above
+arm2d_hard_independent_pool() {
+  pool_exports arm2d_hard_independent_and_random docs/results/arm2d_hard_independent_seeds0_1 \
     docs/results/arm2d_hard_independent_seeds2_3 docs/results/arm2d_hard_independent_seeds4_5 \
-    docs/results/arm2d_hard:soft_q docs/results/arm2d_hard_random --seeds 0 1 2 3 4 5
-  pool_exports arm2d_hard_seeds0_5_and_random docs/results/arm2d_hard docs/results/arm2d_hard_random --seeds 0 1 2 3 4 5
+    docs/results/arm2d_hard_independent_seeds6_7 docs/results/arm2d_hard_independent_seeds8_9 \
+    docs/results/arm2d_hard:soft_q docs/results/arm2d_hard_random
 }
 # The paper's ten seeds with the fixed seeding against soft Q and random (seconds, from the committed exports);
 # the earlier seeding's pool of the same seeds and baselines is arm10_easy_seeds0_9 above
@@ -443,8 +444,8 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm10_easy_beta2_independent_seeds8_9 arm2d_easy_independent_seeds0_3
        arm2d_easy_independent_seeds4_5 arm2d_easy_independent_seeds6_7 arm2d_easy_independent_seeds8_9
        arm2d_easy_independent_pool arm2d_hard_independent_seeds0_1 arm2d_hard_independent_seeds2_3
-       arm2d_hard_independent_seeds4_5 arm2d_hard_independent_seeds0_5_pools arm2d_hard_independent_seeds6_7
-       arm2d_hard_independent_seeds8_9
+       arm2d_hard_independent_seeds4_5 arm2d_hard_independent_seeds6_7
+       arm2d_hard_independent_seeds8_9 arm2d_hard_independent_pool
        arm10_easy_independent_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2

@@ -1481,10 +1481,9 @@ ARM2D_EASY_INDEPENDENT = {  # section 5's DSAA with the fixed seeding: each step
 ARM2D_EASY_INDEPENDENT_POOL = "arm2d_easy_independent_and_random"  # its ten seeds, soft Q's and random's
 ARM2D_HARD_INDEPENDENT = {  # section 5's DSAA on arm2d_hard with the fixed seeding: each step's seeds
     "arm2d_hard_independent_seeds0_1": [0, 1], "arm2d_hard_independent_seeds2_3": [2, 3],
-    "arm2d_hard_independent_seeds4_5": [4, 5]}
-ARM2D_HARD_SEEDS = [0, 1, 2, 3, 4, 5]  # the seeds rerun so far, and the pools' (--seeds)
-ARM2D_HARD_INDEPENDENT_POOL = "arm2d_hard_independent_seeds0_5_and_random"  # with soft Q's and random's
-ARM2D_HARD_EARLIER_POOL = "arm2d_hard_seeds0_5_and_random"  # the earlier seeding's, the same seeds
+    "arm2d_hard_independent_seeds4_5": [4, 5], "arm2d_hard_independent_seeds6_7": [6, 7],
+    "arm2d_hard_independent_seeds8_9": [8, 9]}
+ARM2D_HARD_INDEPENDENT_POOL = "arm2d_hard_independent_and_random"  # its ten seeds, soft Q's and random's
 FIXED_SEEDING = (*ARM10_FIXED_SEEDING, *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT)
 ARM10_RERUN_BASELINES = ("arm10_easy_beta2:soft_q", "arm10_easy_beta2_seeds3_4:soft_q",
                          f"{ARM10_BETA2_SEEDS5_7}:soft_q", f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
@@ -1771,21 +1770,13 @@ def _assert_pool_rebuilds(pool: str, sources, seeds: list[int], tmp_path) -> Non
     ("arm10_easy_independent_and_random", (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
                                            ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS6_7,
                                            ARM10_INDEPENDENT_SEEDS8_9, *ARM10_RERUN_BASELINES)),
-    (ARM2D_EASY_INDEPENDENT_POOL, (*ARM2D_EASY_INDEPENDENT, "arm2d_easy:soft_q", "arm2d_easy_random"))])
+    (ARM2D_EASY_INDEPENDENT_POOL, (*ARM2D_EASY_INDEPENDENT, "arm2d_easy:soft_q", "arm2d_easy_random")),
+    (ARM2D_HARD_INDEPENDENT_POOL, (*ARM2D_HARD_INDEPENDENT, "arm2d_hard:soft_q", "arm2d_hard_random"))])
 def test_the_ten_seed_pools_of_the_fixed_seeding_are_the_pools_reproduce_sh_names(pool, sources, tmp_path):
-    """The fixed seeding's DSAA on the paper's ten seeds against soft Q and random, on arm10_easy and arm2d_easy
-    (the earlier seeding's pools of the same seeds, arm10_easy_seeds0_9_and_random and arm2d_easy_and_random,
-    are rebuilt by another test)."""
+    """The fixed seeding's DSAA on the paper's ten seeds against soft Q and random, on arm10_easy, arm2d_easy and
+    arm2d_hard (the earlier seeding's pools of the same seeds, arm10_easy_seeds0_9_and_random, arm2d_easy_and_random
+    and arm2d_hard_and_random, are rebuilt by another test)."""
     _assert_pool_rebuilds(pool, sources, [], tmp_path)
-
-
-@pytest.mark.parametrize("pool, sources", [
-    (ARM2D_HARD_INDEPENDENT_POOL, (*ARM2D_HARD_INDEPENDENT, "arm2d_hard:soft_q", "arm2d_hard_random")),
-    (ARM2D_HARD_EARLIER_POOL, ("arm2d_hard", "arm2d_hard_random"))])
-def test_the_arm2d_hard_pools_of_the_seeds_rerun_are_the_pools_reproduce_sh_names(pool, sources, tmp_path):
-    """arm2d_hard's seeds rerun with the fixed seeding, and the earlier seeding's runs of the same seeds, each
-    against soft Q and random on those seeds."""
-    _assert_pool_rebuilds(pool, sources, ARM2D_HARD_SEEDS, tmp_path)
 
 
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
@@ -2041,9 +2032,9 @@ def test_the_fixed_seeding_on_arm2d_easy_and_its_ten_seed_pool_match_the_committ
 
 
 def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
-    """Section 5's rerun of DSAA on arm2d_hard with the fixed seeding, on the seeds rerun so far: each run is
-    the arm2d_easy rerun of its seed until that one's first reward, and the table, counts, sentences and pools
-    (and the summary's and the README's) are read off the committed CSVs."""
+    """Section 5's rerun of DSAA on arm2d_hard with the fixed seeding, on the paper's ten seeds: each run is the
+    arm2d_easy rerun of its seed until that one's first reward, and the table, counts, sentences and pools (and
+    the summary's and the README's) are read off the committed CSVs."""
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     earlier, fixed = _dsaa_by_seed("arm2d_hard"), {}
@@ -2052,7 +2043,7 @@ def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
         fixed.update(_fixed_seeding_runs(step, step_seeds))
         assert "`e3cf0b7740d3`" in (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
     seeds = sorted(fixed)
-    assert seeds == ARM2D_HARD_SEEDS
+    assert seeds == list(range(10))
     for seed in seeds:
         cells = [cell for run in (earlier[seed], fixed[seed])
                  for cell in (_rewarded_episodes_cell(run["rewarded"]), _reached_cell(run))]
@@ -2069,8 +2060,12 @@ def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
             f"seeds, on {soft_q_counts[0]} ({soft_q_counts[1]} episode{'s' * (soft_q_counts[1] != 1)}) and random "
             f"actions on {random_counts[0]} ({random_counts[1]} episode{'s' * (random_counts[1] != 1)})") in text
     means = [f"{np.mean(runs[s]['returns']):.2f}" for runs in (fixed, earlier) for s in seeds]
-    assert (f"mean return per episode of {', '.join(means[:n])} (seeds 0 to {seeds[-1]}) against "
-            f"{', '.join(means[n:])}") in text
+    assert f"mean return per episode of {', '.join(means[:n])} (seeds 0 to 9) against {', '.join(means[n:])}" in text
+    only = [[s for s in seeds if bool(a[s]["rewarded"]) and not b[s]["rewarded"]] for a, b in ((earlier, fixed),
+                                                                                               (fixed, earlier))]
+    assert only == [[7], [3, 6, 8]]
+    assert (f"Seed {_listed(only[0])} is the one seed the earlier seeding rewarded and the fix did not; seeds "
+            f"{_listed(only[1])} are the other way round") in text
     options, reached = (sum(fixed[s][key] for s in seeds) for key in ("options", "reached"))
     before, before_reached = (sum(earlier[s][key] for s in seeds) for key in ("options", "reached"))
     share, before_share = f"{reached / options:.2f}", f"{before_reached / before:.2f}"
@@ -2078,30 +2073,33 @@ def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
                                  f"({share}), against {before_reached:,} of {before:,} ({before_share})") in text
     easy = _pooled_dsaa_by_seed(ARM2D_EASY_INDEPENDENT)
     whole = [s for s in seeds if not easy[s]["rewarded"]]  # so the run is arm2d_easy's, all 20 episodes
-    assert whole == [4, 5] and not any(fixed[s]["options"] or fixed[s]["edges"][-1] for s in whole)
-    assert ("On seeds 4 and 5 the run is the `arm2d_easy` rerun's, all 20 episodes: that one never reached its "
-            "line, and with an empty graph ran no option") in text
+    empty = [s for s in whole if not fixed[s]["options"] and not fixed[s]["edges"][-1]]
+    assert whole == [4, 5, 9] and empty == [4, 5] and fixed[9]["options"] == easy[9]["options"]
+    assert (f"On seeds {_listed(whole)} the run is the `arm2d_easy` rerun's, all 20 episodes: that one never "
+            f"reached its line (seeds {_listed(empty)} with an empty graph ran no option)") in text
     assert [s for s in seeds if fixed[s]["returns"][-1] > 0] == [] and [
         s for s in seeds if earlier[s]["returns"][-1] > 0] == [1]
     assert "none of the fixed runs' 20th episodes is rewarded (the earlier seeding's seed 1's is)" in text
 
-    over = f"Over seeds 0 to {seeds[-1]}"
-    solved, p_fixed = _pooled_arm(text, ARM2D_HARD_INDEPENDENT_POOL, n, f"{over} with the fixed seeding", beta=25)
-    solved_earlier, p_earlier = _pooled_arm(text, ARM2D_HARD_EARLIER_POOL, n, f"{over} with the earlier seeding",
-                                            beta=25)
+    solved, p_fixed = _pooled_arm(text, ARM2D_HARD_INDEPENDENT_POOL, n, "Over the ten seeds with the fixed seeding",
+                                  beta=25)
+    solved_earlier, p_earlier = _pooled_arm(text, "arm2d_hard_and_random", n, "With the earlier seeding (the pool "
+                                            "above)", beta=25)
     assert (solved["dsaa"], solved_earlier["dsaa"], solved["soft_q"], solved["random"]) == (
         fixed_seeds, earlier_seeds, soft_q_counts[0], random_counts[0])
     assert _p_better_than_soft_q(seeds, fixed, earlier, soft_q_steps=("arm2d_hard",)) == [
         p_fixed["soft_q"], p_earlier["soft_q"]]  # the pools agree with the per-seed means
-    assert (f"on `arm2d_hard`'s seeds 0 to {seeds[-1]}, {fixed_seeds} of {n} with the fix and {earlier_seeds} "
+    assert (f"on `arm2d_hard`'s ten seeds, {fixed_seeds} of {n} with the fix and {earlier_seeds} "
             f"before (P = {p_fixed['soft_q']} against {p_earlier['soft_q']}) | fixed;") in text  # the summary's 6d
-    assert (f"On `arm2d_hard`'s seeds 0 to {seeds[-1]} (section 5) the fix reached the reward on {fixed_seeds} and "
+    assert (f"On `arm2d_hard`'s ten seeds (section 5) the fix reached the reward on {fixed_seeds} and "
             f"the earlier seeding on {earlier_seeds}, with P(DSAA better than soft Q) = {p_fixed['soft_q']} against "
             f"{p_earlier['soft_q']}: the same again") in text  # the discussion
     readme = " ".join((ROOT / "README.md").read_text().split())
-    assert (f"On `arm2d_hard`'s seeds 0 to {seeds[-1]} the fix reached it on {fixed_seeds} of {n}, the earlier "
-            f"seeding on {earlier_seeds} (P(DSAA better than soft Q) = {p_fixed['soft_q']} against "
+    assert (f"On `arm2d_hard`'s ten seeds the fix reached it on {fixed_seeds} of {n}, the earlier seeding on "
+            f"{earlier_seeds} (P(DSAA better than soft Q) = {p_fixed['soft_q']} against "
             f"{p_earlier['soft_q']}") in readme
+    assert (f"rerun with the seeding flaw below fixed, on another CPU, on {fixed_seeds} seeds (P(DSAA better) = "
+            f"{p_fixed['soft_q']})") in readme  # the main job's bullet
 
 
 def test_the_episodes_rewarded_without_ending_in_success_are_the_two_the_report_names():
