@@ -383,10 +383,11 @@ arm10_easy_independent_seeds0_1() { arm10_independent_pair 0; }
 arm10_easy_beta2_independent_seeds8_9() { arm10_independent_pair 8 beta2_ --set dsaa.abstraction.beta=2; }
 # DSAA on an Arm2D task with the fixed seeding: COUNT seeds from FIRST, against section 5's committed runs (the
 # earlier seeding, made on other machines): runs/results/TASK_independent_seedsFIRST_LAST
-arm2d_independent() {
-  local task=$1 first=$2 count=$3
-  local step=${task}_independent_seeds${first}_$((first + count - 1))
-  python -m eval.run --task "$task" --preset paper --first-seed "$first" --seeds "$count" --methods dsaa \
+arm2d_independent() {  # TASK FIRST COUNT [PREFIX --set ...]: runs/results/TASK_[PREFIX]independent_seedsA_B
+  local task=$1 first=$2 count=$3 prefix=${4:-}
+  local step=${task}_${prefix}independent_seeds${first}_$((first + count - 1))
+  shift $(($# < 4 ? $# : 4))
+  python -m eval.run --task "$task" --preset paper --first-seed "$first" --seeds "$count" --methods dsaa "$@" \
     --out $RUNS/$step --workers "$WORKERS" --no-video
   export_leaderboard $step
 }
@@ -413,6 +414,9 @@ arm2d_hard_independent_seeds2_3() { arm2d_independent arm2d_hard 2 2; }
 arm2d_hard_independent_seeds4_5() { arm2d_independent arm2d_hard 4 2; }
 arm2d_hard_independent_seeds6_7() { arm2d_independent arm2d_hard 6 2; }
 arm2d_hard_independent_seeds8_9() { arm2d_independent arm2d_hard 8 2; }
+# The SMDP-choice ablation (the walk alone, beta 25) with the fixed seeding, on seeds the fixed seeding rewarded
+# (0, 1, 3, 6 and 8): it pairs with the runs above, made on the same machine (about 38 min a pair here)
+arm2d_hard_walk_independent_seeds0_1() { arm2d_independent arm2d_hard 0 2 walk_ --set dsaa.walk.epsilon=1; }
 # The paper's ten seeds with the fixed seeding against soft Q and random (seconds, from the committed exports);
 # the earlier seeding's pool of the same seeds and baselines is arm2d_hard_and_random above
 arm2d_hard_independent_pool() {
@@ -445,7 +449,7 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm2d_easy_independent_seeds4_5 arm2d_easy_independent_seeds6_7 arm2d_easy_independent_seeds8_9
        arm2d_easy_independent_pool arm2d_hard_independent_seeds0_1 arm2d_hard_independent_seeds2_3
        arm2d_hard_independent_seeds4_5 arm2d_hard_independent_seeds6_7
-       arm2d_hard_independent_seeds8_9 arm2d_hard_independent_pool
+       arm2d_hard_independent_seeds8_9 arm2d_hard_independent_pool arm2d_hard_walk_independent_seeds0_1
        arm10_easy_independent_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2

@@ -2098,8 +2098,8 @@ def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
     assert (f"On `arm2d_hard`'s ten seeds the fix reached it on {fixed_seeds} of {n}, the earlier seeding on "
             f"{earlier_seeds} (P(DSAA better than soft Q) = {p_fixed['soft_q']} against "
             f"{p_earlier['soft_q']}") in readme
-    assert (f"rerun with the seeding flaw below fixed, on another CPU, on {fixed_seeds} seeds (P(DSAA better) = "
-            f"{p_fixed['soft_q']})") in readme  # the main job's bullet
+    assert (f"Rerun with the seeding flaw below fixed, on another CPU, DSAA reached it on {fixed_seeds} seeds "
+            f"(P(DSAA better) = {p_fixed['soft_q']})") in readme  # the main job's bullet
 
 
 def test_the_episodes_rewarded_without_ending_in_success_are_the_two_the_report_names():
