@@ -1960,6 +1960,22 @@ def test_the_fixed_seeding_on_seeds_6_and_7_and_the_ten_seed_pool_match_the_comm
             "earlier seeding, and DSAA's IQM interval still reaches 0 under both") in readme
 
 
+def _assert_the_fixed_seeding_sentences(task: str, text: str, rewarded_seeds: tuple[int, int],
+                                        p_better: tuple[str, str]) -> None:
+    """The summary's row 6d, the discussion and the README say, in one wording for each arm2d task, on how
+    many of its ten seeds the fixed and the earlier seeding reached the reward and P(DSAA better than soft Q)
+    under each (the report's text with its whitespace joined)."""
+    (fixed, earlier), (p_fixed, p_earlier) = rewarded_seeds, p_better
+    assert (f"on `{task}`'s ten seeds (other machines' runs before), DSAA reached the reward on {fixed} of 10 "
+            f"with the fix and {earlier} before, P(DSAA better than soft Q) = {p_fixed} against {p_earlier}") in text
+    assert (f"On `{task}`'s ten seeds (section 5, against other machines' runs) the fix reached the reward on "
+            f"{fixed} and the earlier seeding on {earlier}, with P(DSAA better than soft Q) = {p_fixed} against "
+            f"{p_earlier}: the same") in text  # the discussion
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert (f"On `{task}`'s ten seeds the fix reached the reward on {fixed} of 10 seeds, the earlier seeding on "
+            f"{earlier} (P(DSAA better than soft Q) = {p_fixed} against {p_earlier}") in readme
+
+
 def test_the_fixed_seeding_on_arm2d_easy_and_its_ten_seed_pool_match_the_committed_runs():
     """Section 5's rerun of DSAA on arm2d_easy's ten seeds with the fixed seeding (the committed runs came
     from other machines: the same uniform data, another first abstraction, which on seeds 0, 1 and 7 is the
@@ -2019,16 +2035,8 @@ def test_the_fixed_seeding_on_arm2d_easy_and_its_ten_seed_pool_match_the_committ
     assert (solved["dsaa"], solved_earlier["dsaa"], solved["soft_q"]) == (fixed_seeds, earlier_seeds, soft_q_seeds)
     assert _p_better_than_soft_q(seeds, fixed, earlier, soft_q_steps=("arm2d_easy",)) == [
         p_fixed["soft_q"], p_earlier["soft_q"]]  # the pools agree with the per-seed means
-    assert (f"on `arm2d_easy`'s ten seeds (other machines' runs before), DSAA reached the reward on {fixed_seeds} "
-            f"of 10 with the fix and {earlier_seeds} before, P(DSAA better than soft Q) = {p_fixed['soft_q']} "
-            f"against {p_earlier['soft_q']};") in text  # the summary's row 6d
-    assert (f"On `arm2d_easy`'s ten seeds (section 5, against other machines' runs) the fix reached the reward on "
-            f"{fixed_seeds} and the earlier seeding on {earlier_seeds}, with P(DSAA better than soft Q) = "
-            f"{p_fixed['soft_q']} against {p_earlier['soft_q']}: the same") in text  # the discussion
-    readme = " ".join((ROOT / "README.md").read_text().split())
-    assert (f"On `arm2d_easy`'s ten seeds the fix reached the reward on {fixed_seeds} of 10 seeds, the earlier "
-            f"seeding on {earlier_seeds} (P(DSAA better than soft Q) = {p_fixed['soft_q']} against "
-            f"{p_earlier['soft_q']}") in readme
+    _assert_the_fixed_seeding_sentences("arm2d_easy", text, (fixed_seeds, earlier_seeds),
+                                        (p_fixed["soft_q"], p_earlier["soft_q"]))
 
 
 def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
@@ -2089,15 +2097,9 @@ def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
         fixed_seeds, earlier_seeds, soft_q_counts[0], random_counts[0])
     assert _p_better_than_soft_q(seeds, fixed, earlier, soft_q_steps=("arm2d_hard",)) == [
         p_fixed["soft_q"], p_earlier["soft_q"]]  # the pools agree with the per-seed means
-    assert (f"on `arm2d_hard`'s ten seeds, {fixed_seeds} of {n} with the fix and {earlier_seeds} "
-            f"before (P = {p_fixed['soft_q']} against {p_earlier['soft_q']}) | fixed;") in text  # the summary's 6d
-    assert (f"On `arm2d_hard`'s ten seeds (section 5) the fix reached the reward on {fixed_seeds} and "
-            f"the earlier seeding on {earlier_seeds}, with P(DSAA better than soft Q) = {p_fixed['soft_q']} against "
-            f"{p_earlier['soft_q']}: the same again") in text  # the discussion
+    _assert_the_fixed_seeding_sentences("arm2d_hard", text, (fixed_seeds, earlier_seeds),
+                                        (p_fixed["soft_q"], p_earlier["soft_q"]))
     readme = " ".join((ROOT / "README.md").read_text().split())
-    assert (f"On `arm2d_hard`'s ten seeds the fix reached it on {fixed_seeds} of {n}, the earlier seeding on "
-            f"{earlier_seeds} (P(DSAA better than soft Q) = {p_fixed['soft_q']} against "
-            f"{p_earlier['soft_q']}") in readme
     assert (f"Rerun with the seeding flaw below fixed, on another CPU, DSAA reached it on {fixed_seeds} seeds "
             f"(P(DSAA better) = {p_fixed['soft_q']})") in readme  # the main job's bullet
 
