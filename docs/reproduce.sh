@@ -383,9 +383,10 @@ arm10_easy_independent_seeds0_1() { arm10_independent_pair 0; }
 arm10_easy_beta2_independent_seeds8_9() { arm10_independent_pair 8 beta2_ --set dsaa.abstraction.beta=2; }
 # DSAA on an Arm2D task with the fixed seeding: COUNT seeds from FIRST, against section 5's committed runs (the
 # earlier seeding, made on other machines): runs/results/TASK_independent_seedsFIRST_LAST
-arm2d_independent() {  # TASK FIRST COUNT [PREFIX --set ...]: runs/results/TASK_[PREFIX]independent_seedsA_B
+arm2d_independent() {  # TASK FIRST COUNT [PREFIX --set ...]: runs/results/TASK_[PREFIX]independent_seedsA_B (_seedA for one)
   local task=$1 first=$2 count=$3 prefix=${4:-}
   local step=${task}_${prefix}independent_seeds${first}_$((first + count - 1))
+  [ "$count" -eq 1 ] && step=${task}_${prefix}independent_seed${first}
   shift $(($# < 4 ? $# : 4))
   python -m eval.run --task "$task" --preset paper --first-seed "$first" --seeds "$count" --methods dsaa "$@" \
     --out $RUNS/$step --workers "$WORKERS" --no-video
@@ -417,6 +418,20 @@ arm2d_hard_independent_seeds8_9() { arm2d_independent arm2d_hard 8 2; }
 # The SMDP-choice ablation (the walk alone, beta 25) with the fixed seeding, on seeds the fixed seeding rewarded
 # (0, 1, 3, 6 and 8): it pairs with the runs above, made on the same machine (about 38 min a pair here)
 arm2d_hard_walk_independent_seeds0_1() { arm2d_independent arm2d_hard 0 2 walk_ --set dsaa.walk.epsilon=1; }
+# ... and on seeds 3, 6 and 8, one seed a step (WORKERS=1): the three steps ran side by side here
+arm2d_hard_walk_independent_seed3() { arm2d_independent arm2d_hard 3 1 walk_ --set dsaa.walk.epsilon=1; }
+arm2d_hard_walk_independent_seed6() { arm2d_independent arm2d_hard 6 1 walk_ --set dsaa.walk.epsilon=1; }
+arm2d_hard_walk_independent_seed8() { arm2d_independent arm2d_hard 8 1 walk_ --set dsaa.walk.epsilon=1; }
+# Both choices on those five seeds in one leaderboard, the walk's runs renamed dsaa_walk_only (seconds)
+arm2d_hard_walk_independent_paired() {
+  pool_exports arm2d_hard_walk_independent_paired docs/results/arm2d_hard_independent_seeds0_1 \
+    docs/results/arm2d_hard_independent_seeds2_3 docs/results/arm2d_hard_independent_seeds6_7 \
+    docs/results/arm2d_hard_independent_seeds8_9 \
+    docs/results/arm2d_hard_walk_independent_seeds0_1:dsaa=dsaa_walk_only \
+    docs/results/arm2d_hard_walk_independent_seed3:dsaa=dsaa_walk_only \
+    docs/results/arm2d_hard_walk_independent_seed6:dsaa=dsaa_walk_only \
+    docs/results/arm2d_hard_walk_independent_seed8:dsaa=dsaa_walk_only --seeds 0 1 3 6 8
+}
 # The paper's ten seeds with the fixed seeding against soft Q and random (seconds, from the committed exports);
 # the earlier seeding's pool of the same seeds and baselines is arm2d_hard_and_random above
 arm2d_hard_independent_pool() {
@@ -450,6 +465,8 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm2d_easy_independent_pool arm2d_hard_independent_seeds0_1 arm2d_hard_independent_seeds2_3
        arm2d_hard_independent_seeds4_5 arm2d_hard_independent_seeds6_7
        arm2d_hard_independent_seeds8_9 arm2d_hard_independent_pool arm2d_hard_walk_independent_seeds0_1
+       arm2d_hard_walk_independent_seed3 arm2d_hard_walk_independent_seed6 arm2d_hard_walk_independent_seed8
+       arm2d_hard_walk_independent_paired
        arm10_easy_independent_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
