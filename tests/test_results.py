@@ -1129,12 +1129,13 @@ def _smdp_choice_ablation(report: str, smdp_steps, walk_steps) -> dict:
     own runs in smdp_steps: checks that both runs of every seed share the pretraining and every episode up to
     the first reward, and that the report's per-seed table row is read off the committed CSVs; returns what
     the sentences quote: the seeds, the episodes after the first reward of both arms, the seeds on which the
-    walk earned the higher mean return, the rewarded episodes of each arm, how many runs of each ended on a
-    rewarded episode, and the seeds whose first rewarded episode earned different returns (SMDP's, walk's)."""
+    walk earned the higher mean return and those on which both earned the same, the rewarded episodes of each
+    arm, how many runs of each ended on a rewarded episode, and the seeds whose first rewarded episode earned
+    different returns (SMDP's, walk's)."""
     smdp, walk = _pooled_dsaa_by_seed(smdp_steps), _pooled_dsaa_by_seed(walk_steps)
     seeds = sorted(walk)
     assert set(seeds) <= set(smdp)
-    after, ended, walk_higher, first_differs = {"smdp": [], "walk": []}, {"smdp": 0, "walk": 0}, [], {}
+    after, ended, walk_higher, level, first_differs = {"smdp": [], "walk": []}, {"smdp": 0, "walk": 0}, [], [], {}
     for seed in seeds:
         both = {name: _dsaa_rows(_committed_iterations, steps, seed)
                 for name, steps in (("smdp", smdp_steps), ("walk", walk_steps))}
@@ -1143,8 +1144,9 @@ def _smdp_choice_ablation(report: str, smdp_steps, walk_steps) -> dict:
         cells = [_balance_cell(smdp[seed]), *(_rewarded_episodes_cell(runs[seed]["rewarded"]) for runs in (smdp, walk)),
                  *(_reached_cell(runs[seed]) for runs in (smdp, walk)), *means]
         assert f"| {seed} | " + " | ".join(cells) + " |" in report, f"seed {seed}"
-        assert np.mean(walk[seed]["returns"]) != np.mean(smdp[seed]["returns"]), f"seed {seed}"  # no ties
-        if np.mean(walk[seed]["returns"]) > np.mean(smdp[seed]["returns"]):
+        if np.mean(walk[seed]["returns"]) == np.mean(smdp[seed]["returns"]):
+            level.append(seed)
+        elif np.mean(walk[seed]["returns"]) > np.mean(smdp[seed]["returns"]):
             walk_higher.append(seed)
         both = {name: _dsaa_rows(_committed_episodes, steps, seed)
                 for name, steps in (("smdp", smdp_steps), ("walk", walk_steps))}
@@ -1160,7 +1162,8 @@ def _smdp_choice_ablation(report: str, smdp_steps, walk_steps) -> dict:
             after[name] += rows[first:]
             ended[name] += rows[-1]["success"] == "True"
     assert len(after["smdp"]) == len(after["walk"])
-    return {"seeds": seeds, "after": after, "walk_higher": walk_higher, "ended": ended, "first_differs": first_differs,
+    return {"seeds": seeds, "after": after, "walk_higher": walk_higher, "level": level, "ended": ended,
+            "first_differs": first_differs,
             "rewarded": {name: sum(len(runs[s]["rewarded"]) for s in seeds)
                          for name, runs in (("smdp", smdp), ("walk", walk))}}
 
@@ -1180,23 +1183,35 @@ def _check_smdp_choice_sentences(text: str, ablation: dict) -> None:
             f"{alone[0]:,}, of which {alone[1]:,} ({alone[2]})") in text
     assert (f"the SMDP choice reached it in {values[3]} of those {n_after} episodes, the walk alone in "
             f"{alone[3]}") in text
-    values_higher = [seed for seed in seeds if seed not in walk_higher]
-    assert (f"the walk alone earned the higher mean return on {len(walk_higher)} of the {len(seeds)} seeds (seeds "
-            f"{_listed(walk_higher)}; the values did better on seeds {_listed(values_higher)})") in text
+    level = ablation["level"]
+    values_higher = [seed for seed in seeds if seed not in walk_higher + level]
+    def named(seeds):  # "seed 1" or "seeds 1 and 3"
+        return f"seed{'s' * (len(seeds) > 1)} {_listed(seeds)}"
+    assert (f"the walk alone earned the higher mean return on {len(walk_higher)} of the {len(seeds)} seeds "
+            f"({named(walk_higher)}; the values did better on {named(values_higher)}"
+            + (f"; both earned the same on {named(level)}" if level else "") + ")") in text
 
 
-def _check_paired_pool(tmp_path, pool: str, sources: list[str], seeds: list[int]) -> tuple[dict, str]:
-    """The pool of both arms on the same seeds, rebuilt from the committed exports, equals what was committed;
-    returns its mean_return rows by method and P(SMDP choice better)."""
+def _check_paired_pool(tmp_path, text: str, pool: str, sources: list[str], ablation: dict) -> str:
+    """The pool of both arms on the ablation's seeds, rebuilt from the committed exports, equals what was
+    committed, and the report's sentences quote its IQMs and how many runs of each arm ended on a rewarded
+    episode; returns P(SMDP choice better)."""
     from eval import leaderboard
 
+    seeds = ablation["seeds"]
     assert leaderboard.main(["--exports", *(str(ROOT / source) for source in sources),
                              "--seeds", *map(str, seeds), "--out", str(tmp_path)]) == 0
     for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv"):
         assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / pool / name).read_text(), name
     rows = committed_rows(pool, "mean_return")
     assert {method: int(row["n"]) for method, row in rows.items()} == {"dsaa": len(seeds), "dsaa_walk_only": len(seeds)}
-    return rows, _committed_improvements(pool)["dsaa_walk_only"]
+    p_values = _committed_improvements(pool)["dsaa_walk_only"]
+    assert (f"the IQM of the mean return per episode is {iqm_with_ci(rows['dsaa'])} with the SMDP values and "
+            f"{iqm_with_ci(rows['dsaa_walk_only'])} with the walk alone, and P(SMDP choice better) = "
+            f"{p_values}") in text
+    ended = ablation["ended"]
+    assert f"{ended['walk']} of the walk's runs ended on a rewarded episode, {ended['smdp']} with the values" in text
+    return p_values
 
 
 def test_arm10_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
@@ -1221,12 +1236,7 @@ def test_arm10_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
     assert f'--seeds "${{SEEDS:-{len(seeds)}}}" --methods dsaa' in commands  # the ablation's seeds, 0 to SEEDS-1
     assert (f"pool_exports {ARM10_BETA2_WALK_PAIRED} {' '.join(WALK_PAIRED_SOURCES)} "
             f"--seeds $(seq 0 $((${{SEEDS:-{len(seeds)}}} - 1)))") in commands
-    rows, p_values = _check_paired_pool(tmp_path, ARM10_BETA2_WALK_PAIRED, WALK_PAIRED_SOURCES, seeds)
-    assert (f"the IQM of the mean return per episode is {iqm_with_ci(rows['dsaa'])} with the SMDP values and "
-            f"{iqm_with_ci(rows['dsaa_walk_only'])} with the walk alone, and P(SMDP choice better) = "
-            f"{p_values}") in text
-    ended = ablation["ended"]
-    assert f"{ended['walk']} of the walk's runs ended on a rewarded episode, {ended['smdp']} with the values" in text
+    p_values = _check_paired_pool(tmp_path, text, ARM10_BETA2_WALK_PAIRED, WALK_PAIRED_SOURCES, ablation)
     # the same pool on seeds 0-7 only, which an earlier version of the report gave
     eight = tmp_path / "seeds0_7"
     assert leaderboard.main(["--exports", *(str(ROOT / source) for source in WALK_PAIRED_SOURCES),
@@ -1484,7 +1494,10 @@ ARM2D_HARD_INDEPENDENT = {  # section 5's DSAA on arm2d_hard with the fixed seed
     "arm2d_hard_independent_seeds4_5": [4, 5], "arm2d_hard_independent_seeds6_7": [6, 7],
     "arm2d_hard_independent_seeds8_9": [8, 9]}
 ARM2D_HARD_INDEPENDENT_POOL = "arm2d_hard_independent_and_random"  # its ten seeds, soft Q's and random's
-FIXED_SEEDING = (*ARM10_FIXED_SEEDING, *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT)
+ARM2D_HARD_WALK_INDEPENDENT = {  # section 5's SMDP-choice ablation with the fixed seeding: each step's seeds
+    "arm2d_hard_walk_independent_seeds0_1": [0, 1], "arm2d_hard_walk_independent_seed3": [3],
+    "arm2d_hard_walk_independent_seed6": [6], "arm2d_hard_walk_independent_seed8": [8]}
+FIXED_SEEDING = (*ARM10_FIXED_SEEDING, *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT, *ARM2D_HARD_WALK_INDEPENDENT)
 ARM10_RERUN_BASELINES = ("arm10_easy_beta2:soft_q", "arm10_easy_beta2_seeds3_4:soft_q",
                          f"{ARM10_BETA2_SEEDS5_7}:soft_q", f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
                          ARM10_RANDOM_SEEDS5_7, ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's, on the reruns' seeds
@@ -1786,7 +1799,7 @@ def test_the_ten_seed_pools_of_the_fixed_seeding_are_the_pools_reproduce_sh_name
                                   ARM10_BETA25_SEEDS8_9, *ARM2D_HARD_WALK, ARM10_INDEPENDENT_SEEDS8_9,
                                   ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3, ARM10_INDEPENDENT_SEEDS4_5,
                                   ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9,
-                                  *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT])
+                                  *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT, *ARM2D_HARD_WALK_INDEPENDENT])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
@@ -2102,6 +2115,45 @@ def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert (f"Rerun with the seeding flaw below fixed, on another CPU, DSAA reached it on {fixed_seeds} seeds "
             f"(P(DSAA better) = {p_fixed['soft_q']})") in readme  # the main job's bullet
+
+
+ARM2D_HARD_WALK_PAIRED = "arm2d_hard_walk_independent_paired"  # both choices on those seeds in one leaderboard
+ARM2D_HARD_WALK_PAIRED_SOURCES = [
+    *(f"docs/results/{step}" for step in ARM2D_HARD_INDEPENDENT if step != "arm2d_hard_independent_seeds4_5"),
+    *(f"docs/results/{step}:dsaa=dsaa_walk_only" for step in ARM2D_HARD_WALK_INDEPENDENT)]
+
+
+def test_arm2d_hard_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
+    """Section 5's ablation of DSAA's SMDP choice on arm2d_hard (the lazy walk alone, epsilon 1, with the fixed
+    seeding, on the seeds the fixed runs rewarded, on their machine): the same pretraining and the same
+    episodes up to the first reward as the fixed runs, its table, what follows the first reward, the pool of
+    both on the same seeds, and the summary's, the discussion's and the README's sentences, read off the
+    committed CSVs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    for step in ARM2D_HARD_WALK_INDEPENDENT:
+        assert "these runs were made with `--set dsaa.walk.epsilon=1`" in \
+            (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
+    ablation = _smdp_choice_ablation(report, ARM2D_HARD_INDEPENDENT, ARM2D_HARD_WALK_INDEPENDENT)
+    seeds = ablation["seeds"]
+    fixed = _pooled_dsaa_by_seed(ARM2D_HARD_INDEPENDENT)
+    assert seeds == [s for s in sorted(fixed) if fixed[s]["rewarded"]]  # every seed the fixed runs rewarded
+    _check_smdp_choice_sentences(text, ablation)
+    assert ablation["first_differs"] == {}
+    assert "on every seed the first rewarded episode earned the same return with and without the values" in text
+
+    commands = " ".join((ROOT / "docs" / "reproduce.sh").read_text().replace("\\\n", " ").split())
+    assert (f"pool_exports {ARM2D_HARD_WALK_PAIRED} {' '.join(ARM2D_HARD_WALK_PAIRED_SOURCES)} "
+            f"--seeds {' '.join(map(str, seeds))}") in commands
+    p_values = _check_paired_pool(tmp_path, text, ARM2D_HARD_WALK_PAIRED, ARM2D_HARD_WALK_PAIRED_SOURCES, ablation)
+
+    rewarded = ablation["rewarded"]["walk"], ablation["rewarded"]["smdp"]
+    sentence = (f"on `arm2d_hard`'s {len(seeds)} seeds that the fixed seeding rewarded, the walk alone reached the "
+                f"reward in {rewarded[0]} episodes against {rewarded[1]} with the values (P(SMDP choice better) = "
+                f"{p_values}")
+    assert text.count(sentence) == 2  # the summary's prose and the discussion
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert sentence in readme
 
 
 def test_the_episodes_rewarded_without_ending_in_success_are_the_two_the_report_names():
