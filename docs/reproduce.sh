@@ -422,6 +422,11 @@ arm2d_hard_walk_independent_seeds0_1() { arm2d_independent arm2d_hard 0 2 walk_ 
 arm2d_hard_walk_independent_seed3() { arm2d_independent arm2d_hard 3 1 walk_ --set dsaa.walk.epsilon=1; }
 arm2d_hard_walk_independent_seed6() { arm2d_independent arm2d_hard 6 1 walk_ --set dsaa.walk.epsilon=1; }
 arm2d_hard_walk_independent_seed8() { arm2d_independent arm2d_hard 8 1 walk_ --set dsaa.walk.epsilon=1; }
+# The same ablation on arm2d_easy, on the seven seeds its fixed runs rewarded (0 to 3 and 6 to 8), a pair a step
+arm2d_easy_walk_independent_seeds0_1() { arm2d_independent arm2d_easy 0 2 walk_ --set dsaa.walk.epsilon=1; }
+arm2d_easy_walk_independent_seeds2_3() { arm2d_independent arm2d_easy 2 2 walk_ --set dsaa.walk.epsilon=1; }
+arm2d_easy_walk_independent_seeds6_7() { arm2d_independent arm2d_easy 6 2 walk_ --set dsaa.walk.epsilon=1; }
+arm2d_easy_walk_independent_seed8() { arm2d_independent arm2d_easy 8 1 walk_ --set dsaa.walk.epsilon=1; }
 # Both choices on those five seeds in one leaderboard, the walk's runs renamed dsaa_walk_only (seconds)
 arm2d_hard_walk_independent_paired() {
   pool_exports arm2d_hard_walk_independent_paired docs/results/arm2d_hard_independent_seeds0_1 \
@@ -466,7 +471,8 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm2d_hard_independent_seeds4_5 arm2d_hard_independent_seeds6_7
        arm2d_hard_independent_seeds8_9 arm2d_hard_independent_pool arm2d_hard_walk_independent_seeds0_1
        arm2d_hard_walk_independent_seed3 arm2d_hard_walk_independent_seed6 arm2d_hard_walk_independent_seed8
-       arm2d_hard_walk_independent_paired
+       arm2d_hard_walk_independent_paired arm2d_easy_walk_independent_seeds0_1 arm2d_easy_walk_independent_seeds2_3
+       arm2d_easy_walk_independent_seeds6_7 arm2d_easy_walk_independent_seed8
        arm10_easy_independent_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
