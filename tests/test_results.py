@@ -302,6 +302,11 @@ def _listed(items) -> str:
     return items[0] if len(items) == 1 else f"{', '.join(items[:-1])} and {items[-1]}"
 
 
+def _seeds_named(seeds) -> str:
+    """Seeds as the report's sentences name them: 'seed 1', 'seeds 1 and 3'."""
+    return f"seed{'s' * (len(seeds) > 1)} {_listed(seeds)}"
+
+
 def _rewarded_cell(row: dict[str, str]) -> str:
     """A rewarded episode as the report's tables show it: 'episode (return)'."""
     return f"{row['episode']} ({int(float(row['episode_return'])):,})"
@@ -1185,11 +1190,9 @@ def _check_smdp_choice_sentences(text: str, ablation: dict) -> None:
             f"{alone[3]}") in text
     level = ablation["level"]
     values_higher = [seed for seed in seeds if seed not in walk_higher + level]
-    def named(seeds):  # "seed 1" or "seeds 1 and 3"
-        return f"seed{'s' * (len(seeds) > 1)} {_listed(seeds)}"
     assert (f"the walk alone earned the higher mean return on {len(walk_higher)} of the {len(seeds)} seeds "
-            f"({named(walk_higher)}; the values did better on {named(values_higher)}"
-            + (f"; both earned the same on {named(level)}" if level else "") + ")") in text
+            f"({_seeds_named(walk_higher)}; the values did better on {_seeds_named(values_higher)}"
+            + (f"; both earned the same on {_seeds_named(level)}" if level else "") + ")") in text
 
 
 def _check_paired_pool(tmp_path, text: str, pool: str, sources: list[str], ablation: dict) -> str:
