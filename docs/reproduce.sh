@@ -415,18 +415,20 @@ arm2d_hard_independent_seeds2_3() { arm2d_independent arm2d_hard 2 2; }
 arm2d_hard_independent_seeds4_5() { arm2d_independent arm2d_hard 4 2; }
 arm2d_hard_independent_seeds6_7() { arm2d_independent arm2d_hard 6 2; }
 arm2d_hard_independent_seeds8_9() { arm2d_independent arm2d_hard 8 2; }
-# The SMDP-choice ablation (the walk alone, beta 25) with the fixed seeding, on seeds the fixed seeding rewarded
-# (0, 1, 3, 6 and 8): it pairs with the runs above, made on the same machine (about 38 min a pair here)
-arm2d_hard_walk_independent_seeds0_1() { arm2d_independent arm2d_hard 0 2 walk_ --set dsaa.walk.epsilon=1; }
-# ... and on seeds 3, 6 and 8, one seed a step (WORKERS=1): the three steps ran side by side here
-arm2d_hard_walk_independent_seed3() { arm2d_independent arm2d_hard 3 1 walk_ --set dsaa.walk.epsilon=1; }
-arm2d_hard_walk_independent_seed6() { arm2d_independent arm2d_hard 6 1 walk_ --set dsaa.walk.epsilon=1; }
-arm2d_hard_walk_independent_seed8() { arm2d_independent arm2d_hard 8 1 walk_ --set dsaa.walk.epsilon=1; }
+# The SMDP-choice ablation (the walk alone, beta 25) with the fixed seeding, on seeds the fixed seeding rewarded:
+# it pairs with the runs above, made on the same machine. TASK FIRST COUNT: runs/results/TASK_walk_independent_...
+arm2d_walk_independent() { arm2d_independent "$1" "$2" "$3" walk_ --set dsaa.walk.epsilon=1; }
+# arm2d_hard's seeds 0, 1, 3, 6 and 8 (45 min for seeds 0 and 1 here); seeds 3, 6 and 8 one a step (WORKERS=1),
+# the three steps side by side
+arm2d_hard_walk_independent_seeds0_1() { arm2d_walk_independent arm2d_hard 0 2; }
+arm2d_hard_walk_independent_seed3() { arm2d_walk_independent arm2d_hard 3 1; }
+arm2d_hard_walk_independent_seed6() { arm2d_walk_independent arm2d_hard 6 1; }
+arm2d_hard_walk_independent_seed8() { arm2d_walk_independent arm2d_hard 8 1; }
 # The same ablation on arm2d_easy, on the seven seeds its fixed runs rewarded (0 to 3 and 6 to 8), a pair a step
-arm2d_easy_walk_independent_seeds0_1() { arm2d_independent arm2d_easy 0 2 walk_ --set dsaa.walk.epsilon=1; }
-arm2d_easy_walk_independent_seeds2_3() { arm2d_independent arm2d_easy 2 2 walk_ --set dsaa.walk.epsilon=1; }
-arm2d_easy_walk_independent_seeds6_7() { arm2d_independent arm2d_easy 6 2 walk_ --set dsaa.walk.epsilon=1; }
-arm2d_easy_walk_independent_seed8() { arm2d_independent arm2d_easy 8 1 walk_ --set dsaa.walk.epsilon=1; }
+arm2d_easy_walk_independent_seeds0_1() { arm2d_walk_independent arm2d_easy 0 2; }
+arm2d_easy_walk_independent_seeds2_3() { arm2d_walk_independent arm2d_easy 2 2; }
+arm2d_easy_walk_independent_seeds6_7() { arm2d_walk_independent arm2d_easy 6 2; }
+arm2d_easy_walk_independent_seed8() { arm2d_walk_independent arm2d_easy 8 1; }
 # Both choices on those five seeds in one leaderboard, the walk's runs renamed dsaa_walk_only (seconds)
 arm2d_hard_walk_independent_paired() {
   pool_exports arm2d_hard_walk_independent_paired docs/results/arm2d_hard_independent_seeds0_1 \
