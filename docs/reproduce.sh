@@ -429,7 +429,7 @@ arm2d_easy_walk_independent_seeds0_1() { arm2d_walk_independent arm2d_easy 0 2; 
 arm2d_easy_walk_independent_seeds2_3() { arm2d_walk_independent arm2d_easy 2 2; }
 arm2d_easy_walk_independent_seeds6_7() { arm2d_walk_independent arm2d_easy 6 2; }
 arm2d_easy_walk_independent_seed8() { arm2d_walk_independent arm2d_easy 8 1; }
-# Both choices on those five seeds in one leaderboard, the walk's runs renamed dsaa_walk_only (seconds)
+# Both choices on arm2d_hard's five seeds in one leaderboard, the walk's runs renamed dsaa_walk_only (seconds)
 arm2d_hard_walk_independent_paired() {
   pool_exports arm2d_hard_walk_independent_paired docs/results/arm2d_hard_independent_seeds0_1 \
     docs/results/arm2d_hard_independent_seeds2_3 docs/results/arm2d_hard_independent_seeds6_7 \
@@ -438,6 +438,15 @@ arm2d_hard_walk_independent_paired() {
     docs/results/arm2d_hard_walk_independent_seed3:dsaa=dsaa_walk_only \
     docs/results/arm2d_hard_walk_independent_seed6:dsaa=dsaa_walk_only \
     docs/results/arm2d_hard_walk_independent_seed8:dsaa=dsaa_walk_only --seeds 0 1 3 6 8
+}
+# The same on arm2d_easy's seven seeds (seconds)
+arm2d_easy_walk_independent_paired() {
+  pool_exports arm2d_easy_walk_independent_paired docs/results/arm2d_easy_independent_seeds0_3 \
+    docs/results/arm2d_easy_independent_seeds6_7 docs/results/arm2d_easy_independent_seeds8_9 \
+    docs/results/arm2d_easy_walk_independent_seeds0_1:dsaa=dsaa_walk_only \
+    docs/results/arm2d_easy_walk_independent_seeds2_3:dsaa=dsaa_walk_only \
+    docs/results/arm2d_easy_walk_independent_seeds6_7:dsaa=dsaa_walk_only \
+    docs/results/arm2d_easy_walk_independent_seed8:dsaa=dsaa_walk_only --seeds 0 1 2 3 6 7 8
 }
 # The paper's ten seeds with the fixed seeding against soft Q and random (seconds, from the committed exports);
 # the earlier seeding's pool of the same seeds and baselines is arm2d_hard_and_random above
@@ -474,7 +483,7 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm2d_hard_independent_seeds8_9 arm2d_hard_independent_pool arm2d_hard_walk_independent_seeds0_1
        arm2d_hard_walk_independent_seed3 arm2d_hard_walk_independent_seed6 arm2d_hard_walk_independent_seed8
        arm2d_hard_walk_independent_paired arm2d_easy_walk_independent_seeds0_1 arm2d_easy_walk_independent_seeds2_3
-       arm2d_easy_walk_independent_seeds6_7 arm2d_easy_walk_independent_seed8
+       arm2d_easy_walk_independent_seeds6_7 arm2d_easy_walk_independent_seed8 arm2d_easy_walk_independent_paired
        arm10_easy_independent_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2

@@ -1500,7 +1500,11 @@ ARM2D_HARD_INDEPENDENT_POOL = "arm2d_hard_independent_and_random"  # its ten see
 ARM2D_HARD_WALK_INDEPENDENT = {  # section 5's SMDP-choice ablation with the fixed seeding: each step's seeds
     "arm2d_hard_walk_independent_seeds0_1": [0, 1], "arm2d_hard_walk_independent_seed3": [3],
     "arm2d_hard_walk_independent_seed6": [6], "arm2d_hard_walk_independent_seed8": [8]}
-FIXED_SEEDING = (*ARM10_FIXED_SEEDING, *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT, *ARM2D_HARD_WALK_INDEPENDENT)
+ARM2D_EASY_WALK_INDEPENDENT = {  # the same ablation on arm2d_easy
+    "arm2d_easy_walk_independent_seeds0_1": [0, 1], "arm2d_easy_walk_independent_seeds2_3": [2, 3],
+    "arm2d_easy_walk_independent_seeds6_7": [6, 7], "arm2d_easy_walk_independent_seed8": [8]}
+FIXED_SEEDING = (*ARM10_FIXED_SEEDING, *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT, *ARM2D_HARD_WALK_INDEPENDENT,
+                 *ARM2D_EASY_WALK_INDEPENDENT)
 ARM10_RERUN_BASELINES = ("arm10_easy_beta2:soft_q", "arm10_easy_beta2_seeds3_4:soft_q",
                          f"{ARM10_BETA2_SEEDS5_7}:soft_q", f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
                          ARM10_RANDOM_SEEDS5_7, ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's, on the reruns' seeds
@@ -1802,7 +1806,8 @@ def test_the_ten_seed_pools_of_the_fixed_seeding_are_the_pools_reproduce_sh_name
                                   ARM10_BETA25_SEEDS8_9, *ARM2D_HARD_WALK, ARM10_INDEPENDENT_SEEDS8_9,
                                   ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3, ARM10_INDEPENDENT_SEEDS4_5,
                                   ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9,
-                                  *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT, *ARM2D_HARD_WALK_INDEPENDENT])
+                                  *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT, *ARM2D_HARD_WALK_INDEPENDENT,
+                                  *ARM2D_EASY_WALK_INDEPENDENT])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
@@ -2120,38 +2125,56 @@ def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
             f"(P(DSAA better) = {p_fixed['soft_q']})") in readme  # the main job's bullet
 
 
-ARM2D_HARD_WALK_PAIRED = "arm2d_hard_walk_independent_paired"  # both choices on those seeds in one leaderboard
-ARM2D_HARD_WALK_PAIRED_SOURCES = [
-    *(f"docs/results/{step}" for step in ARM2D_HARD_INDEPENDENT if step != "arm2d_hard_independent_seeds4_5"),
-    *(f"docs/results/{step}:dsaa=dsaa_walk_only" for step in ARM2D_HARD_WALK_INDEPENDENT)]
+ARM2D_WALK_ABLATIONS = {  # task: the fixed runs (the SMDP choice) and the walk's runs of the seeds those rewarded
+    "arm2d_hard": (ARM2D_HARD_INDEPENDENT, ARM2D_HARD_WALK_INDEPENDENT),
+    "arm2d_easy": (ARM2D_EASY_INDEPENDENT, ARM2D_EASY_WALK_INDEPENDENT)}
 
 
-def test_arm2d_hard_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
-    """Section 5's ablation of DSAA's SMDP choice on arm2d_hard (the lazy walk alone, epsilon 1, with the fixed
-    seeding, on the seeds the fixed runs rewarded, on their machine): the same pretraining and the same
-    episodes up to the first reward as the fixed runs, its table, what follows the first reward, the pool of
-    both on the same seeds, and the summary's, the discussion's and the README's sentences, read off the
-    committed CSVs."""
+def _walk_paired_sources(task: str) -> list[str]:
+    """The exports the task's paired pool reads: the fixed runs of the ablation's seeds, then the walk's, renamed."""
+    fixed, walk = ARM2D_WALK_ABLATIONS[task]
+    seeds = {seed for seeds in walk.values() for seed in seeds}
+    return [*(f"docs/results/{step}" for step, step_seeds in fixed.items() if seeds & set(step_seeds)),
+            *(f"docs/results/{step}:dsaa=dsaa_walk_only" for step in walk)]
+
+
+def _walk_ablation_paragraph(text: str, task: str) -> str:
+    """Section 5's part on the task's SMDP-choice ablation (whitespace-joined text), up to the next part or
+    section, so that each ablation's sentences are checked where they stand."""
+    start = text.index(f"**The SMDP-choice ablation on `{task}`, on one machine**")
+    ends = [text.find(marker, start + 1) for marker in ("**The SMDP-choice ablation on", "## ")]
+    return text[start:min(end for end in ends if end > 0)]
+
+
+@pytest.mark.parametrize("task", list(ARM2D_WALK_ABLATIONS))
+def test_arm2d_smdp_choice_ablation_matches_the_committed_runs(task, tmp_path):
+    """Section 5's ablations of DSAA's SMDP choice on arm2d_hard and arm2d_easy (the lazy walk alone, epsilon 1,
+    with the fixed seeding, on the seeds the fixed runs rewarded, on their machine): the same pretraining and
+    the same episodes up to the first reward as the fixed runs, the table, what follows the first reward, the
+    pool of both on the same seeds, and the summary's, the discussion's and the README's sentences, read off
+    the committed CSVs."""
+    fixed_steps, walk_steps = ARM2D_WALK_ABLATIONS[task]
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
-    for step in ARM2D_HARD_WALK_INDEPENDENT:
+    for step in walk_steps:
         assert "these runs were made with `--set dsaa.walk.epsilon=1`" in \
             (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
-    ablation = _smdp_choice_ablation(report, ARM2D_HARD_INDEPENDENT, ARM2D_HARD_WALK_INDEPENDENT)
+    ablation = _smdp_choice_ablation(report, fixed_steps, walk_steps)
     seeds = ablation["seeds"]
-    fixed = _pooled_dsaa_by_seed(ARM2D_HARD_INDEPENDENT)
+    fixed = _pooled_dsaa_by_seed(fixed_steps)
     assert seeds == [s for s in sorted(fixed) if fixed[s]["rewarded"]]  # every seed the fixed runs rewarded
-    _check_smdp_choice_sentences(text, ablation)
+    paragraph = _walk_ablation_paragraph(text, task)
+    _check_smdp_choice_sentences(paragraph, ablation)
     assert ablation["first_differs"] == {}
-    assert "on every seed the first rewarded episode earned the same return with and without the values" in text
+    assert "on every seed the first rewarded episode earned the same return with and without the values" in paragraph
 
+    pool, sources = f"{task}_walk_independent_paired", _walk_paired_sources(task)
     commands = " ".join((ROOT / "docs" / "reproduce.sh").read_text().replace("\\\n", " ").split())
-    assert (f"pool_exports {ARM2D_HARD_WALK_PAIRED} {' '.join(ARM2D_HARD_WALK_PAIRED_SOURCES)} "
-            f"--seeds {' '.join(map(str, seeds))}") in commands
-    p_values = _check_paired_pool(tmp_path, text, ARM2D_HARD_WALK_PAIRED, ARM2D_HARD_WALK_PAIRED_SOURCES, ablation)
+    assert f"pool_exports {pool} {' '.join(sources)} --seeds {' '.join(map(str, seeds))}" in commands
+    p_values = _check_paired_pool(tmp_path, paragraph, pool, sources, ablation)
 
     rewarded = ablation["rewarded"]["walk"], ablation["rewarded"]["smdp"]
-    sentence = (f"on `arm2d_hard`'s {len(seeds)} seeds that the fixed seeding rewarded, the walk alone reached the "
+    sentence = (f"on `{task}`'s {len(seeds)} seeds that the fixed seeding rewarded, the walk alone reached the "
                 f"reward in {rewarded[0]} episodes against {rewarded[1]} with the values (P(SMDP choice better) = "
                 f"{p_values}")
     assert text.count(sentence) == 2  # the summary's prose and the discussion
