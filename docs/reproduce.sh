@@ -425,6 +425,7 @@ arm2d_hard_walk_independent_seed3() { arm2d_walk_independent arm2d_hard 3 1; }
 arm2d_hard_walk_independent_seed6() { arm2d_walk_independent arm2d_hard 6 1; }
 arm2d_hard_walk_independent_seed8() { arm2d_walk_independent arm2d_hard 8 1; }
 # The same ablation on arm2d_easy, on the seven seeds its fixed runs rewarded (0 to 3 and 6 to 8), a pair a step
+# and seed 8 alone (36 min for seeds 2 and 3 here; the other three steps side by side, 120 to 122 min)
 arm2d_easy_walk_independent_seeds0_1() { arm2d_walk_independent arm2d_easy 0 2; }
 arm2d_easy_walk_independent_seeds2_3() { arm2d_walk_independent arm2d_easy 2 2; }
 arm2d_easy_walk_independent_seeds6_7() { arm2d_walk_independent arm2d_easy 6 2; }
