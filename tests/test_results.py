@@ -296,6 +296,12 @@ def _committed_iterations(step: str) -> list[dict[str, str]]:
         return list(csv.DictReader(handle))
 
 
+def _reproduce_commands() -> str:
+    """docs/reproduce.sh as one line: continuation lines joined, whitespace runs collapsed, so a test can look
+    for a whole command however the script wraps it."""
+    return " ".join((ROOT / "docs" / "reproduce.sh").read_text().replace("\\\n", " ").split())
+
+
 def _listed(items) -> str:
     """Items as the report's sentences list them: 'a', 'a and b', 'a, b and c'."""
     items = [str(item) for item in items]
@@ -1136,7 +1142,7 @@ def _smdp_choice_ablation(report: str, smdp_steps, walk_steps) -> dict:
     the sentences quote: the seeds, the episodes after the first reward of both arms, the seeds on which the
     walk earned the higher mean return and those on which both earned the same, the rewarded episodes of each
     arm, how many runs of each ended on a rewarded episode, and the seeds whose first rewarded episode earned
-    different returns (SMDP's, walk's)."""
+    different returns (SMDP's, walk's), and the SMDP arm's pooled runs of every seed in smdp_steps."""
     smdp, walk = _pooled_dsaa_by_seed(smdp_steps), _pooled_dsaa_by_seed(walk_steps)
     seeds = sorted(walk)
     assert set(seeds) <= set(smdp)
@@ -1168,7 +1174,7 @@ def _smdp_choice_ablation(report: str, smdp_steps, walk_steps) -> dict:
             ended[name] += rows[-1]["success"] == "True"
     assert len(after["smdp"]) == len(after["walk"])
     return {"seeds": seeds, "after": after, "walk_higher": walk_higher, "level": level, "ended": ended,
-            "first_differs": first_differs,
+            "first_differs": first_differs, "smdp_runs": smdp,
             "rewarded": {name: sum(len(runs[s]["rewarded"]) for s in seeds)
                          for name, runs in (("smdp", smdp), ("walk", walk))}}
 
@@ -1235,7 +1241,7 @@ def test_arm10_smdp_choice_ablation_matches_the_committed_runs(tmp_path):
     assert f"on seed 9 it earned {values:,} with the values and {alone:,} without" in text
 
     # the pool of both on the same seeds: the command docs/reproduce.sh runs, and what it committed
-    commands = " ".join((ROOT / "docs" / "reproduce.sh").read_text().replace("\\\n", " ").split())
+    commands = _reproduce_commands()
     assert f'--seeds "${{SEEDS:-{len(seeds)}}}" --methods dsaa' in commands  # the ablation's seeds, 0 to SEEDS-1
     assert (f"pool_exports {ARM10_BETA2_WALK_PAIRED} {' '.join(WALK_PAIRED_SOURCES)} "
             f"--seeds $(seq 0 $((${{SEEDS:-{len(seeds)}}} - 1)))") in commands
@@ -1777,7 +1783,7 @@ def _assert_pool_rebuilds(pool: str, sources, seeds: list[int], tmp_path) -> Non
     """docs/results/POOL is `eval.leaderboard --exports SOURCES [--seeds SEEDS]`, as docs/reproduce.sh writes it."""
     from eval import leaderboard
 
-    commands = " ".join((ROOT / "docs" / "reproduce.sh").read_text().replace("\\\n", " ").split())
+    commands = _reproduce_commands()
     seeds_args = ["--seeds", *map(str, seeds)] if seeds else []
     assert " ".join([*(f"docs/results/{source}" for source in sources), *seeds_args]) in commands
     exports = [str(ROOT / "docs" / "results" / source) for source in sources]
@@ -2161,7 +2167,7 @@ def test_arm2d_smdp_choice_ablation_matches_the_committed_runs(task, tmp_path):
             (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
     ablation = _smdp_choice_ablation(report, fixed_steps, walk_steps)
     seeds = ablation["seeds"]
-    fixed = _pooled_dsaa_by_seed(fixed_steps)
+    fixed = ablation["smdp_runs"]
     assert seeds == [s for s in sorted(fixed) if fixed[s]["rewarded"]]  # every seed the fixed runs rewarded
     paragraph = _walk_ablation_paragraph(text, task)
     _check_smdp_choice_sentences(paragraph, ablation)
@@ -2169,7 +2175,7 @@ def test_arm2d_smdp_choice_ablation_matches_the_committed_runs(task, tmp_path):
     assert "on every seed the first rewarded episode earned the same return with and without the values" in paragraph
 
     pool, sources = f"{task}_walk_independent_paired", _walk_paired_sources(task)
-    commands = " ".join((ROOT / "docs" / "reproduce.sh").read_text().replace("\\\n", " ").split())
+    commands = _reproduce_commands()
     assert f"pool_exports {pool} {' '.join(sources)} --seeds {' '.join(map(str, seeds))}" in commands
     p_values = _check_paired_pool(tmp_path, paragraph, pool, sources, ablation)
 
