@@ -381,6 +381,10 @@ arm10_easy_independent_seeds0_1() { arm10_independent_pair 0; }
 # (arm10_easy_beta2_seeds8_9, the earlier seeding, made on another machine: the same uniform data, another first
 # abstraction), the runs behind section 6's DSAA-with-beta-2 result
 arm10_easy_beta2_independent_seeds8_9() { arm10_independent_pair 8 beta2_ --set dsaa.abstraction.beta=2; }
+# DSAA with beta 2 on seeds 0 to 3 with the fixed seeding, a pair a step (54 min a pair on the 2-core AMD EPYC VM):
+# against the committed beta-2 runs of those seeds (arm10_easy_beta2 and arm10_easy_beta2_seeds3_4, the earlier seeding)
+arm10_easy_beta2_independent_seeds0_1() { arm10_independent_pair 0 beta2_ --set dsaa.abstraction.beta=2; }
+arm10_easy_beta2_independent_seeds2_3() { arm10_independent_pair 2 beta2_ --set dsaa.abstraction.beta=2; }
 # DSAA on an Arm2D task with the fixed seeding: COUNT seeds from FIRST, against section 5's committed runs (the
 # earlier seeding, made on other machines): runs/results/TASK_independent_seedsFIRST_LAST
 arm2d_independent() {  # TASK FIRST COUNT [PREFIX --set ...]: runs/results/TASK_[PREFIX]independent_seedsA_B (_seedA for one)
@@ -477,7 +481,8 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm10_easy_beta2_walk_paired arm10_easy_seeds5_7 arm10_easy_seeds0_7 arm10_easy_seeds8_9 arm10_easy_seeds0_9
        arm2d_hard_walk arm10_easy_independent_seeds8_9 arm10_easy_independent_seeds0_1 arm10_easy_independent_seeds2_3
        arm10_easy_independent_seeds4_5 arm10_easy_independent_seeds6_7
-       arm10_easy_beta2_independent_seeds8_9 arm2d_easy_independent_seeds0_3
+       arm10_easy_beta2_independent_seeds8_9 arm10_easy_beta2_independent_seeds0_1
+       arm10_easy_beta2_independent_seeds2_3 arm2d_easy_independent_seeds0_3
        arm2d_easy_independent_seeds4_5 arm2d_easy_independent_seeds6_7 arm2d_easy_independent_seeds8_9
        arm2d_easy_independent_pool arm2d_hard_independent_seeds0_1 arm2d_hard_independent_seeds2_3
        arm2d_hard_independent_seeds4_5 arm2d_hard_independent_seeds6_7

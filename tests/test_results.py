@@ -1492,8 +1492,11 @@ ARM10_INDEPENDENT_SEEDS2_3 = "arm10_easy_independent_seeds2_3"
 ARM10_INDEPENDENT_SEEDS4_5 = "arm10_easy_independent_seeds4_5"
 ARM10_INDEPENDENT_SEEDS6_7 = "arm10_easy_independent_seeds6_7"
 ARM10_BETA2_INDEPENDENT_SEEDS8_9 = "arm10_easy_beta2_independent_seeds8_9"  # beta 2 with the fixed seeding
+ARM10_BETA2_INDEPENDENT = {  # beta 2's first seeds rerun with the fixed seeding (2026-12-18): each step's seeds
+    "arm10_easy_beta2_independent_seeds0_1": [0, 1]}
 ARM10_FIXED_SEEDING = (ARM10_INDEPENDENT_SEEDS8_9, ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
-                       ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9)
+                       ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9,
+                       *ARM10_BETA2_INDEPENDENT)
 ARM2D_EASY_INDEPENDENT = {  # section 5's DSAA with the fixed seeding: each step's seeds
     "arm2d_easy_independent_seeds0_3": [0, 1, 2, 3], "arm2d_easy_independent_seeds4_5": [4, 5],
     "arm2d_easy_independent_seeds6_7": [6, 7], "arm2d_easy_independent_seeds8_9": [8, 9]}
@@ -1604,6 +1607,23 @@ def test_the_fixed_seeding_on_seeds_8_and_9_matches_the_committed_runs():
                                                            for c in committed]
 
 
+def _beta2_rerun(step: str, seeds: list[int], earlier_steps, report: str) -> tuple[dict, dict]:
+    """DSAA with beta 2 on arm10_easy SEEDS rerun with the fixed seeding (docs/results/STEP) against their
+    committed runs in EARLIER_STEPS, made on another machine: the runs say their beta, the uniform data of
+    iteration 0 is the same and its abstraction is not, and the report's table row of each seed is read off
+    both (_fixed_seeding_table). Returns the earlier seeding's runs and the fixed one's, by seed."""
+    earlier, fixed = _fixed_seeding_table(step, seeds, report, earlier_steps=earlier_steps)
+    assert "made with `--set dsaa.abstraction.beta=2`" in \
+        (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
+    before, after = _first_iterations(earlier_steps, step, seeds)
+    assert all(before[s]["balance"] != after[s]["balance"] for s in seeds)  # another machine's first abstraction
+    return {s: earlier[s] for s in seeds}, fixed
+
+
+def _rewarded_episodes(runs: dict, seeds) -> int:
+    return sum(len(runs[s]["rewarded"]) for s in seeds)
+
+
 def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
     """Section 6's rerun of DSAA with beta 2 on seeds 8 and 9 with the fixed seeding (their committed runs came
     from another machine: the same uniform data, another first abstraction); its table, counts and sentences
@@ -1611,12 +1631,7 @@ def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     seeds = [8, 9]
-    earlier, fixed = _fixed_seeding_table(ARM10_BETA2_INDEPENDENT_SEEDS8_9, seeds, report,
-                                             earlier_steps=(ARM10_BETA2_SEEDS8_9,))
-    assert "made with `--set dsaa.abstraction.beta=2`" in \
-        (ROOT / "docs" / "results" / ARM10_BETA2_INDEPENDENT_SEEDS8_9 / "leaderboard.md").read_text()
-    before, after = _first_iterations([ARM10_BETA2_SEEDS8_9], ARM10_BETA2_INDEPENDENT_SEEDS8_9, seeds)
-    assert all(before[s]["balance"] != after[s]["balance"] for s in seeds)  # another machine's first abstraction
+    earlier, fixed = _beta2_rerun(ARM10_BETA2_INDEPENDENT_SEEDS8_9, seeds, (ARM10_BETA2_SEEDS8_9,), report)
     collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
     assert (f"nearly collapsed in {collapsed['fixed']} of the 20 fixed-seeding iterations, against "
             f"{collapsed['earlier']} of 20 with the earlier seeding") in text
@@ -1635,12 +1650,86 @@ def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
                                        if int(r["seed"]) == s]) for s in seeds]
     assert streaks == [0, 1] and "and seed 9's last episode is rewarded" in text
     assert (f"and DSAA with beta 2 still reaches it on both ({episodes['fixed']} of 40 episodes; "
-            f"{episodes['earlier']} of 40 before); over the paper's ten seeds") in text  # the summary's row 6d
+            f"{episodes['earlier']} of 40 before) and on ") in text  # the summary's row 6d (and the next test)
     assert (f"seeds 8 and 9 of DSAA with beta 2, rerun, reached the reward on 2 of 2 again ({episodes['fixed']} of 40 "
             "episodes; section 6)") in text  # the discussion
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert (f"DSAA with beta 2, rerun with the fix on seeds 8 and 9, reached the reward on both, in "
             f"{episodes['fixed']} of 40 episodes against {episodes['earlier']} of 40 before") in readme
+
+
+def _seeds_spanned(seeds) -> str:
+    """Seeds as the report's sentences name a run of them: 'seeds 2 to 7' for more than two in a row."""
+    seeds = sorted(seeds)
+    if len(seeds) > 2 and seeds == list(range(seeds[0], seeds[-1] + 1)):
+        return f"seeds {seeds[0]} to {seeds[-1]}"
+    return _seeds_named(seeds)
+
+
+def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
+    """Section 6's rerun of DSAA with beta 2 on its first seeds with the fixed seeding (ARM10_BETA2_INDEPENDENT;
+    their committed runs came from another machine), and what the four or more seeds rerun say together: the
+    table, counts and sentences (and the summary's, the discussion's and the README's), read off the
+    committed CSVs."""
+    report = (ROOT / "docs" / "results.md").read_text()
+    text = " ".join(report.split())
+    earlier, fixed = {}, {}
+    for step, step_seeds in ARM10_BETA2_INDEPENDENT.items():
+        before, after = _beta2_rerun(step, step_seeds, ARM10_BETA2, report)
+        earlier, fixed = earlier | before, fixed | after
+    seeds = sorted(fixed)
+    named, spanned, n = _seeds_named(seeds), _seeds_spanned(seeds), len(seeds)
+    start = text.index(f"**DSAA with beta 2, rerun on {spanned}**")
+    paragraph = text[start:text.index("## 7.", start)]
+    reached = {name: sum(bool(runs[s]["rewarded"]) for s in seeds) for name, runs in (("earlier", earlier),
+                                                                                      ("fixed", fixed))}
+    episodes = {name: _rewarded_episodes(runs, seeds) for name, runs in (("earlier", earlier), ("fixed", fixed))}
+    assert reached["earlier"] == reached["fixed"]
+    assert (f"With the fixed seeding, DSAA with beta 2 reached the reward on {reached['fixed']} of {n} seeds "
+            f"({episodes['fixed']} of {20 * n} episodes), as with the earlier one ({episodes['earlier']} of "
+            f"{20 * n})") in paragraph
+    soft_q = [r for step in ARM10_BETA2 for r in _committed_episodes(step)
+              if r["method"] == "soft_q" and int(r["seed"]) in seeds]
+    random = [r for r in _committed_episodes("arm10_easy_random") if int(r["seed"]) in seeds]
+    assert len(soft_q) == len(random) == 20 * n
+    assert (f"on the same seeds soft Q reached it in {sum(r['success'] == 'True' for r in soft_q)} episodes and "
+            f"random actions in {sum(r['success'] == 'True' for r in random)}.") in paragraph
+    means = [_listed(f"{np.mean(runs[s]['returns']):,.2f}" for s in seeds) for runs in (fixed, earlier)]
+    assert f"The mean return per episode was {means[0]} ({named}) against {means[1]}" in paragraph
+    step_of = {s: step for step, step_seeds in ARM10_BETA2_INDEPENDENT.items() for s in step_seeds}
+    ended = [s for s in seeds if _final_rewarded_streak([r for r in _committed_episodes(step_of[s])
+                                                         if int(r["seed"]) == s])]
+    assert f"the last episode is rewarded on {_seeds_named(ended) if ended else 'no seed'}." in paragraph
+    collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
+    assert (f"nearly collapsed in {collapsed['fixed']} of the {10 * n} fixed-seeding iterations, against "
+            f"{collapsed['earlier']} of {10 * n} with the earlier seeding. No iteration of these runs repeats "
+            "another seed's.") in paragraph
+    for step in ARM10_BETA2_INDEPENDENT:  # each step's command, and the step it runs
+        assert f"`bash docs/reproduce.sh {step}`" in paragraph and f"{step}() {{ arm10_independent_pair " \
+            f"{ARM10_BETA2_INDEPENDENT[step][0]} beta2_ --set dsaa.abstraction.beta=2; }}" in _reproduce_commands()
+
+    # with seeds 8 and 9 (the paragraph before): every seed of beta 2 rerun with the fix
+    late = _fixed_seeding_runs(ARM10_BETA2_INDEPENDENT_SEEDS8_9, [8, 9])
+    late_before = _pooled_dsaa_by_seed((ARM10_BETA2_SEEDS8_9,))
+    rerun = [*seeds, 8, 9]
+    everyone = {"earlier": earlier | {s: late_before[s] for s in (8, 9)}, "fixed": fixed | late}
+    total = {name: _rewarded_episodes(runs, rerun) for name, runs in everyone.items()}
+    assert (f"Over the {len(rerun)} seeds rerun ({_listed(rerun)}), DSAA with beta 2 reached the reward on "
+            f"{sum(bool(everyone['fixed'][s]['rewarded']) for s in rerun)} of {len(rerun)} with the fix, in "
+            f"{total['fixed']} of {20 * len(rerun)} episodes against {total['earlier']} of {20 * len(rerun)} "
+            "before") in paragraph
+    left = [s for s in range(10) if s not in rerun]
+    assert f"Its {_seeds_spanned(left)} have not been rerun with it." in paragraph
+    assert f"beta 2's {_seeds_spanned(left)} and this section's walk ablation are not" in text
+    late_episodes = _rewarded_episodes(late, [8, 9]), _rewarded_episodes(late_before, [8, 9])
+    assert (f"and DSAA with beta 2 still reaches it on both ({late_episodes[0]} of 40 episodes; {late_episodes[1]} "
+            f"of 40 before) and on {spanned} ({episodes['fixed']} of {20 * n}; {episodes['earlier']} of {20 * n} "
+            "before); over the paper's ten seeds") in text  # the summary's row 6d
+    assert (f"and {spanned} on {reached['fixed']} of {n} ({episodes['fixed']} of {20 * n} episodes).") in text
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    on = "both" if reached["fixed"] == n == 2 else f"{reached['fixed']} of {n}"
+    assert (f"and on {spanned} on {on}, in {episodes['fixed']} of {20 * n} episodes against {episodes['earlier']} "
+            f"of {20 * n}") in readme
 
 
 def test_the_cpu_dependence_section_matches_the_committed_runs():
@@ -1812,7 +1901,8 @@ def test_the_ten_seed_pools_of_the_fixed_seeding_are_the_pools_reproduce_sh_name
                                   ARM10_BETA25_SEEDS8_9, *ARM2D_HARD_WALK, ARM10_INDEPENDENT_SEEDS8_9,
                                   ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3, ARM10_INDEPENDENT_SEEDS4_5,
                                   ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9,
-                                  *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT, *ARM2D_HARD_WALK_INDEPENDENT,
+                                  *ARM10_BETA2_INDEPENDENT, *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT,
+                                  *ARM2D_HARD_WALK_INDEPENDENT,
                                   *ARM2D_EASY_WALK_INDEPENDENT])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
