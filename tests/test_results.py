@@ -1621,6 +1621,7 @@ def _beta2_rerun(step: str, seeds: list[int], earlier_steps, report: str) -> tup
 
 
 def _rewarded_episodes(runs: dict, seeds) -> int:
+    """How many episodes of the runs of SEEDS (_dsaa_by_seed) got the ball below the line."""
     return sum(len(runs[s]["rewarded"]) for s in seeds)
 
 
@@ -1635,8 +1636,7 @@ def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
     collapsed = _collapsed_under_both_seedings(earlier, fixed, seeds)
     assert (f"nearly collapsed in {collapsed['fixed']} of the 20 fixed-seeding iterations, against "
             f"{collapsed['earlier']} of 20 with the earlier seeding") in text
-    episodes = {name: sum(len(runs[s]["rewarded"]) for s in seeds) for name, runs in (("earlier", earlier),
-                                                                                     ("fixed", fixed))}
+    episodes = {name: _rewarded_episodes(runs, seeds) for name, runs in (("earlier", earlier), ("fixed", fixed))}
     assert all(fixed[s]["rewarded"] and earlier[s]["rewarded"] for s in seeds)
     assert (f"reached the reward on 2 of 2 seeds ({episodes['fixed']} of 40 episodes), as with the earlier one "
             f"({episodes['earlier']} of 40)") in text
