@@ -381,7 +381,7 @@ arm10_easy_independent_seeds0_1() { arm10_independent_pair 0; }
 # (arm10_easy_beta2_seeds8_9, the earlier seeding, made on another machine: the same uniform data, another first
 # abstraction), the runs behind section 6's DSAA-with-beta-2 result
 arm10_easy_beta2_independent_seeds8_9() { arm10_independent_pair 8 beta2_ --set dsaa.abstraction.beta=2; }
-# DSAA with beta 2 on seeds 0 to 3 with the fixed seeding, a pair a step (54 min a pair on the 2-core AMD EPYC VM):
+# DSAA with beta 2 on seeds 0 to 3 with the fixed seeding, a pair a step (54 and 45 min on the 2-core AMD EPYC VM):
 # against the committed beta-2 runs of those seeds (arm10_easy_beta2 and arm10_easy_beta2_seeds3_4, the earlier seeding)
 arm10_easy_beta2_independent_seeds0_1() { arm10_independent_pair 0 beta2_ --set dsaa.abstraction.beta=2; }
 arm10_easy_beta2_independent_seeds2_3() { arm10_independent_pair 2 beta2_ --set dsaa.abstraction.beta=2; }

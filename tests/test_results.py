@@ -1493,7 +1493,7 @@ ARM10_INDEPENDENT_SEEDS4_5 = "arm10_easy_independent_seeds4_5"
 ARM10_INDEPENDENT_SEEDS6_7 = "arm10_easy_independent_seeds6_7"
 ARM10_BETA2_INDEPENDENT_SEEDS8_9 = "arm10_easy_beta2_independent_seeds8_9"  # beta 2 with the fixed seeding
 ARM10_BETA2_INDEPENDENT = {  # beta 2's first seeds rerun with the fixed seeding (2026-12-18): each step's seeds
-    "arm10_easy_beta2_independent_seeds0_1": [0, 1]}
+    "arm10_easy_beta2_independent_seeds0_1": [0, 1], "arm10_easy_beta2_independent_seeds2_3": [2, 3]}
 ARM10_FIXED_SEEDING = (ARM10_INDEPENDENT_SEEDS8_9, ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
                        ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9,
                        *ARM10_BETA2_INDEPENDENT)
@@ -1718,6 +1718,9 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
             f"{sum(bool(everyone['fixed'][s]['rewarded']) for s in rerun)} of {len(rerun)} with the fix, in "
             f"{total['fixed']} of {20 * len(rerun)} episodes against {total['earlier']} of {20 * len(rerun)} "
             "before") in paragraph
+    collapsed_all = _collapsed_under_both_seedings(everyone["earlier"], everyone["fixed"], rerun)
+    assert (f"though its abstractions collapse more often ({collapsed_all['fixed']} of {10 * len(rerun)} iterations "
+            f"against {collapsed_all['earlier']} of {10 * len(rerun)})") in paragraph
     left = [s for s in range(10) if s not in rerun]
     assert f"Its {_seeds_spanned(left)} have not been rerun with it." in paragraph
     assert f"beta 2's {_seeds_spanned(left)} and this section's walk ablation are not" in text
