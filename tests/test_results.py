@@ -2281,13 +2281,16 @@ def test_arm2d_smdp_choice_ablation_matches_the_committed_runs(task, tmp_path):
     assert sentence in readme
 
 
-def test_the_episodes_rewarded_without_ending_in_success_are_the_two_the_report_names():
+def test_the_episodes_rewarded_without_ending_in_success_are_the_three_the_report_names():
     """Section 6: a rewarded episode, in the report's tables, ends with the ball below the line; the report
     names every committed arm episode that earned a reward without it, and the leaderboards count those
     runs as rewarded (eval.leaderboard counts from the returns)."""
     text = " ".join((ROOT / "docs" / "results.md").read_text().split())
     odd = sorted((step, seed, row["episode"], row["episode_return"]) for (step, _, seed), rows in _arm_runs().items()
                  for row in rows if float(row["episode_return"]) > 0 and row["success"] != "True")
-    assert odd == [(ARM10_BETA2_WALK, "2", "13", "37.0"), (ARM10_INDEPENDENT_SEEDS2_3, "3", "20", "1724.0")]
+    assert odd == [("arm10_easy_beta2_independent_seeds2_3", "3", "19", "1073.0"),
+                   (ARM10_BETA2_WALK, "2", "13", "37.0"), (ARM10_INDEPENDENT_SEEDS2_3, "3", "20", "1724.0")]
     assert ("Seed 3's 20th episode earned a return of 1,724 but ended with the ball above the line again" in text
-            and "only it and one of the walk ablation's (seed 2's 13th, return 37) earned a reward" in text)
+            and "only it, one of the walk ablation's (seed 2's 13th, return 37) and one of beta 2's rerun with the fix "
+            "(seed 3's 19th, return 1,073; below) earned a reward without ending in success" in text
+            and "Seed 3's 19th episode earned a return of 1,073 but ended with the ball above the line" in text)
