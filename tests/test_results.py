@@ -308,6 +308,14 @@ def _listed(items) -> str:
     return items[0] if len(items) == 1 else f"{', '.join(items[:-1])} and {items[-1]}"
 
 
+def _spanned(items) -> str:
+    """A run of consecutive numbers as the report's sentences give it: 'a to b' for more than two, else _listed."""
+    items = sorted(items)
+    if len(items) > 2 and items == list(range(items[0], items[-1] + 1)):
+        return f"{items[0]} to {items[-1]}"
+    return _listed(items)
+
+
 def _seeds_named(seeds) -> str:
     """Seeds as the report's sentences name them: 'seed 1', 'seeds 1 and 3'."""
     return f"seed{'s' * (len(seeds) > 1)} {_listed(seeds)}"
@@ -716,6 +724,16 @@ def test_sweep_tables_in_the_report_match_the_committed_exports(group, section, 
 COLLAPSED = 0.15  # section 5 calls an iteration's abstraction nearly collapsed below this data balance
 
 
+def _seeds_rewarded(runs: dict, seeds) -> int:
+    """How many of the runs of SEEDS (_dsaa_by_seed) got the ball below the line at least once."""
+    return sum(bool(runs[s]["rewarded"]) for s in seeds)
+
+
+def _rewarded_episodes(runs: dict, seeds) -> int:
+    """How many episodes of the runs of SEEDS (_dsaa_by_seed) got the ball below the line."""
+    return sum(len(runs[s]["rewarded"]) for s in seeds)
+
+
 def _dsaa_by_seed(step: str) -> dict[int, dict]:
     """Per DSAA seed of a committed step: the data balance and graph edges of each exploration iteration, the
     rewarded episodes as 'episode (return)', the return averaged over the online episodes, and the options run
@@ -751,8 +769,8 @@ def test_arm2d_beta2_table_and_sentence_match_the_committed_runs():
 
     def totals(runs):
         balance = [b for s in seeds for b in runs[s]["balance"]]
-        return (sum(b < COLLAPSED for b in balance), len(balance), sum(bool(runs[s]["rewarded"]) for s in seeds),
-                sum(len(runs[s]["rewarded"]) for s in seeds))
+        return (sum(b < COLLAPSED for b in balance), len(balance), _seeds_rewarded(runs, seeds),
+                _rewarded_episodes(runs, seeds))
 
     p_better = _p_better_than_soft_q(seeds, low, high, soft_q_steps=("arm2d_hard",))
     text = " ".join(report.split())
@@ -899,7 +917,7 @@ def test_arm10_beta2_table_and_sentences_match_the_committed_runs():
     assert f"{collapsed_high} of DSAA's {len(high_balances)} iterations on the 10-joint arm ({len(high)} seeds)" in text
     options, reached = (sum(low[s][key] for s in seeds) for key in ("options", "reached"))
     rewarded = [s for s in seeds if low[s]["rewarded"]]
-    episodes = sum(len(low[s]["rewarded"]) for s in seeds)
+    episodes = _rewarded_episodes(low, seeds)
     soft_q_rewarded = [s for s in seeds if soft_q[s]]
     soft_q_episodes = sum(len(soft_q[s]) for s in seeds)
     assert (f"DSAA reached the reward on {len(rewarded)} of {len(seeds)} seeds ({episodes} of {20 * len(seeds)} "
@@ -953,7 +971,7 @@ def test_arm10_beta25_sentences_match_the_committed_runs():
     assert (f"DSAA with beta 25 has IQM {iqm_with_ci(rows['dsaa'])} against soft Q's {iqm_with_ci(rows['soft_q'])}, "
             f"and P(DSAA better than soft Q) = {p_better}") in text
     assert f"did no better than soft Q (P = {p_better})" in text
-    episodes = sum(len(high[s]["rewarded"]) for s in seeds)
+    episodes = _rewarded_episodes(high, seeds)
     assert (f"DSAA with beta 25 on {len(rewarded)} ({episodes} of {20 * len(seeds)}, by the random actions of its "
             f"self-loop: its graph is empty; P(DSAA better) = {p_better})") in text  # the summary's row 6c
     assert f"did no better than soft Q (P = {p_better};" in " ".join((ROOT / "README.md").read_text().split())
@@ -1175,8 +1193,7 @@ def _smdp_choice_ablation(report: str, smdp_steps, walk_steps) -> dict:
     assert len(after["smdp"]) == len(after["walk"])
     return {"seeds": seeds, "after": after, "walk_higher": walk_higher, "level": level, "ended": ended,
             "first_differs": first_differs, "smdp_runs": smdp,
-            "rewarded": {name: sum(len(runs[s]["rewarded"]) for s in seeds)
-                         for name, runs in (("smdp", smdp), ("walk", walk))}}
+            "rewarded": {name: _rewarded_episodes(runs, seeds) for name, runs in (("smdp", smdp), ("walk", walk))}}
 
 
 def _check_smdp_choice_sentences(text: str, ablation: dict) -> None:
@@ -1458,7 +1475,7 @@ def test_the_seeding_flaw_section_matches_the_committed_iterations():
 
     def span(iterations):
         assert iterations == list(range(iterations[0], iterations[-1] + 1))
-        return f"{iterations[0]} to {iterations[-1]}" if len(iterations) > 2 else _listed(iterations)
+        return _spanned(iterations)
 
     assert {step for g in shared for step, _, _ in g if step in ARM2D_HARD_WALK} == {ARM2D_HARD_WALK[0]}
     for later, earlier in ((2, 1), (5, 2), (9, 8), (1, 0)):
@@ -1620,11 +1637,6 @@ def _beta2_rerun(step: str, seeds: list[int], earlier_steps, report: str) -> tup
     return {s: earlier[s] for s in seeds}, fixed
 
 
-def _rewarded_episodes(runs: dict, seeds) -> int:
-    """How many episodes of the runs of SEEDS (_dsaa_by_seed) got the ball below the line."""
-    return sum(len(runs[s]["rewarded"]) for s in seeds)
-
-
 def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
     """Section 6's rerun of DSAA with beta 2 on seeds 8 and 9 with the fixed seeding (their committed runs came
     from another machine: the same uniform data, another first abstraction); its table, counts and sentences
@@ -1660,10 +1672,7 @@ def test_the_fixed_seeding_on_beta2_seeds_8_and_9_matches_the_committed_runs():
 
 def _seeds_spanned(seeds) -> str:
     """Seeds as the report's sentences name a run of them: 'seeds 2 to 7' for more than two in a row."""
-    seeds = sorted(seeds)
-    if len(seeds) > 2 and seeds == list(range(seeds[0], seeds[-1] + 1)):
-        return f"seeds {seeds[0]} to {seeds[-1]}"
-    return _seeds_named(seeds)
+    return f"seed{'s' * (len(seeds) > 1)} {_spanned(seeds)}"
 
 
 def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
@@ -1681,8 +1690,7 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
     named, spanned, n = _seeds_named(seeds), _seeds_spanned(seeds), len(seeds)
     start = text.index(f"**DSAA with beta 2, rerun on {spanned}**")
     paragraph = text[start:text.index("## 7.", start)]
-    reached = {name: sum(bool(runs[s]["rewarded"]) for s in seeds) for name, runs in (("earlier", earlier),
-                                                                                      ("fixed", fixed))}
+    reached = {name: _seeds_rewarded(runs, seeds) for name, runs in (("earlier", earlier), ("fixed", fixed))}
     episodes = {name: _rewarded_episodes(runs, seeds) for name, runs in (("earlier", earlier), ("fixed", fixed))}
     assert reached["earlier"] == reached["fixed"]
     assert (f"With the fixed seeding, DSAA with beta 2 reached the reward on {reached['fixed']} of {n} seeds "
@@ -1709,13 +1717,13 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
             f"{ARM10_BETA2_INDEPENDENT[step][0]} beta2_ --set dsaa.abstraction.beta=2; }}" in _reproduce_commands()
 
     # with seeds 8 and 9 (the paragraph before): every seed of beta 2 rerun with the fix
-    late = _fixed_seeding_runs(ARM10_BETA2_INDEPENDENT_SEEDS8_9, [8, 9])
+    late = _dsaa_by_seed(ARM10_BETA2_INDEPENDENT_SEEDS8_9)  # checked by the seeds 8 and 9 test
     late_before = _pooled_dsaa_by_seed((ARM10_BETA2_SEEDS8_9,))
     rerun = [*seeds, 8, 9]
     everyone = {"earlier": earlier | {s: late_before[s] for s in (8, 9)}, "fixed": fixed | late}
     total = {name: _rewarded_episodes(runs, rerun) for name, runs in everyone.items()}
     assert (f"Over the {len(rerun)} seeds rerun ({_listed(rerun)}), DSAA with beta 2 reached the reward on "
-            f"{sum(bool(everyone['fixed'][s]['rewarded']) for s in rerun)} of {len(rerun)} with the fix, in "
+            f"{_seeds_rewarded(everyone['fixed'], rerun)} of {len(rerun)} with the fix, in "
             f"{total['fixed']} of {20 * len(rerun)} episodes against {total['earlier']} of {20 * len(rerun)} "
             "before") in paragraph
     collapsed_all = _collapsed_under_both_seedings(everyone["earlier"], everyone["fixed"], rerun)
