@@ -385,6 +385,10 @@ arm10_easy_beta2_independent_seeds8_9() { arm10_independent_pair 8 beta2_ --set 
 # against the committed beta-2 runs of those seeds (arm10_easy_beta2 and arm10_easy_beta2_seeds3_4, the earlier seeding)
 arm10_easy_beta2_independent_seeds0_1() { arm10_independent_pair 0 beta2_ --set dsaa.abstraction.beta=2; }
 arm10_easy_beta2_independent_seeds2_3() { arm10_independent_pair 2 beta2_ --set dsaa.abstraction.beta=2; }
+# DSAA with beta 2 on seeds 4 to 7 with the fixed seeding, a pair a step: against the committed beta-2 runs of those
+# seeds (arm10_easy_beta2_seeds3_4 and arm10_easy_beta2_seeds5_7, the earlier seeding)
+arm10_easy_beta2_independent_seeds4_5() { arm10_independent_pair 4 beta2_ --set dsaa.abstraction.beta=2; }
+arm10_easy_beta2_independent_seeds6_7() { arm10_independent_pair 6 beta2_ --set dsaa.abstraction.beta=2; }
 # DSAA on an Arm2D task with the fixed seeding: COUNT seeds from FIRST, against section 5's committed runs (the
 # earlier seeding, made on other machines): runs/results/TASK_independent_seedsFIRST_LAST
 arm2d_independent() {  # TASK FIRST COUNT [PREFIX --set ...]: runs/results/TASK_[PREFIX]independent_seedsA_B (_seedA for one)
@@ -461,16 +465,19 @@ arm2d_hard_independent_pool() {
     docs/results/arm2d_hard_independent_seeds6_7 docs/results/arm2d_hard_independent_seeds8_9 \
     docs/results/arm2d_hard:soft_q docs/results/arm2d_hard_random
 }
-# The paper's ten seeds with the fixed seeding against soft Q and random (seconds, from the committed exports);
-# the earlier seeding's pool of the same seeds and baselines is arm10_easy_seeds0_9 above
-arm10_easy_independent_pools() {
-  pool_exports arm10_easy_independent_and_random docs/results/arm10_easy_independent_seeds0_1 \
-    docs/results/arm10_easy_independent_seeds2_3 docs/results/arm10_easy_independent_seeds4_5 \
-    docs/results/arm10_easy_independent_seeds6_7 docs/results/arm10_easy_independent_seeds8_9 \
-    docs/results/arm10_easy_beta2:soft_q docs/results/arm10_easy_beta2_seeds3_4:soft_q \
+# DSAA's ten seeds with the fixed seeding (the pair steps arm10_easy_[PREFIX]independent_seedsA_B) against soft Q
+# and random, into docs/results/arm10_easy_[PREFIX]independent_and_random (seconds, from the committed exports)
+arm10_fixed_seeding_pool() {  # [PREFIX]
+  local dsaa=docs/results/arm10_easy_${1:-}independent
+  pool_exports arm10_easy_${1:-}independent_and_random ${dsaa}_seeds0_1 ${dsaa}_seeds2_3 ${dsaa}_seeds4_5 \
+    ${dsaa}_seeds6_7 ${dsaa}_seeds8_9 docs/results/arm10_easy_beta2:soft_q docs/results/arm10_easy_beta2_seeds3_4:soft_q \
     docs/results/arm10_easy_beta2_seeds5_7:soft_q docs/results/arm10_easy_beta2_seeds8_9:soft_q \
     docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds5_7 docs/results/arm10_easy_random_seeds8_9
 }
+# Beta 25's (the paper's); the earlier seeding's pool of the same seeds and baselines is arm10_easy_seeds0_9 above
+arm10_easy_independent_pools() { arm10_fixed_seeding_pool; }
+# Beta 2's; the earlier seeding's pool of the same seeds and baselines is arm10_easy_beta2_seeds0_9 above
+arm10_easy_beta2_independent_pools() { arm10_fixed_seeding_pool beta2_; }
 
 STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourrooms_fair figure1 figure5 ablations
        arm2d_easy arm2d_hard arm2d_hard_beta2 check_iterations pixels probe_pixels pixels_centred pixels_64_paper
@@ -482,7 +489,8 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm2d_hard_walk arm10_easy_independent_seeds8_9 arm10_easy_independent_seeds0_1 arm10_easy_independent_seeds2_3
        arm10_easy_independent_seeds4_5 arm10_easy_independent_seeds6_7
        arm10_easy_beta2_independent_seeds8_9 arm10_easy_beta2_independent_seeds0_1
-       arm10_easy_beta2_independent_seeds2_3 arm2d_easy_independent_seeds0_3
+       arm10_easy_beta2_independent_seeds2_3 arm10_easy_beta2_independent_seeds4_5
+       arm10_easy_beta2_independent_seeds6_7 arm2d_easy_independent_seeds0_3
        arm2d_easy_independent_seeds4_5 arm2d_easy_independent_seeds6_7 arm2d_easy_independent_seeds8_9
        arm2d_easy_independent_pool arm2d_hard_independent_seeds0_1 arm2d_hard_independent_seeds2_3
        arm2d_hard_independent_seeds4_5 arm2d_hard_independent_seeds6_7
@@ -490,7 +498,7 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm2d_hard_walk_independent_seed3 arm2d_hard_walk_independent_seed6 arm2d_hard_walk_independent_seed8
        arm2d_hard_walk_independent_paired arm2d_easy_walk_independent_seeds0_1 arm2d_easy_walk_independent_seeds2_3
        arm2d_easy_walk_independent_seeds6_7 arm2d_easy_walk_independent_seed8 arm2d_easy_walk_independent_paired
-       arm10_easy_independent_pools)
+       arm10_easy_independent_pools arm10_easy_beta2_independent_pools)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -3,6 +3,7 @@
 import csv
 import json
 import re
+import subprocess
 from functools import cache, partial
 from pathlib import Path
 
@@ -1510,7 +1511,8 @@ ARM10_INDEPENDENT_SEEDS4_5 = "arm10_easy_independent_seeds4_5"
 ARM10_INDEPENDENT_SEEDS6_7 = "arm10_easy_independent_seeds6_7"
 ARM10_BETA2_INDEPENDENT_SEEDS8_9 = "arm10_easy_beta2_independent_seeds8_9"  # beta 2 with the fixed seeding
 ARM10_BETA2_INDEPENDENT = {  # beta 2's first seeds rerun with the fixed seeding (2026-12-18): each step's seeds
-    "arm10_easy_beta2_independent_seeds0_1": [0, 1], "arm10_easy_beta2_independent_seeds2_3": [2, 3]}
+    "arm10_easy_beta2_independent_seeds0_1": [0, 1], "arm10_easy_beta2_independent_seeds2_3": [2, 3],
+    "arm10_easy_beta2_independent_seeds4_5": [4, 5], "arm10_easy_beta2_independent_seeds6_7": [6, 7]}
 ARM10_FIXED_SEEDING = (ARM10_INDEPENDENT_SEEDS8_9, ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
                        ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9,
                        *ARM10_BETA2_INDEPENDENT)
@@ -1684,7 +1686,7 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
     text = " ".join(report.split())
     earlier, fixed = {}, {}
     for step, step_seeds in ARM10_BETA2_INDEPENDENT.items():
-        before, after = _beta2_rerun(step, step_seeds, ARM10_BETA2, report)
+        before, after = _beta2_rerun(step, step_seeds, (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7), report)
         earlier, fixed = earlier | before, fixed | after
     seeds = sorted(fixed)
     named, spanned, n = _seeds_named(seeds), _seeds_spanned(seeds), len(seeds)
@@ -1692,13 +1694,18 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
     paragraph = text[start:text.index("## 7.", start)]
     reached = {name: _seeds_rewarded(runs, seeds) for name, runs in (("earlier", earlier), ("fixed", fixed))}
     episodes = {name: _rewarded_episodes(runs, seeds) for name, runs in (("earlier", earlier), ("fixed", fixed))}
-    assert reached["earlier"] == reached["fixed"]
     assert (f"With the fixed seeding, DSAA with beta 2 reached the reward on {reached['fixed']} of {n} seeds "
-            f"({episodes['fixed']} of {20 * n} episodes), as with the earlier one ({episodes['earlier']} of "
-            f"{20 * n})") in paragraph
-    soft_q = [r for step in ARM10_BETA2 for r in _committed_episodes(step)
+            f"({episodes['fixed']} of {20 * n} episodes), the earlier one on {reached['earlier']} of {n} "
+            f"({episodes['earlier']} of {20 * n})") in paragraph
+    missed = [s for s in seeds if not fixed[s]["rewarded"]]
+    assert missed == [5] and all(earlier[s]["rewarded"] for s in seeds)
+    assert fixed[5]["balance"][-1] < COLLAPSED and fixed[5]["edges"][-1] == 0 and fixed[5]["options"] == 0
+    assert (f"Seed 5 is the fixed seeding's one miss: its last iteration's abstraction collapsed (data balance "
+            f"{fixed[5]['balance'][-1]:.2f}, no graph edge), so no option ran online") in paragraph
+    soft_q = [r for step in (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7) for r in _committed_episodes(step)
               if r["method"] == "soft_q" and int(r["seed"]) in seeds]
-    random = [r for r in _committed_episodes("arm10_easy_random") if int(r["seed"]) in seeds]
+    random = [r for step in ("arm10_easy_random", ARM10_RANDOM_SEEDS5_7) for r in _committed_episodes(step)
+              if int(r["seed"]) in seeds]
     assert len(soft_q) == len(random) == 20 * n
     assert (f"on the same seeds soft Q reached it in {sum(r['success'] == 'True' for r in soft_q)} episodes and "
             f"random actions in {sum(r['success'] == 'True' for r in random)}.") in paragraph
@@ -1727,20 +1734,52 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
             f"{total['fixed']} of {20 * len(rerun)} episodes against {total['earlier']} of {20 * len(rerun)} "
             "before") in paragraph
     collapsed_all = _collapsed_under_both_seedings(everyone["earlier"], everyone["fixed"], rerun)
-    assert (f"though its abstractions collapse more often ({collapsed_all['fixed']} of {10 * len(rerun)} iterations "
+    assert collapsed_all["fixed"] > collapsed_all["earlier"]
+    assert (f"and its abstractions collapse more often ({collapsed_all['fixed']} of {10 * len(rerun)} iterations "
             f"against {collapsed_all['earlier']} of {10 * len(rerun)})") in paragraph
+
+    # the paper's ten seeds pooled against soft Q and random, beside the earlier seeding's pool of them
+    fixed_pool, earlier_pool = "arm10_easy_beta2_independent_and_random", "arm10_easy_beta2_seeds0_9_and_random"
+    assert sorted(everyone["fixed"]) == list(range(10))
+    solved, p_fixed = _pooled_arm(paragraph, fixed_pool, 10, "Over the paper's 10 seeds with the fixed seeding")
+    assert solved["dsaa"] == _seeds_rewarded(everyone["fixed"], rerun)
+    assert "`bash docs/reproduce.sh arm10_easy_beta2_independent_pools`" in paragraph
+    p_earlier = _committed_improvements(earlier_pool)
+    assert (f"With the earlier seeding (the pool of the paper's 10 seeds above) the IQM was "
+            f"{printed_iqm_with_ci(earlier_pool, 'dsaa', 'mean_return')} and P(DSAA better) = {p_earlier['soft_q']} "
+            f"against soft Q and {p_earlier['random']} against random") in paragraph
+    bounds = {(pool, m): committed_rows(pool, "mean_return")[m] for pool in (fixed_pool, earlier_pool)
+              for m in ("dsaa", "soft_q", "random")}
+    assert all(float(bounds[fixed_pool, "dsaa"]["ci_low"]) > float(bounds[fixed_pool, m]["ci_high"])
+               for m in ("soft_q", "random"))
+    assert "DSAA's IQM interval stays clear of soft Q's and random's" in paragraph
+    assert float(bounds[fixed_pool, "dsaa"]["ci_low"]) < float(bounds[earlier_pool, "dsaa"]["ci_high"]) and \
+        float(bounds[earlier_pool, "dsaa"]["ci_low"]) < float(bounds[fixed_pool, "dsaa"]["ci_high"])
+    assert "and the two seedings' intervals overlap" in paragraph
     left = [s for s in range(10) if s not in rerun]
-    assert f"Its {_seeds_spanned(left)} have not been rerun with it." in paragraph
-    assert f"beta 2's {_seeds_spanned(left)} and this section's walk ablation are not" in text
+    if left:
+        assert f"Its {_seeds_spanned(left)} have not been rerun with it." in paragraph
+        assert f"beta 2's {_seeds_spanned(left)} and this section's walk ablation are not" in text
+    else:
+        assert "have not been rerun with it" not in paragraph
+        assert "and every seed of beta 2 (below); this section's walk ablation is not" in text
     late_episodes = _rewarded_episodes(late, [8, 9]), _rewarded_episodes(late_before, [8, 9])
     assert (f"and DSAA with beta 2 still reaches it on both ({late_episodes[0]} of 40 episodes; {late_episodes[1]} "
-            f"of 40 before) and on {spanned} ({episodes['fixed']} of {20 * n}; {episodes['earlier']} of {20 * n} "
-            "before); over the paper's ten seeds") in text  # the summary's row 6d
-    assert (f"and {spanned} on {reached['fixed']} of {n} ({episodes['fixed']} of {20 * n} episodes).") in text
+            f"of 40 before) and on {reached['fixed']} of {spanned} ({episodes['fixed']} of {20 * n}; "
+            f"{episodes['earlier']} of {20 * n} before); over the paper's ten seeds of beta 2, P(DSAA better than "
+            f"soft Q) = {p_fixed['soft_q']} with the fix, {p_earlier['soft_q']} before; over the paper's ten seeds "
+            "of beta 25") in text  # the summary's row 6d
+    assert (f"and {spanned} on {reached['fixed']} of {n} ({episodes['fixed']} of {20 * n} episodes). Over the "
+            f"paper's ten seeds with the fix, P(DSAA better) = {p_fixed['soft_q']} against soft Q and "
+            f"{p_fixed['random']} against random ({p_earlier['soft_q']} and {p_earlier['random']} before): the "
+            "result stands.") in text  # the discussion
     readme = " ".join((ROOT / "README.md").read_text().split())
     on = "both" if reached["fixed"] == n == 2 else f"{reached['fixed']} of {n}"
     assert (f"and on {spanned} on {on}, in {episodes['fixed']} of {20 * n} episodes against {episodes['earlier']} "
             f"of {20 * n}") in readme
+    assert (f"over the ten seeds P(DSAA better than soft Q) = {p_fixed['soft_q']} with the fix against "
+            f"{p_earlier['soft_q']}, and DSAA's IQM interval stays clear of soft Q's and random's (`bash "
+            "docs/reproduce.sh arm10_easy_beta2_independent_pools`)") in readme
 
 
 def test_the_cpu_dependence_section_matches_the_committed_runs():
@@ -1879,30 +1918,47 @@ def test_a_committed_pool_is_the_pool_of_the_exports_reproduce_sh_names(pool, so
     _assert_pool_rebuilds(pool, sources, [], tmp_path)
 
 
-def _assert_pool_rebuilds(pool: str, sources, seeds: list[int], tmp_path) -> None:
-    """docs/results/POOL is `eval.leaderboard --exports SOURCES [--seeds SEEDS]`, as docs/reproduce.sh writes it."""
+def _pool_exports_of_step(step: str) -> list[str]:
+    """The arguments docs/reproduce.sh's STEP gives pool_exports (NAME SOURCE...), as bash expands them: the
+    script's functions run with a pool_exports that only prints its arguments."""
+    script = (ROOT / "docs" / "reproduce.sh").read_text()
+    functions = script[script.index("export_leaderboard() {"):script.index("\nSTEPS=(")]
+    printed = subprocess.run(["bash", "-c", f'{functions}\npool_exports() {{ printf "%s\\n" "$@"; }}\n{step}'],
+                             capture_output=True, text=True, check=True).stdout
+    return printed.split()
+
+
+def _assert_pool_rebuilds(pool: str, sources, seeds: list[int], tmp_path, step: str = "") -> None:
+    """docs/results/POOL is `eval.leaderboard --exports SOURCES [--seeds SEEDS]`, as docs/reproduce.sh writes it
+    (or, for a STEP whose sources bash builds, as the step passes them)."""
     from eval import leaderboard
 
-    commands = _reproduce_commands()
     seeds_args = ["--seeds", *map(str, seeds)] if seeds else []
-    assert " ".join([*(f"docs/results/{source}" for source in sources), *seeds_args]) in commands
+    if step:
+        assert _pool_exports_of_step(step) == [pool, *(f"docs/results/{source}" for source in sources)]
+    else:
+        assert " ".join([*(f"docs/results/{source}" for source in sources), *seeds_args]) in _reproduce_commands()
     exports = [str(ROOT / "docs" / "results" / source) for source in sources]
     assert leaderboard.main(["--exports", *exports, *seeds_args, "--out", str(tmp_path)]) == 0
     for name in ("leaderboard.md", "leaderboard.csv", "improvements.csv"):
         assert (tmp_path / name).read_text() == (ROOT / "docs" / "results" / pool / name).read_text(), name
 
 
-@pytest.mark.parametrize("pool, sources", [
+@pytest.mark.parametrize("pool, sources, step", [
     ("arm10_easy_independent_and_random", (ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
                                            ARM10_INDEPENDENT_SEEDS4_5, ARM10_INDEPENDENT_SEEDS6_7,
-                                           ARM10_INDEPENDENT_SEEDS8_9, *ARM10_RERUN_BASELINES)),
-    (ARM2D_EASY_INDEPENDENT_POOL, (*ARM2D_EASY_INDEPENDENT, "arm2d_easy:soft_q", "arm2d_easy_random")),
-    (ARM2D_HARD_INDEPENDENT_POOL, (*ARM2D_HARD_INDEPENDENT, "arm2d_hard:soft_q", "arm2d_hard_random"))])
-def test_the_ten_seed_pools_of_the_fixed_seeding_are_the_pools_reproduce_sh_names(pool, sources, tmp_path):
-    """The fixed seeding's DSAA on the paper's ten seeds against soft Q and random, on arm10_easy, arm2d_easy and
-    arm2d_hard (the earlier seeding's pools of the same seeds, arm10_easy_seeds0_9_and_random, arm2d_easy_and_random
-    and arm2d_hard_and_random, are rebuilt by another test)."""
-    _assert_pool_rebuilds(pool, sources, [], tmp_path)
+                                           ARM10_INDEPENDENT_SEEDS8_9, *ARM10_RERUN_BASELINES),
+     "arm10_easy_independent_pools"),
+    ("arm10_easy_beta2_independent_and_random", (*ARM10_BETA2_INDEPENDENT, ARM10_BETA2_INDEPENDENT_SEEDS8_9,
+                                                 *ARM10_RERUN_BASELINES), "arm10_easy_beta2_independent_pools"),
+    (ARM2D_EASY_INDEPENDENT_POOL, (*ARM2D_EASY_INDEPENDENT, "arm2d_easy:soft_q", "arm2d_easy_random"), ""),
+    (ARM2D_HARD_INDEPENDENT_POOL, (*ARM2D_HARD_INDEPENDENT, "arm2d_hard:soft_q", "arm2d_hard_random"), "")])
+def test_the_ten_seed_pools_of_the_fixed_seeding_are_the_pools_reproduce_sh_names(pool, sources, step, tmp_path):
+    """The fixed seeding's DSAA on the paper's ten seeds against soft Q and random, on arm10_easy (beta 25 and
+    beta 2), arm2d_easy and arm2d_hard (the earlier seeding's pools of the same seeds, arm10_easy_seeds0_9_and_random,
+    arm10_easy_beta2_seeds0_9_and_random, arm2d_easy_and_random and arm2d_hard_and_random, are rebuilt by another
+    test). The two arm10_easy pools share one step function, so bash's expansion of it is what is checked."""
+    _assert_pool_rebuilds(pool, sources, [], tmp_path, step)
 
 
 @pytest.mark.parametrize("step", ["arm2d_easy", "arm2d_hard", "arm2d_hard_beta2", "arm10_easy", "arm10_easy_beta2",
