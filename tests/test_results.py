@@ -1510,7 +1510,7 @@ ARM10_INDEPENDENT_SEEDS2_3 = "arm10_easy_independent_seeds2_3"
 ARM10_INDEPENDENT_SEEDS4_5 = "arm10_easy_independent_seeds4_5"
 ARM10_INDEPENDENT_SEEDS6_7 = "arm10_easy_independent_seeds6_7"
 ARM10_BETA2_INDEPENDENT_SEEDS8_9 = "arm10_easy_beta2_independent_seeds8_9"  # beta 2 with the fixed seeding
-ARM10_BETA2_INDEPENDENT = {  # beta 2's first seeds rerun with the fixed seeding (2026-12-18): each step's seeds
+ARM10_BETA2_INDEPENDENT = {  # beta 2's seeds 0-7 rerun with the fixed seeding (2026-12-18): each step's seeds
     "arm10_easy_beta2_independent_seeds0_1": [0, 1], "arm10_easy_beta2_independent_seeds2_3": [2, 3],
     "arm10_easy_beta2_independent_seeds4_5": [4, 5], "arm10_easy_beta2_independent_seeds6_7": [6, 7]}
 ARM10_FIXED_SEEDING = (ARM10_INDEPENDENT_SEEDS8_9, ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3,
@@ -1679,9 +1679,9 @@ def _seeds_spanned(seeds) -> str:
 
 def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
     """Section 6's rerun of DSAA with beta 2 on its first seeds with the fixed seeding (ARM10_BETA2_INDEPENDENT;
-    their committed runs came from another machine), and what the four or more seeds rerun say together: the
-    table, counts and sentences (and the summary's, the discussion's and the README's), read off the
-    committed CSVs."""
+    their committed runs came from another machine), what the ten seeds rerun with seeds 8 and 9 say together,
+    and their pool against soft Q and random beside the earlier seeding's: the table, counts and sentences (and
+    the summary's, the discussion's and the README's), read off the committed CSVs."""
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
     earlier, fixed = {}, {}
@@ -1756,13 +1756,8 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
     assert float(bounds[fixed_pool, "dsaa"]["ci_low"]) < float(bounds[earlier_pool, "dsaa"]["ci_high"]) and \
         float(bounds[earlier_pool, "dsaa"]["ci_low"]) < float(bounds[fixed_pool, "dsaa"]["ci_high"])
     assert "and the two seedings' intervals overlap" in paragraph
-    left = [s for s in range(10) if s not in rerun]
-    if left:
-        assert f"Its {_seeds_spanned(left)} have not been rerun with it." in paragraph
-        assert f"beta 2's {_seeds_spanned(left)} and this section's walk ablation are not" in text
-    else:
-        assert "have not been rerun with it" not in paragraph
-        assert "and every seed of beta 2 (below); this section's walk ablation is not" in text
+    assert "have not been rerun with it" not in paragraph  # every seed is (the pool above)
+    assert "and every seed of beta 2 (below); this section's walk ablation is not" in text
     late_episodes = _rewarded_episodes(late, [8, 9]), _rewarded_episodes(late_before, [8, 9])
     assert (f"and DSAA with beta 2 still reaches it on both ({late_episodes[0]} of 40 episodes; {late_episodes[1]} "
             f"of 40 before) and on {reached['fixed']} of {spanned} ({episodes['fixed']} of {20 * n}; "
