@@ -377,18 +377,21 @@ arm10_easy_independent_seeds6_7() {
 }
 # Seeds 0 and 1 (committed with the earlier seeding on other CPUs: not a paired comparison)
 arm10_easy_independent_seeds0_1() { arm10_independent_pair 0; }
+arm10_beta2_independent_pair() {  # FIRST: arm10_easy_beta2_independent_seedsFIRST_NEXT
+  arm10_independent_pair "$1" beta2_ --set dsaa.abstraction.beta=2
+}
 # DSAA with beta 2 on seeds 8 and 9 with the fixed seeding: against the committed beta-2 runs of those seeds
 # (arm10_easy_beta2_seeds8_9, the earlier seeding, made on another machine: the same uniform data, another first
 # abstraction), the runs behind section 6's DSAA-with-beta-2 result
-arm10_easy_beta2_independent_seeds8_9() { arm10_independent_pair 8 beta2_ --set dsaa.abstraction.beta=2; }
+arm10_easy_beta2_independent_seeds8_9() { arm10_beta2_independent_pair 8; }
 # DSAA with beta 2 on seeds 0 to 3 with the fixed seeding, a pair a step (54 and 45 min on the 2-core AMD EPYC VM):
 # against the committed beta-2 runs of those seeds (arm10_easy_beta2 and arm10_easy_beta2_seeds3_4, the earlier seeding)
-arm10_easy_beta2_independent_seeds0_1() { arm10_independent_pair 0 beta2_ --set dsaa.abstraction.beta=2; }
-arm10_easy_beta2_independent_seeds2_3() { arm10_independent_pair 2 beta2_ --set dsaa.abstraction.beta=2; }
+arm10_easy_beta2_independent_seeds0_1() { arm10_beta2_independent_pair 0; }
+arm10_easy_beta2_independent_seeds2_3() { arm10_beta2_independent_pair 2; }
 # DSAA with beta 2 on seeds 4 to 7 with the fixed seeding, a pair a step: against the committed beta-2 runs of those
 # seeds (arm10_easy_beta2_seeds3_4 and arm10_easy_beta2_seeds5_7, the earlier seeding)
-arm10_easy_beta2_independent_seeds4_5() { arm10_independent_pair 4 beta2_ --set dsaa.abstraction.beta=2; }
-arm10_easy_beta2_independent_seeds6_7() { arm10_independent_pair 6 beta2_ --set dsaa.abstraction.beta=2; }
+arm10_easy_beta2_independent_seeds4_5() { arm10_beta2_independent_pair 4; }
+arm10_easy_beta2_independent_seeds6_7() { arm10_beta2_independent_pair 6; }
 # DSAA on an Arm2D task with the fixed seeding: COUNT seeds from FIRST, against section 5's committed runs (the
 # earlier seeding, made on other machines): runs/results/TASK_independent_seedsFIRST_LAST
 arm2d_independent() {  # TASK FIRST COUNT [PREFIX --set ...]: runs/results/TASK_[PREFIX]independent_seedsA_B (_seedA for one)

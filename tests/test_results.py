@@ -980,7 +980,8 @@ def test_arm10_beta25_sentences_match_the_committed_runs():
 
 # the check on seeds 5-7: soft Q and DSAA with beta 2 in one step, random in another
 ARM10_BETA2_SEEDS5_7, ARM10_RANDOM_SEEDS5_7 = "arm10_easy_beta2_seeds5_7", "arm10_easy_random_seeds5_7"
-ARM10_BETA2_SEEDS0_7_POOL = (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7, "arm10_easy_random", ARM10_RANDOM_SEEDS5_7)
+ARM10_BETA2_SEEDS0_7 = (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7)  # DSAA with beta 2 and soft Q, seeds 0-7
+ARM10_BETA2_SEEDS0_7_POOL = (*ARM10_BETA2_SEEDS0_7, "arm10_easy_random", ARM10_RANDOM_SEEDS5_7)
 # and on seeds 8-9, the last two of the paper's ten
 ARM10_BETA2_SEEDS8_9, ARM10_RANDOM_SEEDS8_9 = "arm10_easy_beta2_seeds8_9", "arm10_easy_random_seeds8_9"
 ARM10_BETA2_SEEDS0_9_POOL = (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7, ARM10_BETA2_SEEDS8_9, "arm10_easy_random",
@@ -1686,7 +1687,7 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
     text = " ".join(report.split())
     earlier, fixed = {}, {}
     for step, step_seeds in ARM10_BETA2_INDEPENDENT.items():
-        before, after = _beta2_rerun(step, step_seeds, (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7), report)
+        before, after = _beta2_rerun(step, step_seeds, ARM10_BETA2_SEEDS0_7, report)
         earlier, fixed = earlier | before, fixed | after
     seeds = sorted(fixed)
     named, spanned, n = _seeds_named(seeds), _seeds_spanned(seeds), len(seeds)
@@ -1702,10 +1703,8 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
     assert fixed[5]["balance"][-1] < COLLAPSED and fixed[5]["edges"][-1] == 0 and fixed[5]["options"] == 0
     assert (f"Seed 5 is the fixed seeding's one miss: its last iteration's abstraction collapsed (data balance "
             f"{fixed[5]['balance'][-1]:.2f}, no graph edge), so no option ran online") in paragraph
-    soft_q = [r for step in (*ARM10_BETA2, ARM10_BETA2_SEEDS5_7) for r in _committed_episodes(step)
-              if r["method"] == "soft_q" and int(r["seed"]) in seeds]
-    random = [r for step in ("arm10_easy_random", ARM10_RANDOM_SEEDS5_7) for r in _committed_episodes(step)
-              if int(r["seed"]) in seeds]
+    baselines = [r for step in ARM10_BETA2_SEEDS0_7_POOL for r in _committed_episodes(step) if int(r["seed"]) in seeds]
+    soft_q, random = ([r for r in baselines if r["method"] == method] for method in ("soft_q", "random"))
     assert len(soft_q) == len(random) == 20 * n
     assert (f"on the same seeds soft Q reached it in {sum(r['success'] == 'True' for r in soft_q)} episodes and "
             f"random actions in {sum(r['success'] == 'True' for r in random)}.") in paragraph
@@ -1719,9 +1718,12 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
     assert (f"nearly collapsed in {collapsed['fixed']} of the {10 * n} fixed-seeding iterations, against "
             f"{collapsed['earlier']} of {10 * n} with the earlier seeding. No iteration of these runs repeats "
             "another seed's.") in paragraph
+    commands = _reproduce_commands()
+    assert ("arm10_beta2_independent_pair() { # FIRST: arm10_easy_beta2_independent_seedsFIRST_NEXT "
+            'arm10_independent_pair "$1" beta2_ --set dsaa.abstraction.beta=2 }') in commands
     for step in ARM10_BETA2_INDEPENDENT:  # each step's command, and the step it runs
-        assert f"`bash docs/reproduce.sh {step}`" in paragraph and f"{step}() {{ arm10_independent_pair " \
-            f"{ARM10_BETA2_INDEPENDENT[step][0]} beta2_ --set dsaa.abstraction.beta=2; }}" in _reproduce_commands()
+        assert f"`bash docs/reproduce.sh {step}`" in paragraph and \
+            f"{step}() {{ arm10_beta2_independent_pair {ARM10_BETA2_INDEPENDENT[step][0]}; }}" in commands
 
     # with seeds 8 and 9 (the paragraph before): every seed of beta 2 rerun with the fix
     late = _dsaa_by_seed(ARM10_BETA2_INDEPENDENT_SEEDS8_9)  # checked by the seeds 8 and 9 test
