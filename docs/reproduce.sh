@@ -477,6 +477,22 @@ arm10_fixed_seeding_pool() {  # [PREFIX]
     docs/results/arm10_easy_beta2_seeds5_7:soft_q docs/results/arm10_easy_beta2_seeds8_9:soft_q \
     docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds5_7 docs/results/arm10_easy_random_seeds8_9
 }
+# The SMDP-choice ablation on beta 2 (the walk alone, epsilon 1) with the fixed seeding, a pair a step, on seeds
+# the fixed beta-2 runs above rewarded: it pairs with them, made on the same machine (the AMD EPYC VM).
+# FIRST: runs/results/arm10_easy_beta2_walk_independent_seedsFIRST_NEXT
+arm10_beta2_walk_independent_pair() {
+  arm10_independent_pair "$1" beta2_walk_ --set dsaa.abstraction.beta=2 --set dsaa.walk.epsilon=1
+}
+arm10_easy_beta2_walk_independent_seeds0_1() { arm10_beta2_walk_independent_pair 0; }
+arm10_easy_beta2_walk_independent_seeds2_3() { arm10_beta2_walk_independent_pair 2; }
+arm10_easy_beta2_walk_independent_seeds6_7() { arm10_beta2_walk_independent_pair 6; }
+# Both choices on those seeds in one leaderboard, the walk's runs renamed dsaa_walk_only (seconds)
+arm10_easy_beta2_walk_independent_paired() {
+  local fixed=docs/results/arm10_easy_beta2_independent walk=docs/results/arm10_easy_beta2_walk_independent
+  pool_exports arm10_easy_beta2_walk_independent_paired ${fixed}_seeds0_1 ${fixed}_seeds2_3 ${fixed}_seeds6_7 \
+    ${walk}_seeds0_1:dsaa=dsaa_walk_only ${walk}_seeds2_3:dsaa=dsaa_walk_only ${walk}_seeds6_7:dsaa=dsaa_walk_only \
+    --seeds 0 1 2 3 6 7
+}
 # Beta 25's (the paper's); the earlier seeding's pool of the same seeds and baselines is arm10_easy_seeds0_9 above
 arm10_easy_independent_pools() { arm10_fixed_seeding_pool; }
 # Beta 2's; the earlier seeding's pool of the same seeds and baselines is arm10_easy_beta2_seeds0_9 above
@@ -501,7 +517,9 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm2d_hard_walk_independent_seed3 arm2d_hard_walk_independent_seed6 arm2d_hard_walk_independent_seed8
        arm2d_hard_walk_independent_paired arm2d_easy_walk_independent_seeds0_1 arm2d_easy_walk_independent_seeds2_3
        arm2d_easy_walk_independent_seeds6_7 arm2d_easy_walk_independent_seed8 arm2d_easy_walk_independent_paired
-       arm10_easy_independent_pools arm10_easy_beta2_independent_pools)
+       arm10_easy_independent_pools arm10_easy_beta2_independent_pools
+       arm10_easy_beta2_walk_independent_seeds0_1 arm10_easy_beta2_walk_independent_seeds2_3
+       arm10_easy_beta2_walk_independent_seeds6_7 arm10_easy_beta2_walk_independent_paired)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -1215,9 +1215,11 @@ def _check_smdp_choice_sentences(text: str, ablation: dict) -> None:
             f"{alone[3]}") in text
     level = ablation["level"]
     values_higher = [seed for seed in seeds if seed not in walk_higher + level]
+    parts = [_seeds_named(walk_higher) if walk_higher else "",  # the seeds of each outcome, where it has any
+             f"the values did better on {_seeds_named(values_higher)}" if values_higher else "",
+             f"both earned the same on {_seeds_named(level)}" if level else ""]
     assert (f"the walk alone earned the higher mean return on {len(walk_higher)} of the {len(seeds)} seeds "
-            f"({_seeds_named(walk_higher)}; the values did better on {_seeds_named(values_higher)}"
-            + (f"; both earned the same on {_seeds_named(level)}" if level else "") + ")") in text
+            f"({'; '.join(part for part in parts if part)})") in text
 
 
 def _check_paired_pool(tmp_path, text: str, pool: str, sources: list[str], ablation: dict) -> str:
@@ -1532,8 +1534,11 @@ ARM2D_HARD_WALK_INDEPENDENT = {  # section 5's SMDP-choice ablation with the fix
 ARM2D_EASY_WALK_INDEPENDENT = {  # the same ablation on arm2d_easy
     "arm2d_easy_walk_independent_seeds0_1": [0, 1], "arm2d_easy_walk_independent_seeds2_3": [2, 3],
     "arm2d_easy_walk_independent_seeds6_7": [6, 7], "arm2d_easy_walk_independent_seed8": [8]}
+ARM10_BETA2_WALK_INDEPENDENT = {  # the same ablation on arm10_easy, against beta 2's fixed-seeding runs
+    "arm10_easy_beta2_walk_independent_seeds0_1": [0, 1], "arm10_easy_beta2_walk_independent_seeds2_3": [2, 3],
+    "arm10_easy_beta2_walk_independent_seeds6_7": [6, 7]}
 FIXED_SEEDING = (*ARM10_FIXED_SEEDING, *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT, *ARM2D_HARD_WALK_INDEPENDENT,
-                 *ARM2D_EASY_WALK_INDEPENDENT)
+                 *ARM2D_EASY_WALK_INDEPENDENT, *ARM10_BETA2_WALK_INDEPENDENT)
 ARM10_RERUN_BASELINES = ("arm10_easy_beta2:soft_q", "arm10_easy_beta2_seeds3_4:soft_q",
                          f"{ARM10_BETA2_SEEDS5_7}:soft_q", f"{ARM10_BETA2_SEEDS8_9}:soft_q", "arm10_easy_random",
                          ARM10_RANDOM_SEEDS5_7, ARM10_RANDOM_SEEDS8_9)  # soft Q's and random's, on the reruns' seeds
@@ -1759,7 +1764,9 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
         float(bounds[earlier_pool, "dsaa"]["ci_low"]) < float(bounds[fixed_pool, "dsaa"]["ci_high"])
     assert "and the two seedings' intervals overlap" in paragraph
     assert "have not been rerun with it" not in paragraph  # every seed is (the pool above)
-    assert "and every seed of beta 2 (below); this section's walk ablation is not" in text
+    walk_seeds = {seed for seeds in ARM10_BETA2_WALK_INDEPENDENT.values() for seed in seeds}
+    assert (f"and every seed of beta 2 (below); this section's walk ablation is rerun with it on {len(walk_seeds)} "
+            f"of the {_seeds_rewarded(everyone['fixed'], rerun)} seeds the fixed beta-2 runs rewarded") in text
     late_episodes = _rewarded_episodes(late, [8, 9]), _rewarded_episodes(late_before, [8, 9])
     assert (f"and DSAA with beta 2 still reaches it on both ({late_episodes[0]} of 40 episodes; {late_episodes[1]} "
             f"of 40 before) and on {reached['fixed']} of {spanned} ({episodes['fixed']} of {20 * n}; "
@@ -1966,8 +1973,8 @@ def test_the_ten_seed_pools_of_the_fixed_seeding_are_the_pools_reproduce_sh_name
                                   ARM10_INDEPENDENT_SEEDS0_1, ARM10_INDEPENDENT_SEEDS2_3, ARM10_INDEPENDENT_SEEDS4_5,
                                   ARM10_INDEPENDENT_SEEDS6_7, ARM10_BETA2_INDEPENDENT_SEEDS8_9,
                                   *ARM10_BETA2_INDEPENDENT, *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT,
-                                  *ARM2D_HARD_WALK_INDEPENDENT,
-                                  *ARM2D_EASY_WALK_INDEPENDENT])
+                                  *ARM2D_HARD_WALK_INDEPENDENT, *ARM2D_EASY_WALK_INDEPENDENT,
+                                  *ARM10_BETA2_WALK_INDEPENDENT])
 def test_a_committed_arm_export_pools_back_to_itself(step, tmp_path):
     """An export holds every number its leaderboard is computed from: rebuilt from the export alone
     (eval/pooling.py), it gives the committed files byte for byte, so pooling exports loses nothing."""
@@ -2285,56 +2292,70 @@ def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
             f"(P(DSAA better) = {p_fixed['soft_q']})") in readme  # the main job's bullet
 
 
-ARM2D_WALK_ABLATIONS = {  # task: the fixed runs (the SMDP choice) and the walk's runs of the seeds those rewarded
-    "arm2d_hard": (ARM2D_HARD_INDEPENDENT, ARM2D_HARD_WALK_INDEPENDENT),
-    "arm2d_easy": (ARM2D_EASY_INDEPENDENT, ARM2D_EASY_WALK_INDEPENDENT)}
+WALK_ABLATIONS = {  # task: the fixed runs (the SMDP choice), the walk's runs, the seeds those rewarded left unrun
+    "arm2d_hard": (ARM2D_HARD_INDEPENDENT, ARM2D_HARD_WALK_INDEPENDENT, []),
+    "arm2d_easy": (ARM2D_EASY_INDEPENDENT, ARM2D_EASY_WALK_INDEPENDENT, []),
+    "arm10_easy": ({**ARM10_BETA2_INDEPENDENT, ARM10_BETA2_INDEPENDENT_SEEDS8_9: [8, 9]}, ARM10_BETA2_WALK_INDEPENDENT,
+                   [4, 8, 9])}  # beta 2's; a pair of arm10 seeds takes about 40 min here, so not all fitted yet
+WALK_ABLATION_POOLS = {"arm2d_hard": "arm2d_hard_walk_independent_paired",
+                       "arm2d_easy": "arm2d_easy_walk_independent_paired",
+                       "arm10_easy": "arm10_easy_beta2_walk_independent_paired"}
 
 
 def _walk_paired_sources(task: str) -> list[str]:
     """The exports the task's paired pool reads: the fixed runs of the ablation's seeds, then the walk's, renamed."""
-    fixed, walk = ARM2D_WALK_ABLATIONS[task]
+    fixed, walk, _ = WALK_ABLATIONS[task]
     seeds = {seed for seeds in walk.values() for seed in seeds}
     return [*(f"docs/results/{step}" for step, step_seeds in fixed.items() if seeds & set(step_seeds)),
             *(f"docs/results/{step}:dsaa=dsaa_walk_only" for step in walk)]
 
 
 def _walk_ablation_paragraph(text: str, task: str) -> str:
-    """Section 5's part on the task's SMDP-choice ablation (whitespace-joined text), up to the next part or
-    section, so that each ablation's sentences are checked where they stand."""
+    """The report's part on the task's SMDP-choice ablation on one machine (whitespace-joined text), up to the
+    next part or section, so that each ablation's sentences are checked where they stand."""
     start = text.index(f"**The SMDP-choice ablation on `{task}`, on one machine**")
     ends = [text.find(marker, start + 1) for marker in ("**The SMDP-choice ablation on", "## ")]
     return text[start:min(end for end in ends if end > 0)]
 
 
-@pytest.mark.parametrize("task", list(ARM2D_WALK_ABLATIONS))
-def test_arm2d_smdp_choice_ablation_matches_the_committed_runs(task, tmp_path):
-    """Section 5's ablations of DSAA's SMDP choice on arm2d_hard and arm2d_easy (the lazy walk alone, epsilon 1,
-    with the fixed seeding, on the seeds the fixed runs rewarded, on their machine): the same pretraining and
-    the same episodes up to the first reward as the fixed runs, the table, what follows the first reward, the
-    pool of both on the same seeds, and the summary's, the discussion's and the README's sentences, read off
-    the committed CSVs."""
-    fixed_steps, walk_steps = ARM2D_WALK_ABLATIONS[task]
+@pytest.mark.parametrize("task", list(WALK_ABLATIONS))
+def test_smdp_choice_ablation_on_one_machine_matches_the_committed_runs(task, tmp_path):
+    """The ablations of DSAA's SMDP choice made with the fixed seeding on the machine of the fixed runs (the
+    lazy walk alone, epsilon 1; section 5's on arm2d_hard and arm2d_easy, section 6's on arm10_easy with beta
+    2): on the seeds the fixed runs rewarded, the same pretraining and the same episodes up to the first
+    reward as the fixed runs, the table, what follows the first reward, the pool of both on the same seeds,
+    and the summary's, the discussion's and the README's sentences, read off the committed CSVs."""
+    fixed_steps, walk_steps, not_run = WALK_ABLATIONS[task]
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
-    for step in walk_steps:
-        assert "these runs were made with `--set dsaa.walk.epsilon=1`" in \
-            (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
+    for step in walk_steps:  # the walk's runs differ from the fixed runs by epsilon alone (beta 2's: both set beta)
+        leaderboard_md = (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
+        made = f"these runs were made with `{'--set dsaa.abstraction.beta=2 ' * (task == 'arm10_easy')}"
+        assert f"{made}--set dsaa.walk.epsilon=1`." in leaderboard_md
     ablation = _smdp_choice_ablation(report, fixed_steps, walk_steps)
     seeds = ablation["seeds"]
     fixed = ablation["smdp_runs"]
-    assert seeds == [s for s in sorted(fixed) if fixed[s]["rewarded"]]  # every seed the fixed runs rewarded
+    rewarded_seeds = [s for s in sorted(fixed) if fixed[s]["rewarded"]]
+    assert seeds == [s for s in rewarded_seeds if s not in not_run]  # every seed the fixed runs rewarded, but these
     paragraph = _walk_ablation_paragraph(text, task)
+    if not_run:
+        assert f"{_seeds_named(not_run).capitalize()}, which the fixed runs rewarded too, are not run yet" in paragraph
     _check_smdp_choice_sentences(paragraph, ablation)
-    assert ablation["first_differs"] == {}
-    assert "on every seed the first rewarded episode earned the same return with and without the values" in paragraph
+    if ablation["first_differs"]:
+        for seed, (values, alone) in ablation["first_differs"].items():
+            assert f"on seed {seed} it earned {values:,} with the values and {alone:,} without" in paragraph
+    else:
+        assert "on every seed the first rewarded episode earned the same return with and without the values" \
+            in paragraph
 
-    pool, sources = f"{task}_walk_independent_paired", _walk_paired_sources(task)
-    commands = _reproduce_commands()
-    assert f"pool_exports {pool} {' '.join(sources)} --seeds {' '.join(map(str, seeds))}" in commands
+    pool, sources = WALK_ABLATION_POOLS[task], _walk_paired_sources(task)
+    # the pool's step (named as the pool) and what bash gives pool_exports
+    assert _pool_exports_of_step(pool) == [pool, *sources, "--seeds", *map(str, seeds)]
     p_values = _check_paired_pool(tmp_path, paragraph, pool, sources, ablation)
 
     rewarded = ablation["rewarded"]["walk"], ablation["rewarded"]["smdp"]
-    sentence = (f"on `{task}`'s {len(seeds)} seeds that the fixed seeding rewarded, the walk alone reached the "
+    which = f"{len(seeds)} of the {len(rewarded_seeds)}" if not_run else f"{len(seeds)}"
+    sentence = (f"on `{task}`'s {which} seeds that the fixed seeding rewarded, the walk alone reached the "
                 f"reward in {rewarded[0]} episodes against {rewarded[1]} with the values (P(SMDP choice better) = "
                 f"{p_values}")
     assert text.count(sentence) == 2  # the summary's prose and the discussion
@@ -2342,7 +2363,7 @@ def test_arm2d_smdp_choice_ablation_matches_the_committed_runs(task, tmp_path):
     assert sentence in readme
 
 
-def test_the_episodes_rewarded_without_ending_in_success_are_the_three_the_report_names():
+def test_the_episodes_rewarded_without_ending_in_success_are_the_four_the_report_names():
     """Section 6: a rewarded episode, in the report's tables, ends with the ball below the line; the report
     names every committed arm episode that earned a reward without it, and the leaderboards count those
     runs as rewarded (eval.leaderboard counts from the returns)."""
@@ -2350,8 +2371,13 @@ def test_the_episodes_rewarded_without_ending_in_success_are_the_three_the_repor
     odd = sorted((step, seed, row["episode"], row["episode_return"]) for (step, _, seed), rows in _arm_runs().items()
                  for row in rows if float(row["episode_return"]) > 0 and row["success"] != "True")
     assert odd == [("arm10_easy_beta2_independent_seeds2_3", "3", "19", "1073.0"),
-                   (ARM10_BETA2_WALK, "2", "13", "37.0"), (ARM10_INDEPENDENT_SEEDS2_3, "3", "20", "1724.0")]
+                   (ARM10_BETA2_WALK, "2", "13", "37.0"),
+                   ("arm10_easy_beta2_walk_independent_seeds6_7", "6", "16", "1572.0"),
+                   (ARM10_INDEPENDENT_SEEDS2_3, "3", "20", "1724.0")]
     assert ("Seed 3's 20th episode earned a return of 1,724 but ended with the ball above the line again" in text
-            and "only it, one of the walk ablation's (seed 2's 13th, return 37) and one of beta 2's rerun with the fix "
-            "(seed 3's 19th, return 1,073; below) earned a reward without ending in success" in text
-            and "Seed 3's 19th episode earned a return of 1,073 but ended with the ball above the line" in text)
+            and "only it, one of the walk ablation's (seed 2's 13th, return 37), one of beta 2's rerun with the fix "
+            "(seed 3's 19th, return 1,073; below) and one of that rerun's walk ablation (seed 6's 16th, return "
+            "1,572; the end of this section) earned a reward without ending in success" in text
+            and "Seed 3's 19th episode earned a return of 1,073 but ended with the ball above the line" in text
+            and "Seed 6's 16th episode with the walk alone earned a return of 1,572 but ended with the ball above "
+            "the line, so the table leaves it out" in text)
