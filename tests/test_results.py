@@ -2341,12 +2341,8 @@ def test_smdp_choice_ablation_on_one_machine_matches_the_committed_runs(task, tm
     if not_run:
         assert f"{_seeds_named(not_run).capitalize()}, which the fixed runs rewarded too, are not run yet" in paragraph
     _check_smdp_choice_sentences(paragraph, ablation)
-    if ablation["first_differs"]:
-        for seed, (values, alone) in ablation["first_differs"].items():
-            assert f"on seed {seed} it earned {values:,} with the values and {alone:,} without" in paragraph
-    else:
-        assert "on every seed the first rewarded episode earned the same return with and without the values" \
-            in paragraph
+    assert ablation["first_differs"] == {}
+    assert "on every seed the first rewarded episode earned the same return with and without the values" in paragraph
 
     pool, sources = WALK_ABLATION_POOLS[task], _walk_paired_sources(task)
     # the pool's step (named as the pool) and what bash gives pool_exports
