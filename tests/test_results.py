@@ -2328,10 +2328,15 @@ def test_smdp_choice_ablation_on_one_machine_matches_the_committed_runs(task, tm
     fixed_steps, walk_steps, not_run = WALK_ABLATIONS[task]
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
-    for step in walk_steps:  # the walk's runs differ from the fixed runs by epsilon alone (beta 2's: both set beta)
-        leaderboard_md = (ROOT / "docs" / "results" / step / "leaderboard.md").read_text()
-        made = f"these runs were made with `{'--set dsaa.abstraction.beta=2 ' * (task == 'arm10_easy')}"
-        assert f"{made}--set dsaa.walk.epsilon=1`." in leaderboard_md
+
+    def overrides(step):  # the --set overrides a committed export's leaderboard names ("" for the defaults)
+        made = re.search(r"these runs were made with `(.*)`\.",
+                         (ROOT / "docs" / "results" / step / "leaderboard.md").read_text())
+        return made.group(1) if made else ""
+
+    (fixed_config,) = {overrides(step) for step in fixed_steps}  # every fixed run of the task alike
+    for step in walk_steps:  # the walk's runs differ from the fixed runs by epsilon alone
+        assert overrides(step) == " ".join(filter(None, [fixed_config, "--set dsaa.walk.epsilon=1"]))
     ablation = _smdp_choice_ablation(report, fixed_steps, walk_steps)
     seeds = ablation["seeds"]
     fixed = ablation["smdp_runs"]
