@@ -358,11 +358,8 @@ arm2d_hard_walk() {
 # the paper's beta 25 unless PREFIX and --set arguments follow: runs/results/arm10_easy_[PREFIX]independent_seedsA_B
 arm10_independent_pair() {
   local first=$1 prefix=${2:-}
-  local step=arm10_easy_${prefix}independent_seeds$1_$(($1 + 1))
   shift $(($# < 2 ? $# : 2))
-  python -m eval.run --task arm10_easy --preset paper --first-seed "$first" --seeds 2 --methods dsaa "$@" \
-    --out $RUNS/$step --workers "$WORKERS" --no-video
-  export_leaderboard $step
+  fixed_seeding_runs arm10_easy "$first" 2 "$prefix" "$@"
 }
 # Seeds 8 and 9: against the committed seeds 8 and 9, made with the earlier seeding on the same kind of CPU
 arm10_easy_independent_seeds8_9() { arm10_independent_pair 8; }
@@ -392,9 +389,9 @@ arm10_easy_beta2_independent_seeds2_3() { arm10_beta2_independent_pair 2; }
 # seeds (arm10_easy_beta2_seeds3_4 and arm10_easy_beta2_seeds5_7, the earlier seeding)
 arm10_easy_beta2_independent_seeds4_5() { arm10_beta2_independent_pair 4; }
 arm10_easy_beta2_independent_seeds6_7() { arm10_beta2_independent_pair 6; }
-# DSAA on an Arm2D task with the fixed seeding: COUNT seeds from FIRST, against section 5's committed runs (the
-# earlier seeding, made on other machines): runs/results/TASK_independent_seedsFIRST_LAST
-arm2d_independent() {  # TASK FIRST COUNT [PREFIX --set ...]: runs/results/TASK_[PREFIX]independent_seedsA_B (_seedA for one)
+# DSAA on an arm task with the fixed seeding: COUNT seeds from FIRST (the Arm2D steps below run against section
+# 5's committed runs, the earlier seeding, made on other machines): runs/results/TASK_independent_seedsFIRST_LAST
+fixed_seeding_runs() {  # TASK FIRST COUNT [PREFIX --set ...]: runs/results/TASK_[PREFIX]independent_seedsA_B (_seedA for one)
   local task=$1 first=$2 count=$3 prefix=${4:-}
   local step=${task}_${prefix}independent_seeds${first}_$((first + count - 1))
   [ "$count" -eq 1 ] && step=${task}_${prefix}independent_seed${first}
@@ -404,13 +401,13 @@ arm2d_independent() {  # TASK FIRST COUNT [PREFIX --set ...]: runs/results/TASK_
   export_leaderboard $step
 }
 # Seeds 0 to 3 of arm2d_easy (about 51 min a seed on the 2-core AMD EPYC VM, two side by side)
-arm2d_easy_independent_seeds0_3() { arm2d_independent arm2d_easy 0 4; }
+arm2d_easy_independent_seeds0_3() { fixed_seeding_runs arm2d_easy 0 4; }
 # Seeds 4 to 7, a pair at a time (35 to 37 min a pair here), so a pair that finished stands on its own
-arm2d_easy_independent_seeds4_5() { arm2d_independent arm2d_easy 4 2; }
-arm2d_easy_independent_seeds6_7() { arm2d_independent arm2d_easy 6 2; }
+arm2d_easy_independent_seeds4_5() { fixed_seeding_runs arm2d_easy 4 2; }
+arm2d_easy_independent_seeds6_7() { fixed_seeding_runs arm2d_easy 6 2; }
 # Seeds 8 and 9, then the paper's ten seeds with the fixed seeding against soft Q and random
 arm2d_easy_independent_seeds8_9() {
-  arm2d_independent arm2d_easy 8 2
+  fixed_seeding_runs arm2d_easy 8 2
   arm2d_easy_independent_pool
 }
 # The pool alone (seconds, from the committed exports); the earlier seeding's is arm2d_easy_and_random above
@@ -421,14 +418,14 @@ arm2d_easy_independent_pool() {
 }
 # arm2d_hard with the fixed seeding, a pair of seeds at a time (a seed's reward-free iterations are arm2d_easy's;
 # the online phase, on the harder line, runs anew)
-arm2d_hard_independent_seeds0_1() { arm2d_independent arm2d_hard 0 2; }
-arm2d_hard_independent_seeds2_3() { arm2d_independent arm2d_hard 2 2; }
-arm2d_hard_independent_seeds4_5() { arm2d_independent arm2d_hard 4 2; }
-arm2d_hard_independent_seeds6_7() { arm2d_independent arm2d_hard 6 2; }
-arm2d_hard_independent_seeds8_9() { arm2d_independent arm2d_hard 8 2; }
+arm2d_hard_independent_seeds0_1() { fixed_seeding_runs arm2d_hard 0 2; }
+arm2d_hard_independent_seeds2_3() { fixed_seeding_runs arm2d_hard 2 2; }
+arm2d_hard_independent_seeds4_5() { fixed_seeding_runs arm2d_hard 4 2; }
+arm2d_hard_independent_seeds6_7() { fixed_seeding_runs arm2d_hard 6 2; }
+arm2d_hard_independent_seeds8_9() { fixed_seeding_runs arm2d_hard 8 2; }
 # The SMDP-choice ablation (the walk alone, beta 25) with the fixed seeding, on seeds the fixed seeding rewarded:
 # it pairs with the runs above, made on the same machine. TASK FIRST COUNT: runs/results/TASK_walk_independent_...
-arm2d_walk_independent() { arm2d_independent "$1" "$2" "$3" walk_ --set dsaa.walk.epsilon=1; }
+arm2d_walk_independent() { fixed_seeding_runs "$1" "$2" "$3" walk_ --set dsaa.walk.epsilon=1; }
 # arm2d_hard's seeds 0, 1, 3, 6 and 8 (45 min for seeds 0 and 1 here); seeds 3, 6 and 8 one a step (WORKERS=1),
 # the three steps side by side
 arm2d_hard_walk_independent_seeds0_1() { arm2d_walk_independent arm2d_hard 0 2; }
@@ -479,19 +476,23 @@ arm10_fixed_seeding_pool() {  # [PREFIX]
 }
 # The SMDP-choice ablation on beta 2 (the walk alone, epsilon 1) with the fixed seeding, a pair a step, on seeds
 # the fixed beta-2 runs above rewarded: it pairs with them, made on the same machine (the AMD EPYC VM).
-# FIRST: runs/results/arm10_easy_beta2_walk_independent_seedsFIRST_NEXT
-arm10_beta2_walk_independent_pair() {
-  arm10_independent_pair "$1" beta2_walk_ --set dsaa.abstraction.beta=2 --set dsaa.walk.epsilon=1
+# FIRST COUNT: runs/results/arm10_easy_beta2_walk_independent_seedsFIRST_LAST (_seedFIRST for one)
+arm10_beta2_walk_independent() {
+  fixed_seeding_runs arm10_easy "$1" "$2" beta2_walk_ --set dsaa.abstraction.beta=2 --set dsaa.walk.epsilon=1
 }
-arm10_easy_beta2_walk_independent_seeds0_1() { arm10_beta2_walk_independent_pair 0; }
-arm10_easy_beta2_walk_independent_seeds2_3() { arm10_beta2_walk_independent_pair 2; }
-arm10_easy_beta2_walk_independent_seeds6_7() { arm10_beta2_walk_independent_pair 6; }
+arm10_easy_beta2_walk_independent_seeds0_1() { arm10_beta2_walk_independent 0 2; }
+arm10_easy_beta2_walk_independent_seeds2_3() { arm10_beta2_walk_independent 2 2; }
+arm10_easy_beta2_walk_independent_seeds6_7() { arm10_beta2_walk_independent 6 2; }
+# Seeds 8 and 9 (WORKERS=2) and seed 4 alone (WORKERS=1), the two steps side by side
+arm10_easy_beta2_walk_independent_seeds8_9() { arm10_beta2_walk_independent 8 2; }
+arm10_easy_beta2_walk_independent_seed4() { arm10_beta2_walk_independent 4 1; }
 # Both choices on those seeds in one leaderboard, the walk's runs renamed dsaa_walk_only (seconds)
 arm10_easy_beta2_walk_independent_paired() {
   local fixed=docs/results/arm10_easy_beta2_independent walk=docs/results/arm10_easy_beta2_walk_independent
-  pool_exports arm10_easy_beta2_walk_independent_paired ${fixed}_seeds0_1 ${fixed}_seeds2_3 ${fixed}_seeds6_7 \
-    ${walk}_seeds0_1:dsaa=dsaa_walk_only ${walk}_seeds2_3:dsaa=dsaa_walk_only ${walk}_seeds6_7:dsaa=dsaa_walk_only \
-    --seeds 0 1 2 3 6 7
+  pool_exports arm10_easy_beta2_walk_independent_paired ${fixed}_seeds0_1 ${fixed}_seeds2_3 ${fixed}_seeds4_5 \
+    ${fixed}_seeds6_7 ${fixed}_seeds8_9 ${walk}_seeds0_1:dsaa=dsaa_walk_only ${walk}_seeds2_3:dsaa=dsaa_walk_only \
+    ${walk}_seed4:dsaa=dsaa_walk_only ${walk}_seeds6_7:dsaa=dsaa_walk_only ${walk}_seeds8_9:dsaa=dsaa_walk_only \
+    --seeds 0 1 2 3 4 6 7 8 9
 }
 # Beta 25's (the paper's); the earlier seeding's pool of the same seeds and baselines is arm10_easy_seeds0_9 above
 arm10_easy_independent_pools() { arm10_fixed_seeding_pool; }
@@ -519,7 +520,8 @@ STEPS=(table1_grid_paper table1_grid_fair table1_fourrooms_paper table1_fourroom
        arm2d_easy_walk_independent_seeds6_7 arm2d_easy_walk_independent_seed8 arm2d_easy_walk_independent_paired
        arm10_easy_independent_pools arm10_easy_beta2_independent_pools
        arm10_easy_beta2_walk_independent_seeds0_1 arm10_easy_beta2_walk_independent_seeds2_3
-       arm10_easy_beta2_walk_independent_seeds6_7 arm10_easy_beta2_walk_independent_paired)
+       arm10_easy_beta2_walk_independent_seeds6_7 arm10_easy_beta2_walk_independent_seeds8_9
+       arm10_easy_beta2_walk_independent_seed4 arm10_easy_beta2_walk_independent_paired)
 if [ "$#" -eq 0 ]; then
   echo "usage: bash docs/reproduce.sh STEP [STEP ...] | all; steps: ${STEPS[*]}" >&2
   exit 2

@@ -1536,7 +1536,8 @@ ARM2D_EASY_WALK_INDEPENDENT = {  # the same ablation on arm2d_easy
     "arm2d_easy_walk_independent_seeds6_7": [6, 7], "arm2d_easy_walk_independent_seed8": [8]}
 ARM10_BETA2_WALK_INDEPENDENT = {  # the same ablation on arm10_easy, against beta 2's fixed-seeding runs
     "arm10_easy_beta2_walk_independent_seeds0_1": [0, 1], "arm10_easy_beta2_walk_independent_seeds2_3": [2, 3],
-    "arm10_easy_beta2_walk_independent_seeds6_7": [6, 7]}
+    "arm10_easy_beta2_walk_independent_seed4": [4], "arm10_easy_beta2_walk_independent_seeds6_7": [6, 7],
+    "arm10_easy_beta2_walk_independent_seeds8_9": [8, 9]}
 FIXED_SEEDING = (*ARM10_FIXED_SEEDING, *ARM2D_EASY_INDEPENDENT, *ARM2D_HARD_INDEPENDENT, *ARM2D_HARD_WALK_INDEPENDENT,
                  *ARM2D_EASY_WALK_INDEPENDENT, *ARM10_BETA2_WALK_INDEPENDENT)
 ARM10_RERUN_BASELINES = ("arm10_easy_beta2:soft_q", "arm10_easy_beta2_seeds3_4:soft_q",
@@ -1765,8 +1766,11 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
     assert "and the two seedings' intervals overlap" in paragraph
     assert "have not been rerun with it" not in paragraph  # every seed is (the pool above)
     walk_seeds = {seed for seeds in ARM10_BETA2_WALK_INDEPENDENT.values() for seed in seeds}
-    assert (f"and every seed of beta 2 (below); this section's walk ablation is rerun with it on {len(walk_seeds)} "
-            f"of the {_seeds_rewarded(everyone['fixed'], rerun)} seeds the fixed beta-2 runs rewarded") in text
+    beta2_rewarded = _seeds_rewarded(everyone["fixed"], rerun)
+    walk_on = (f"all {beta2_rewarded}" if len(walk_seeds) == beta2_rewarded
+               else f"{len(walk_seeds)} of the {beta2_rewarded}")
+    assert (f"and every seed of beta 2 (below); this section's walk ablation is rerun with it on {walk_on} seeds "
+            "the fixed beta-2 runs rewarded") in text
     late_episodes = _rewarded_episodes(late, [8, 9]), _rewarded_episodes(late_before, [8, 9])
     assert (f"and DSAA with beta 2 still reaches it on both ({late_episodes[0]} of 40 episodes; {late_episodes[1]} "
             f"of 40 before) and on {reached['fixed']} of {spanned} ({episodes['fixed']} of {20 * n}; "
@@ -2296,7 +2300,7 @@ WALK_ABLATIONS = {  # task: the fixed runs (the SMDP choice), the walk's runs, t
     "arm2d_hard": (ARM2D_HARD_INDEPENDENT, ARM2D_HARD_WALK_INDEPENDENT, []),
     "arm2d_easy": (ARM2D_EASY_INDEPENDENT, ARM2D_EASY_WALK_INDEPENDENT, []),
     "arm10_easy": ({**ARM10_BETA2_INDEPENDENT, ARM10_BETA2_INDEPENDENT_SEEDS8_9: [8, 9]}, ARM10_BETA2_WALK_INDEPENDENT,
-                   [4, 8, 9])}  # beta 2's; a pair of arm10 seeds takes about 40 min here, so not all fitted yet
+                   [])}  # beta 2's
 WALK_ABLATION_POOLS = {"arm2d_hard": "arm2d_hard_walk_independent_paired",
                        "arm2d_easy": "arm2d_easy_walk_independent_paired",
                        "arm10_easy": "arm10_easy_beta2_walk_independent_paired"}
@@ -2346,8 +2350,12 @@ def test_smdp_choice_ablation_on_one_machine_matches_the_committed_runs(task, tm
     if not_run:
         assert f"{_seeds_named(not_run).capitalize()}, which the fixed runs rewarded too, are not run yet" in paragraph
     _check_smdp_choice_sentences(paragraph, ablation)
-    assert ablation["first_differs"] == {}
-    assert "on every seed the first rewarded episode earned the same return with and without the values" in paragraph
+    if ablation["first_differs"]:  # the values change as soon as they see the reward, within that episode
+        for seed, (values, alone) in ablation["first_differs"].items():
+            assert f"on seed {seed} it earned {values:,} with the values and {alone:,} without" in paragraph
+    else:
+        assert "on every seed the first rewarded episode earned the same return with and without the values" \
+            in paragraph
 
     pool, sources = WALK_ABLATION_POOLS[task], _walk_paired_sources(task)
     # the pool's step (named as the pool) and what bash gives pool_exports
