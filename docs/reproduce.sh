@@ -474,8 +474,8 @@ arm10_fixed_seeding_pool() {  # [PREFIX]
     docs/results/arm10_easy_beta2_seeds5_7:soft_q docs/results/arm10_easy_beta2_seeds8_9:soft_q \
     docs/results/arm10_easy_random docs/results/arm10_easy_random_seeds5_7 docs/results/arm10_easy_random_seeds8_9
 }
-# The SMDP-choice ablation on beta 2 (the walk alone, epsilon 1) with the fixed seeding, a pair a step, on seeds
-# the fixed beta-2 runs above rewarded: it pairs with them, made on the same machine (the AMD EPYC VM).
+# The SMDP-choice ablation on beta 2 (the walk alone, epsilon 1) with the fixed seeding, on the nine seeds the
+# fixed beta-2 runs above rewarded (all but 5): it pairs with them, made on the same machine (the AMD EPYC VM).
 # FIRST COUNT: runs/results/arm10_easy_beta2_walk_independent_seedsFIRST_LAST (_seedFIRST for one)
 arm10_beta2_walk_independent() {
   fixed_seeding_runs arm10_easy "$1" "$2" beta2_walk_ --set dsaa.abstraction.beta=2 --set dsaa.walk.epsilon=1
