@@ -1766,11 +1766,9 @@ def test_the_fixed_seeding_on_beta2_first_seeds_matches_the_committed_runs():
     assert "and the two seedings' intervals overlap" in paragraph
     assert "have not been rerun with it" not in paragraph  # every seed is (the pool above)
     walk_seeds = {seed for seeds in ARM10_BETA2_WALK_INDEPENDENT.values() for seed in seeds}
-    beta2_rewarded = _seeds_rewarded(everyone["fixed"], rerun)
-    walk_on = (f"all {beta2_rewarded}" if len(walk_seeds) == beta2_rewarded
-               else f"{len(walk_seeds)} of the {beta2_rewarded}")
-    assert (f"and every seed of beta 2 (below); this section's walk ablation is rerun with it on {walk_on} seeds "
-            "the fixed beta-2 runs rewarded") in text
+    assert len(walk_seeds) == _seeds_rewarded(everyone["fixed"], rerun)  # every seed they rewarded
+    assert (f"and every seed of beta 2 (below); this section's walk ablation is rerun with it on all {len(walk_seeds)} "
+            "seeds the fixed beta-2 runs rewarded") in text
     late_episodes = _rewarded_episodes(late, [8, 9]), _rewarded_episodes(late_before, [8, 9])
     assert (f"and DSAA with beta 2 still reaches it on both ({late_episodes[0]} of 40 episodes; {late_episodes[1]} "
             f"of 40 before) and on {reached['fixed']} of {spanned} ({episodes['fixed']} of {20 * n}; "
@@ -2296,11 +2294,11 @@ def test_the_fixed_seeding_on_arm2d_hard_matches_the_committed_runs():
             f"(P(DSAA better) = {p_fixed['soft_q']})") in readme  # the main job's bullet
 
 
-WALK_ABLATIONS = {  # task: the fixed runs (the SMDP choice), the walk's runs, the seeds those rewarded left unrun
-    "arm2d_hard": (ARM2D_HARD_INDEPENDENT, ARM2D_HARD_WALK_INDEPENDENT, []),
-    "arm2d_easy": (ARM2D_EASY_INDEPENDENT, ARM2D_EASY_WALK_INDEPENDENT, []),
-    "arm10_easy": ({**ARM10_BETA2_INDEPENDENT, ARM10_BETA2_INDEPENDENT_SEEDS8_9: [8, 9]}, ARM10_BETA2_WALK_INDEPENDENT,
-                   [])}  # beta 2's
+WALK_ABLATIONS = {  # task: the fixed runs (the SMDP choice) and the walk's runs of the seeds those rewarded
+    "arm2d_hard": (ARM2D_HARD_INDEPENDENT, ARM2D_HARD_WALK_INDEPENDENT),
+    "arm2d_easy": (ARM2D_EASY_INDEPENDENT, ARM2D_EASY_WALK_INDEPENDENT),
+    "arm10_easy": ({**ARM10_BETA2_INDEPENDENT, ARM10_BETA2_INDEPENDENT_SEEDS8_9: [8, 9]},  # beta 2's
+                   ARM10_BETA2_WALK_INDEPENDENT)}
 WALK_ABLATION_POOLS = {"arm2d_hard": "arm2d_hard_walk_independent_paired",
                        "arm2d_easy": "arm2d_easy_walk_independent_paired",
                        "arm10_easy": "arm10_easy_beta2_walk_independent_paired"}
@@ -2308,7 +2306,7 @@ WALK_ABLATION_POOLS = {"arm2d_hard": "arm2d_hard_walk_independent_paired",
 
 def _walk_paired_sources(task: str) -> list[str]:
     """The exports the task's paired pool reads: the fixed runs of the ablation's seeds, then the walk's, renamed."""
-    fixed, walk, _ = WALK_ABLATIONS[task]
+    fixed, walk = WALK_ABLATIONS[task]
     seeds = {seed for seeds in walk.values() for seed in seeds}
     return [*(f"docs/results/{step}" for step, step_seeds in fixed.items() if seeds & set(step_seeds)),
             *(f"docs/results/{step}:dsaa=dsaa_walk_only" for step in walk)]
@@ -2329,26 +2327,19 @@ def test_smdp_choice_ablation_on_one_machine_matches_the_committed_runs(task, tm
     2): on the seeds the fixed runs rewarded, the same pretraining and the same episodes up to the first
     reward as the fixed runs, the table, what follows the first reward, the pool of both on the same seeds,
     and the summary's, the discussion's and the README's sentences, read off the committed CSVs."""
-    fixed_steps, walk_steps, not_run = WALK_ABLATIONS[task]
+    from eval.pooling import _export_overrides  # the --set overrides an export's leaderboard.md names
+
+    fixed_steps, walk_steps = WALK_ABLATIONS[task]
     report = (ROOT / "docs" / "results.md").read_text()
     text = " ".join(report.split())
-
-    def overrides(step):  # the --set overrides a committed export's leaderboard names ("" for the defaults)
-        made = re.search(r"these runs were made with `(.*)`\.",
-                         (ROOT / "docs" / "results" / step / "leaderboard.md").read_text())
-        return made.group(1) if made else ""
-
-    (fixed_config,) = {overrides(step) for step in fixed_steps}  # every fixed run of the task alike
-    for step in walk_steps:  # the walk's runs differ from the fixed runs by epsilon alone
-        assert overrides(step) == " ".join(filter(None, [fixed_config, "--set dsaa.walk.epsilon=1"]))
+    (fixed_config,) = {tuple(_export_overrides(ROOT / "docs" / "results" / step)) for step in fixed_steps}
+    for step in walk_steps:  # the walk's runs differ from the fixed runs (all alike) by epsilon alone
+        assert _export_overrides(ROOT / "docs" / "results" / step) == sorted([*fixed_config, "dsaa.walk.epsilon=1"])
     ablation = _smdp_choice_ablation(report, fixed_steps, walk_steps)
     seeds = ablation["seeds"]
     fixed = ablation["smdp_runs"]
-    rewarded_seeds = [s for s in sorted(fixed) if fixed[s]["rewarded"]]
-    assert seeds == [s for s in rewarded_seeds if s not in not_run]  # every seed the fixed runs rewarded, but these
+    assert seeds == [s for s in sorted(fixed) if fixed[s]["rewarded"]]  # every seed the fixed runs rewarded
     paragraph = _walk_ablation_paragraph(text, task)
-    if not_run:
-        assert f"{_seeds_named(not_run).capitalize()}, which the fixed runs rewarded too, are not run yet" in paragraph
     _check_smdp_choice_sentences(paragraph, ablation)
     if ablation["first_differs"]:  # the values change as soon as they see the reward, within that episode
         for seed, (values, alone) in ablation["first_differs"].items():
@@ -2363,8 +2354,7 @@ def test_smdp_choice_ablation_on_one_machine_matches_the_committed_runs(task, tm
     p_values = _check_paired_pool(tmp_path, paragraph, pool, sources, ablation)
 
     rewarded = ablation["rewarded"]["walk"], ablation["rewarded"]["smdp"]
-    which = f"{len(seeds)} of the {len(rewarded_seeds)}" if not_run else f"{len(seeds)}"
-    sentence = (f"on `{task}`'s {which} seeds that the fixed seeding rewarded, the walk alone reached the "
+    sentence = (f"on `{task}`'s {len(seeds)} seeds that the fixed seeding rewarded, the walk alone reached the "
                 f"reward in {rewarded[0]} episodes against {rewarded[1]} with the values (P(SMDP choice better) = "
                 f"{p_values}")
     assert text.count(sentence) == 2  # the summary's prose and the discussion
