@@ -386,9 +386,9 @@ def iteration_seeds(seed: int, iteration: int, seeding: str = SEEDINGS[0]) -> tu
     every walk draw from `np.random.SeedSequence((seed, iteration))`, so no two (seed, iteration) pairs
     share a stream.
     offset: `seed + iteration` and `seed + iteration + 1`, the scheme of every run made before
-    2026-12-17, kept so that docs/check_iterations.py can retrain those runs. Iteration k of seed s used
+    2026-12-17, kept so that eval/check_iterations.py can retrain those runs. Iteration k of seed s used
     the streams of iteration k-1 of seed s+1; once both abstractions had collapsed, the two runs collected
-    the same data and stayed in step (docs/results.md, section 6).
+    the same data and stayed in step (docs/history.md).
     """
     check_seeding(seeding)
     if seeding == "offset":

@@ -68,7 +68,8 @@ class CNNEncoder(nn.Module):
         # On a 64x64 render the walls and floor, the same in every frame, dominate the normalised features:
         # the fresh CNN sees every position of the point mass alike (feature cosine 0.999), and even trained
         # on the room labels it cannot tell them apart; minus the mean image, only what moves is left
-        # (docs/probe_pixels.py, docs/results.md section 6). Off by default: the paper's CNN is not centred.
+        # (eval/probe_pixels.py; the scalability section of docs/results.md). Off by default: the paper's CNN is
+        # not centred.
         self.centred = centred
         if centred:
             self.register_buffer("mean_image", torch.zeros(space.shape, dtype=torch.float32))

@@ -88,7 +88,7 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     "arm2d_n8_beta2": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
     "arm10_n8_beta2": ("arm10_easy", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
     # The reduced-budget pixel runs again with the CNN's input minus the data's mean image (this project's
-    # option, not the paper's): docs/probe_pixels.py found that the uncentred CNN cannot tell the point
+    # option, not the paper's): eval/probe_pixels.py found that the uncentred CNN cannot tell the point
     # mass's positions apart in the renders, even when trained on the room labels
     "pixels_grid_n4_centred": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels",
                                                   "--updates", "2000", "--batch-size", "256", "--centre-pixels")),
@@ -234,6 +234,8 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m eval.abstraction_sweep", description=__doc__.split("\n\n")[0])
     parser.add_argument("--group", required=True, help=f"one of: {', '.join(GROUPS)}")
     parser.add_argument("--seeds", type=int, default=5, help="seeds 0..N-1")
+    parser.add_argument("--seed-list", default=None, metavar="S,S,...",
+                        help="these seeds instead of 0..N-1, e.g. 0,3,4 (eval.experiments runs a subset)")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", default="runs/abstractions")
     parser.add_argument("--extra", default="", help="more agents.abstraction arguments for every run, e.g. "
@@ -243,7 +245,15 @@ def main(argv=None) -> int:
         parser.error(f"unknown group {args.group!r}; valid groups: {', '.join(GROUPS)}")
     if args.seeds < 1 or args.workers < 1:
         parser.error(f"--seeds and --workers must be positive integers, got {args.seeds} and {args.workers}")
-    out, names, seeds = Path(args.out), list(GROUPS[args.group]), list(range(args.seeds))
+    seeds = list(range(args.seeds))
+    if args.seed_list is not None:
+        try:
+            seeds = sorted({int(seed) for seed in args.seed_list.split(",")})
+        except ValueError:
+            parser.error(f"--seed-list must be comma-separated non-negative integers, got {args.seed_list!r}")
+        if not seeds or seeds[0] < 0:
+            parser.error(f"--seed-list must be comma-separated non-negative integers, got {args.seed_list!r}")
+    out, names = Path(args.out), list(GROUPS[args.group])
     extra = tuple(args.extra.split())
 
     results: dict[tuple[str, int], dict] = {}

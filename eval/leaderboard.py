@@ -1,19 +1,21 @@
 """Leaderboard exports from the results store: `python -m eval.leaderboard --runs runs/`, or from several
-stores and exports pooled (`--runs A B --exports DIR --out C`; eval/pooling.py).
+stores and run archives pooled (`--runs A B --archives docs/archives/arm2d_hard.jsonl.gz --out C`;
+eval/pooling.py).
 
 Writes, under the runs folder: leaderboard.md, leaderboard.csv, leaderboard.html (a static page with
 the plots), diffusion_time.png (IQM and 95% CI per method), per_goal.csv and diffusion_per_goal.png
 (every goal's score) for goal-reaching tasks, per_episode.csv (every online episode) and returns.png
 (return against environment steps, mean and 95% bootstrap CI over seeds) for reward maximization, and
 per_iteration.csv (iterative DSAA's exploration iterations, from the runs' provenance). leaderboard.md
-names, under its table, the `--set` overrides and each method's config hash, which pooling reads back.
+names, under its table, the `--set` overrides and each method's config hash.
 Every number comes from the store; rebuilding from the same store gives the same files. The metric rows
 are diffusion_time and, for methods whose options are tables (random's are none), Machado's
 exact_diffusion_time in primitive steps; on the arms, final_return (the last episode's) and mean_return
 (the mean over all of a run's online episodes: its area under the return curve per episode, which
-counts a success in any episode, not only the last). Below the table, rliable's probability that a DSAA
-run beats each baseline's: on the diffusion time for goal tasks, on mean_return for reward tasks; the
-same probabilities in improvements.csv, full precision, for scripts.
+counts a success in any episode, not only the last). Below the table, rliable's probability that a run
+of the focus method (`--focus`, DSAA by default) beats each other method's: on the diffusion time for goal
+tasks, on mean_return for reward tasks; the same probabilities in improvements.csv, full precision, for
+scripts.
 """
 
 from __future__ import annotations
@@ -28,10 +30,17 @@ import numpy as np
 
 from agents.registry import METHODS
 from eval.metrics import bootstrap_mean_interval, probability_of_improvement, summarize
-from eval.pooling import hashes_line, load_store, overrides_line, pooled_runs, split_source
+from eval.pooling import load_store, pooled_runs
 
-IMPROVEMENT_CAPTION = ("Probability that a DSAA run does better than a baseline run, ties counting half (rliable): "
-                       "diffusion_time, in fewer episodes; mean_return, with a higher mean return per episode.")
+FOCUS = "dsaa"
+
+
+def improvement_caption(focus: str = FOCUS) -> str:
+    return (f"Probability that a {focus} run does better than a run of the other method, ties counting half "
+            "(rliable): diffusion_time, in fewer episodes; mean_return, with a higher mean return per episode.")
+
+
+IMPROVEMENT_CAPTION = improvement_caption()
 COLUMNS = ("task", "protocol", "preset", "method", "metric", "n", "mean", "std", "iqm", "ci_low", "ci_high",
            "unsolved")
 
@@ -108,13 +117,14 @@ def _compared_scores(runs: list[dict]) -> tuple[str, np.ndarray, bool] | None:
     return None
 
 
-def improvements(runs: list[dict]) -> list[dict]:
-    """P(DSAA scores better than the baseline) per (task, protocol, preset) with DSAA, on _compared_scores."""
+def improvements(runs: list[dict], focus: str = FOCUS) -> list[dict]:
+    """P(the focus method scores better than each other method) per (task, protocol, preset) that has the
+    focus method, on _compared_scores. The column keeps its name, p_dsaa_better, for scripts."""
     compared = {key: _compared_scores(group) for key, group in _groups(runs).items()}  # each group's once
     rows = []
     for (task, protocol, preset, method), scores in sorted(compared.items(), key=_order):
-        dsaa = compared.get((task, protocol, preset, "dsaa"))
-        if method == "dsaa" or dsaa is None or scores is None:
+        dsaa = compared.get((task, protocol, preset, focus))
+        if method == focus or dsaa is None or scores is None:
             continue
         metric, theirs, lower_is_better = scores
         _, ours, _ = dsaa
@@ -138,7 +148,18 @@ def hashes_in(runs: list[dict]) -> dict:
             for run in runs if run.get("config_hash")}
 
 
-def write_markdown(rows, improvement_rows, path: Path, overrides=(), hashes=None) -> None:
+def overrides_line(overrides) -> str:
+    return "Not the defaults: these runs were made with `--set " + " --set ".join(overrides) + "`."
+
+
+def hashes_line(hashes: dict) -> str:
+    """{(task, protocol, preset, method): config hash} as one line of leaderboard.md."""
+    return "Config hashes (eval.run's, one config per method): " + "; ".join(
+        f"{method} on {task} ({protocol}, {preset}) `{digest}`"
+        for (task, protocol, preset, method), digest in sorted(hashes.items())) + "."
+
+
+def write_markdown(rows, improvement_rows, path: Path, overrides=(), hashes=None, focus: str = FOCUS) -> None:
     lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     lines += ["| " + " | ".join(_fmt(row[c]) for c in COLUMNS) + " |" for row in rows]
     if overrides:
@@ -146,8 +167,8 @@ def write_markdown(rows, improvement_rows, path: Path, overrides=(), hashes=None
     if hashes:
         lines += ["", hashes_line(hashes)]
     if improvement_rows:
-        lines += ["", IMPROVEMENT_CAPTION, "",
-                  "| task | protocol | preset | metric | baseline | P(DSAA better) |", "|---|---|---|---|---|---|"]
+        lines += ["", improvement_caption(focus), "",
+                  f"| task | protocol | preset | metric | baseline | P({focus} better) |", "|---|---|---|---|---|---|"]
         lines += [f"| {r['task']} | {r['protocol']} | {r['preset']} | {r['metric']} | {r['baseline']} | "
                   f"{r['p_dsaa_better']:.2f} |" for r in improvement_rows]
     path.write_text("\n".join(lines) + "\n")
@@ -301,14 +322,16 @@ def plot_per_goal(rows: list[dict], path: Path) -> bool:
     return True
 
 
-def write_html(rows, improvement_rows, pictures: list[str], abstractions: list[str], path: Path) -> None:
+def write_html(rows, improvement_rows, pictures: list[str], abstractions: list[str], path: Path,
+               focus: str = FOCUS) -> None:
     head = "".join(f"<th>{c}</th>" for c in COLUMNS)
     body = "".join("<tr>" + "".join(f"<td>{html.escape(_fmt(r[c]))}</td>" for c in COLUMNS) + "</tr>" for r in rows)
     parts = ["<!doctype html><meta charset='utf-8'><title>dsaa-bench leaderboard</title>",
              "<style>body{font-family:sans-serif}td,th{padding:2px 8px;border-bottom:1px solid #ddd}</style>",
              "<h1>dsaa-bench leaderboard</h1>", f"<table><tr>{head}</tr>{body}</table>"]
     if improvement_rows:
-        parts.append(f"<h2>P(DSAA better)</h2><p>{html.escape(IMPROVEMENT_CAPTION)}</p><table><tr><th>task</th>"
+        caption = html.escape(improvement_caption(focus))
+        parts.append(f"<h2>P({focus} better)</h2><p>{caption}</p><table><tr><th>task</th>"
                      "<th>protocol</th><th>preset</th><th>metric</th><th>baseline</th><th>P</th></tr>" + "".join(
                          f"<tr><td>{r['task']}</td><td>{r['protocol']}</td><td>{r['preset']}</td><td>{r['metric']}</td>"
                          f"<td>{r['baseline']}</td><td>{r['p_dsaa_better']:.2f}</td></tr>" for r in improvement_rows)
@@ -323,13 +346,13 @@ def build(runs_dir) -> dict:
     return export(load_store(runs_dir), runs_dir)
 
 
-def export(runs: list[dict], out_dir) -> dict:
+def export(runs: list[dict], out_dir, focus: str = FOCUS) -> dict:
     """Writes every export of `runs` (one store's, or a pool's) under `out_dir`; returns the rows and paths."""
     runs_dir = Path(out_dir)
     runs_dir.mkdir(parents=True, exist_ok=True)
     rows = table_rows(runs) if runs else []
-    improvement_rows = improvements(runs) if runs else []
-    write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md", overrides_in(runs), hashes_in(runs))
+    improvement_rows = improvements(runs, focus) if runs else []
+    write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md", overrides_in(runs), hashes_in(runs), focus)
     write_csv(rows, runs_dir / "leaderboard.csv")
     if improvement_rows:
         write_rows(improvement_rows, runs_dir / "improvements.csv")
@@ -345,45 +368,44 @@ def export(runs: list[dict], out_dir) -> dict:
                                                                                  "diffusion_per_goal.png")),
                                         ("returns.png", plot_returns(runs, runs_dir / "returns.png"))) if made]
     abstractions = sorted(str(p.relative_to(runs_dir)) for p in runs_dir.glob("abstractions/*/abstraction.png"))
-    write_html(rows, improvement_rows, pictures, abstractions, runs_dir / "leaderboard.html")
+    write_html(rows, improvement_rows, pictures, abstractions, runs_dir / "leaderboard.html", focus)
     return {"rows": rows, "improvements": improvement_rows, "pictures": pictures, "abstractions": abstractions}
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m eval.leaderboard",
                                      description="Rebuild the leaderboard files from a results store, or from "
-                                                 "several pooled (eval/pooling.py).")
+                                                 "several stores and run archives pooled (eval/pooling.py).")
     parser.add_argument("--runs", nargs="+", default=None, metavar="DIR",
-                        help="the --out folders of eval.run whose stores to export (default: runs); "
-                             "DIR:METHOD[,METHOD...] takes only those methods' runs, METHOD=LABEL renames one "
-                             "(to compare two configs of a method)")
-    parser.add_argument("--exports", nargs="+", default=[], metavar="DIR",
-                        help="export folders of a reward task (per_episode.csv, leaderboard.md) to pool with them; "
-                             "DIR:METHOD[,METHOD...] and METHOD=LABEL as for --runs")
+                        help="the --out folders of eval.run whose stores to export (default: runs)")
+    parser.add_argument("--archives", nargs="+", default=[], metavar="FILE",
+                        help="run archives to pool with them (docs/archives/*.jsonl.gz; their runs are named by "
+                             "their arm, e.g. dsaa_walk_only)")
     parser.add_argument("--seeds", nargs="+", type=int, default=None, metavar="SEED",
                         help="only these seeds' runs, each of which every method must have (to compare the "
                              "methods on the same seeds)")
+    parser.add_argument("--focus", default=FOCUS, metavar="METHOD",
+                        help=f"the method whose P(better) against each other method is tabled (default {FOCUS})")
     parser.add_argument("--out", default=None,
                         help="where to write (default: the one --runs folder; required to pool several sources)")
     args = parser.parse_args(argv)
-    stores = args.runs if args.runs is not None else ([] if args.exports else ["runs"])
+    stores = args.runs if args.runs is not None else ([] if args.archives else ["runs"])
     if args.out is None:
-        if len(stores) != 1 or args.exports:
-            parser.error(f"--out is needed to pool {len(stores) + len(args.exports)} sources "
-                         f"({', '.join(stores + args.exports)})")
-        folder, methods = split_source(stores[0])
-        if methods is not None:
-            parser.error(f"--out is needed to export a selection of methods ({stores[0]}): it would go "
-                         f"into {folder}, over the whole store's export")
+        if len(stores) != 1 or args.archives:
+            parser.error(f"--out is needed to pool {len(stores) + len(args.archives)} sources "
+                         f"({', '.join(stores + args.archives)})")
         if args.seeds is not None:
             parser.error(f"--out is needed to export a selection of seeds ({' '.join(map(str, args.seeds))}): it "
-                         f"would go into {folder}, over the whole store's export")
-        args.out = folder
+                         f"would go into {stores[0]}, over the whole store's export")
+        args.out = stores[0]
     try:
-        runs = pooled_runs(stores, args.exports, args.seeds)
+        runs = pooled_runs(stores, args.archives, args.seeds)
     except ValueError as error:
         parser.error(str(error))
-    result = export(runs, args.out)
+    methods = sorted({run["method"] for run in runs})
+    if runs and args.focus not in methods:
+        parser.error(f"--focus {args.focus!r}: the pool has no runs of it; it holds {', '.join(methods)}")
+    result = export(runs, args.out, args.focus)
     print((Path(args.out) / "leaderboard.md").read_text(), end="")
     print(f"wrote {args.out}/leaderboard.md, leaderboard.csv, leaderboard.html, "
           f"{', '.join(result['pictures']) or 'no plots'}")

@@ -47,6 +47,9 @@ class Summary:
     ci_high: float
 
 
+_SUMMARIES: dict[tuple, Summary] = {}  # summarize is a pure function of (scores, seed), and a bootstrap costs ~1 s
+
+
 def summarize(scores, seed: int = 0) -> Summary:
     """Mean, population std, IQM and its 95% stratified-bootstrap CI of one method's scores.
 
@@ -57,6 +60,13 @@ def summarize(scores, seed: int = 0) -> Summary:
         scores = scores[:, None]
     if scores.size == 0:
         raise ValueError("no scores to summarize")
+    key = (scores.shape, scores.tobytes(), seed)
+    if key not in _SUMMARIES:
+        _SUMMARIES[key] = _summarize(scores, seed)
+    return _SUMMARIES[key]
+
+
+def _summarize(scores: np.ndarray, seed: int) -> Summary:
     # rliable 1.2's StratifiedBootstrap draws its indices from numpy's global generator (np.random.choice)
     # whatever random_state says (measured: two calls with the same RandomState gave different CIs). So the
     # global state is seeded here and restored afterwards: the interval is a function of `seed` alone.

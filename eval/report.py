@@ -1,0 +1,689 @@
+"""docs/results.md, its figures and the README's results table, rendered from the committed run archives.
+
+    python -m eval.experiments render            # writes them
+    python -m eval.experiments render --check    # exits 1 if a committed file differs (tests run this)
+
+Every number, table and figure comes from docs/archives/*.jsonl.gz through the functions below; the
+prose around them is this module's template. A verdict is a rule over the numbers (`_arm_verdict`,
+`_ablation_verdict`, ...), so a new seed that changes a result changes its verdict too. Do not edit
+docs/results.md by hand: change the archives (`eval.experiments archive`) or this template.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+import sys
+from collections import defaultdict
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from eval import archive, experiments, leaderboard
+from eval.abstraction_sweep import GROUPS, summarize
+
+ROOT = experiments.ROOT
+REPORT = ROOT / "docs" / "results.md"
+README = ROOT / "README.md"
+PICTURES = ROOT / "docs" / "img" / "results"  # committed pictures: montages written by `run`, copied by `archive`
+FIGURES = PICTURES  # where the rendered figures go (a scratch folder while --check compares)
+README_BEGIN, README_END = "<!-- results table: rendered by `python -m eval.experiments render` -->", \
+    "<!-- end of the rendered results table -->"
+ARM_NAMES = {"random": "random actions", "soft_q": "soft Q", "dsaa": "DSAA", "dsaa_beta2": "DSAA, beta 2",
+             "dsaa_walk_only": "DSAA, walk alone", "eigenoptions": "eigenoptions",
+             "successor_options": "successor options", "contrastive": "contrastive"}
+
+
+# ---- the archives, as runs --------------------------------------------------------------------------
+
+def _records(name: str) -> tuple[dict, list[dict]]:
+    return archive.read(experiments.archive_path(name))
+
+
+def experiment_runs(name: str) -> list[dict]:
+    """An eval.run experiment's runs, the shared arms' taken from their experiment (by arm and config
+    hash), each named by this experiment's arm label."""
+    experiment = experiments.get(name)
+    runs = []
+    for label, arm in experiment.arms.items():
+        source, source_arm = arm.shared_from or (name, label)
+        found = [r for r in archive.runs_of(experiments.archive_path(source)) if r["method"] == source_arm
+                 and r["seed"] in experiment.seeds]
+        runs += [{**r, "method": label} for r in found]
+    return runs
+
+
+def legacy_runs() -> list[dict]:
+    return archive.runs_of(experiments.archive_path("legacy_offset_seeding"))
+
+
+def abstraction_runs(name: str) -> dict[tuple[str, int], dict]:
+    """(configuration, seed) -> the run's metrics."""
+    _, records = _records(name)
+    return {(r["config"], r["seed"]): r["metrics"] for r in records if r["kind"] == "abstraction"}
+
+
+def table(name: str, table_name: str):
+    _, records = _records(name)
+    return next(r["rows"] for r in records if r["kind"] == "table" and r["name"] == table_name)
+
+
+# ---- numbers ------------------------------------------------------------------------------------------
+
+def by_method(runs: list[dict]) -> dict[str, list[dict]]:
+    groups = defaultdict(list)
+    for run in sorted(runs, key=lambda r: r["seed"]):
+        groups[run["method"]].append(run)
+    return groups
+
+
+def seeds_rewarded(runs: list[dict]) -> list[int]:
+    """The seeds whose run earned a reward in any online episode (counted from the returns)."""
+    return sorted(run["seed"] for run in runs if any(value > 0 for value in run["metrics"]["return"]))
+
+
+def rewarded_episodes(runs: list[dict]) -> tuple[int, int]:
+    """(episodes with any reward, episodes) over the runs."""
+    returns = [value for run in runs for value in run["metrics"]["return"]]
+    return sum(value > 0 for value in returns), len(returns)
+
+
+def row_of(rows: list[dict], method: str, metric: str) -> dict:
+    return next(r for r in rows if r["method"] == method and r["metric"] == metric)
+
+
+def interval(row: dict) -> str:
+    return f"{row['iqm']:.2f} [{row['ci_low']:.2f}, {row['ci_high']:.2f}]"
+
+
+def overlaps(a: dict, b: dict) -> bool:
+    return a["ci_low"] <= b["ci_high"] and b["ci_low"] <= a["ci_high"]
+
+
+def p_better(runs: list[dict], focus: str, other: str) -> float:
+    return next(r["p_dsaa_better"] for r in leaderboard.improvements(runs, focus) if r["baseline"] == other)
+
+
+def _seeds(seeds) -> str:
+    return ", ".join(map(str, seeds)) if seeds else "none"
+
+
+def _span(seeds) -> str:
+    return experiments._span(seeds)
+
+
+# ---- the template ---------------------------------------------------------------------------------------
+
+@dataclass
+class Section:
+    lines: list[str]
+    summary: list[tuple[str, str, str, str]]  # (experiment, the paper's claim, here, verdict)
+
+
+def _command(name: str) -> str:
+    return (f"```bash\npython -m eval.experiments run {name} --workers 2 && python -m eval.experiments archive "
+            f"{name}\n```")
+
+
+def _provenance(name: str, runs=None) -> str:
+    header, records = _records(name)
+    recorded = header.get("recorded") or {}
+    parts = []
+    if runs is None:  # an abstraction sweep: each run's metrics.json has its wall time
+        walls = [r["metrics"]["wall_seconds"] for r in records if r["kind"] == "abstraction"
+                 and "wall_seconds" in r["metrics"]]
+        if walls:
+            parts.append(f"wall time {min(walls) / 60:.1f} to {max(walls) / 60:.1f} min a run, one core each")
+    if runs:
+        walls = [r["wall_seconds"] for r in runs if r.get("wall_seconds") is not None]
+        cpus = sorted({(r["provenance"].get("cpu") or {}).get("model") for r in runs} - {None})
+        if walls:
+            parts.append(f"wall time {min(walls) / 60:.0f} to {max(walls) / 60:.0f} min a run")
+        if cpus:
+            parts.append("CPU " + "; ".join(cpus))
+    if recorded.get("machine") and not any(p.startswith("CPU") for p in parts):
+        parts.append(recorded["machine"])
+    if recorded.get("wall") and not any(p.startswith("wall") for p in parts):
+        parts.append(recorded["wall"])
+    archived = f"[`docs/archives/{name}.jsonl.gz`](archives/{name}.jsonl.gz)"
+    return f"*Runs: {archived}" + (f"; {'; '.join(parts)}" if parts else "") + ".*"
+
+
+def _leaderboard_table(rows: list[dict], improvements: list[dict], metric: str, focus: str = "dsaa") -> list[str]:
+    p = {r["baseline"]: r["p_dsaa_better"] for r in improvements}
+    lines = [f"| method | runs x tasks | mean ± std | IQM [95% CI] | unsolved | P({ARM_NAMES.get(focus, focus)} "
+             "better) |", "|---|---|---|---|---|---|"]
+    for row in rows:
+        if row["metric"] != metric:
+            continue
+        chance = f"{p[row['method']]:.2f}" if row["method"] in p else "-"
+        lines.append(f"| {ARM_NAMES.get(row['method'], row['method'])} | {row['n']} | {row['mean']:.2f} ± "
+                     f"{row['std']:.2f} | {interval(row)} | {row['unsolved']} | {chance} |")
+    return lines
+
+
+@functools.lru_cache(maxsize=None)
+def table1_section() -> Section:
+    lines = ["## 1. Table 1: diffusion time on FourRooms", "",
+             "Diffusion time: the 1-based index of the first of at most 100 online episodes (200 steps each) that "
+             "reaches the goal, while the method learns from the sparse goal reward; lower is better, a goal never "
+             "reached scores 101 and counts as unsolved. Every method gets the same 200k-step reward-free walk. "
+             "The authors' protocol: start (2, 2), 30 goals drawn from the walk's cells, one pretraining seed. "
+             "The fair protocol: 30 start-goal pairs drawn from all free cells, 5 seeds. `fourrooms` is the "
+             "MuJoCo point mass in the same maze (not in the paper).", ""]
+    summary = []
+    paper_order = ("dsaa", "contrastive", "eigenoptions", "random")  # the paper's Table 1 ranking
+    for name in ("table1_grid_paper", "table1_grid_fair", "table1_fourrooms_paper", "table1_fourrooms_fair"):
+        experiment = experiments.get(name)
+        runs = experiment_runs(name)
+        rows, improvements = leaderboard.table_rows(runs), leaderboard.improvements(runs)
+        times = {r["method"]: r for r in rows if r["metric"] == "diffusion_time"}
+        best_iqm = min(times.values(), key=lambda r: r["iqm"])
+        closest = max(improvements, key=lambda r: -r["p_dsaa_better"])
+        means = [times[m]["mean"] for m in paper_order]
+        best_mean = min(times.values(), key=lambda r: r["mean"])
+        if means == sorted(means) and experiment.protocol == "paper" and experiment.task == "fourrooms_grid":
+            verdict = "**reproduced** (DSAA best, the paper's ranking holds)"
+        elif len(experiment.seeds) == 1:  # one pretraining seed: the bootstrap interval says nothing
+            verdict = (f"{ARM_NAMES[best_mean['method']]} best mean, {ARM_NAMES[best_iqm['method']]} best IQM "
+                       "(one seed: no interval)")
+        elif best_iqm["method"] != "dsaa" and not overlaps(best_iqm, times["dsaa"]):
+            verdict = f"{ARM_NAMES[best_iqm['method']]} **better** than DSAA"
+        elif closest["p_dsaa_better"] < 0.6:
+            verdict = f"DSAA **not told apart** from {ARM_NAMES[closest['baseline']]}"
+        else:
+            verdict = "DSAA best"
+        here = "; ".join(f"{ARM_NAMES[m]} {times[m]['mean']:.2f}" for m in times) + \
+            f"; closest: {ARM_NAMES[closest['baseline']]}, P(DSAA better) = {closest['p_dsaa_better']:.2f}"
+        lines += [f"### {experiment.task}, the {experiment.protocol} protocol (`{name}`)", "", _command(name), "",
+                  *_leaderboard_table(rows, improvements, "diffusion_time"), ""]
+        exact = [r for r in rows if r["metric"] == "exact_diffusion_time"]
+        summary_rows = [r for r in _records(name)[1] if r["kind"] == "table" and r["name"] ==
+                        "exact_diffusion_time_summary"]
+        if exact:
+            lines += ["Machado's exact diffusion time of the options as tables (primitive steps, from the reward-free "
+                      "data's model): " + ", ".join(f"{ARM_NAMES[r['method']]} {r['mean']:,.0f}" for r in exact) +
+                      ".", ""]
+        elif summary_rows:
+            lines += ["Machado's exact diffusion time, mean over the seeds (primitive steps; the archive keeps this "
+                      "summary only): " + ", ".join(f"{ARM_NAMES[r['method']]} {float(r['mean']):,.0f}"
+                                                    for r in summary_rows[0]["rows"]) + ".", ""]
+        lines += [f"Seeds {_span(experiment.seeds)}. Verdict: {verdict}.", "", _provenance(name, runs), ""]
+        summary.append((name, experiment.claim, here, verdict))
+    lines += ["DSAA here learns its options and finds the goal's abstract state itself; the authors' DSAA was "
+              "given both. Eigenoptions are run without the authors' bugs; the few goals beside the central wall "
+              "junction that they cannot reach set their mean (the exact diffusion time above). The paper's Random "
+              "was scored by another rule than the other methods (reference-facts).", ""]
+    return Section(lines, summary)
+
+
+def figure1_section() -> Section:
+    rows = table("figure1", "sr_distance")
+    lines = ["## 2. Figure 1: the successor representation as a distance", "", _command("figure1"), "",
+             f"Exact SRs on the two-room grid (gamma {rows['gamma']}), from three reference cells, without and with "
+             "the wall-hugging option. Other room / own room: the mean SR distance to the cells of the other room "
+             "over that to the cells of the reference's own room.", "",
+             "| policy | reference | max distance | mean distance | other room / own room |", "|---|---|---|---|---|"]
+    for policy, items in rows["rows"].items():
+        for item in items:
+            lines.append(f"| {policy} | {tuple(item['reference'])} | {item['max_distance']:.2f} | "
+                         f"{item['mean_distance']:.2f} | {item['other_room_over_own_room']:.2f} |")
+    plain, option = rows["rows"].values()
+    shrinks = all(b["max_distance"] < a["max_distance"] and b["mean_distance"] < a["mean_distance"]
+                  for a, b in zip(plain, option))
+    separates = all(item["other_room_over_own_room"] > 1 for item in plain)
+    verdict = "**reproduced**" if shrinks and separates else "**not reproduced**"
+    lines += ["", "![Figure 1](img/results/figure1_sr_distance.png)", "",
+              f"Verdict: {verdict} (the other room is farther from every reference: {separates}; the option shrinks "
+              f"every distance: {shrinks}).", "", _provenance("figure1"), ""]
+    return Section(lines, [("figure1", experiments.get("figure1").claim, "exact computation", verdict)])
+
+
+# pictures of single runs that a sweep's `archive` copies beside its montages: group -> (picture, caption)
+EXTRA_PICTURES = {"arms_entropy_weight": ("arm10_n8_beta2_poses.png",
+                                          "Arm10, N=8, beta 2, seed 0: poses per abstract state"),
+                  "arm10": ("arm10_n8_poses.png", "Arm10, N=8, beta 25, seed 0: poses per abstract state"),
+                  "pixels_arm2d_paper": ("pixels_arm2d_n16_paper_abstraction.png",
+                                         "Arm2D's 64x64 renders at the paper's budget, seed 0")}
+SWEEP_COLUMNS = ("adjusted_rand_index", "room_purity", "balance", "dataset_balance", "edges")
+
+
+COLLAPSE_BALANCE = 0.2  # a run whose abstract states' balance over the cells (or poses) is below this collapsed
+
+
+def _sweep_table(name: str, groups: dict[str, tuple[int, ...]]) -> tuple[list[str], dict[str, dict]]:
+    """One table of every configuration of the groups (a configuration in two groups is listed once)."""
+    runs = abstraction_runs(name)
+    rows = {}
+    lines = ["| group | configuration | seeds | ARI (rooms) | rooms recovered | room purity | balance | data balance | "
+             "edges | collapsed |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for group, seeds in groups.items():
+        for config in GROUPS[group]:
+            if config in rows:
+                continue
+            metrics = [runs[(config, s)] for s in seeds]
+            row = rows[config] = {**summarize(config, metrics),
+                                  "collapsed": sum(m["balance"] < COLLAPSE_BALANCE for m in metrics)}
+            cells = [f"{round(row[field + '_mean'], 2) + 0.0:.2f} ± {row[field + '_std']:.2f}"
+                     if field + "_mean" in row else "-" for field in SWEEP_COLUMNS]
+            recovered = f"{row['rooms_recovered']}/{row['n_seeds']}" if "rooms_recovered" in row else "-"
+            lines.append(f"| `{group}` | `{config}` | {row['n_seeds']} | {cells[0]} | {recovered} | {cells[1]} | "
+                         f"{cells[2]} | {cells[3]} | {cells[4]} | {row['collapsed']}/{row['n_seeds']} |")
+    return lines, rows
+
+
+def _sweep_block(name: str, lines: list[str], shown: str | None = None, caption: str = "") -> dict[str, dict]:
+    """Appends an abstraction experiment's table, one montage shown and links to the others; returns its rows."""
+    groups = experiments.get(name).groups
+    table_lines, rows = _sweep_table(name, groups)
+    lines += [*table_lines, ""]
+    if shown:
+        lines += [f"![{caption}](img/results/{shown}.png)", ""]
+    lines += [_pictures(groups), ""]
+    return rows
+
+
+def _pictures(groups) -> str:
+    """The groups' montages (one row per configuration, one column per seed) and single-run pictures."""
+    links = [f"[`{group}`](img/results/{group}.png)" for group in groups if (PICTURES / f"{group}.png").exists()]
+    links += [f"[{EXTRA_PICTURES[g][1]}](img/results/{EXTRA_PICTURES[g][0]})" for g in groups if g in EXTRA_PICTURES]
+    return "Pictures (each configuration's abstraction, one column per seed): " + ", ".join(links) + "."
+
+
+def _recovered(rows: dict, config: str) -> str:
+    row = rows[config]
+    return f"{row['rooms_recovered']}/{row['n_seeds']}"
+
+
+def _collapsed(rows: dict, config: str) -> bool:
+    """Most of the configuration's runs collapsed (balance below COLLAPSE_BALANCE)."""
+    return 2 * rows[config]["collapsed"] > rows[config]["n_seeds"]
+
+
+def figure5_section() -> Section:
+    experiment = experiments.get("figure5")
+    lines = ["## 3. Figure 5: the effect of the exploration data", "", _command("figure5"), "",
+             "DSAA's MLP abstraction of four datasets: (a) uniform random walk, N=4; (b) an expert to one room, N=8; "
+             "(c) options' data, N=16; (d) uniform data with a noise bit, N=16. The adjusted Rand index against "
+             "the rooms (doors left out); a run recovers the rooms at ARI 1; room purity is 1 for any refinement "
+             f"of the rooms; a run whose balance (of the abstract states over the cells) is below {COLLAPSE_BALANCE} "
+             "has collapsed to about one abstract state. With the authors' beta 10, then with beta 2. Whether an "
+             "uncollapsed (b) or (c) groups the expert's goal room or the options' first room, as the paper's "
+             "picture does, the montage shows.", ""]
+    summary = []
+    all_rows = _sweep_block("figure5", lines, "figure5_beta2", "Figure 5 with beta 2")
+    for group in ("figure5", "figure5_beta2"):
+        rows = {config: all_rows[config] for config in GROUPS[group]}
+        collapsed = [c for c in rows if _collapsed(rows, c)]
+        runs_collapsed = sum(row["collapsed"] for row in rows.values())
+        total = sum(row["n_seeds"] for row in rows.values())
+        here = f"(a) rooms on {_recovered(rows, GROUPS[group][0])} seeds; collapsed runs: {runs_collapsed} of {total}"
+        verdict = ("**not reproduced** for " + ", ".join(collapsed) + " (most seeds collapse)") if collapsed else \
+            "no panel collapses"
+        summary.append(("figure5" if group == "figure5" else "figure5 (beta 2)", experiment.claim, here, verdict))
+    lines += [f"Seeds {_span(experiment.groups['figure5'])}. Verdicts: " +
+              "; ".join(f"{s[0]}: {s[3]}" for s in summary) + ".", "",
+              "The collapses are a property of the loss with the paper's beta: a near-constant encoder whose Gumbel "
+              "noise alone keeps the batch marginal uniform has a lower SR error than the informative one "
+              "(the scalability section's probe scores both). A smaller beta avoids it.", "",
+              _provenance("figure5"), ""]
+    return Section(lines, summary)
+
+
+def ablations_section() -> Section:
+    experiment = experiments.get("ablations")
+    lines = ["## 4. Appendix ablations", "", _command("ablations"), "",
+             "On uniform data: N = 4, 8, 16; the softmax relaxation instead of Gumbel; a reconstruction decoder "
+             "(the D-VAE); the per-sample entropy instead of the marginal one; then N = 4, 8, 16 with beta 2; then "
+             "the arms' N=8 abstraction of uniform data with the paper's beta 25 and with 2.", ""]
+    summary = []
+    all_rows = _sweep_block("ablations", lines)
+    for group in ("ablations", "entropy_weight", "arms_entropy_weight"):
+        rows = {config: all_rows[config] for config in GROUPS[group]}
+        if group == "ablations":
+            fail = [c for c in ("softmax_beta1", "softmax_beta10", "reconstruction") if rows[c]["rooms_recovered"] == 0]
+            verdict = "**not reproduced** (softmax and the D-VAE recover the rooms)" if not fail else \
+                "**reproduced** for " + ", ".join(fail)
+            here = ", ".join(f"{c} {_recovered(rows, c)}" for c in rows)
+            summary.append(("ablations", experiment.claim, here, verdict))
+        elif group == "arms_entropy_weight":
+            collapsed = [c for c in rows if _collapsed(rows, c)]
+            here = "data balance " + ", ".join(f"{c} {rows[c]['dataset_balance_mean']:.2f}" for c in rows)
+            summary.append(("ablations (arms)", "the arms' abstractions with the paper's beta 25", here,
+                            "collapse: " + (", ".join(collapsed) or "none")))
+    lines += [f"Seeds {_span(experiment.groups['ablations'])}. The paper's claim that softmax and the D-VAE fail "
+              "does not hold on this grid, whose rooms are compact in (row, col); the marginal entropy's advantage "
+              "over the per-sample one does.", "", _provenance("ablations"), ""]
+    return Section(lines, summary)
+
+
+def _arm_table(runs: list[dict], methods, focus: str = "dsaa") -> list[str]:
+    rows = leaderboard.table_rows(runs)
+    improvements = {r["baseline"]: r["p_dsaa_better"] for r in leaderboard.improvements(runs, focus)}
+    lines = [f"| method | seeds rewarded | rewarded episodes | mean return, IQM [95% CI] | final return, mean | "
+             f"P({ARM_NAMES.get(focus, focus)} better) |", "|---|---|---|---|---|---|"]
+    groups = by_method(runs)
+    for method in methods:
+        seeds = seeds_rewarded(groups[method])
+        rewarded, total = rewarded_episodes(groups[method])
+        chance = f"{improvements[method]:.2f}" if method in improvements else "-"
+        lines.append(f"| {ARM_NAMES.get(method, method)} | {len(seeds)} of {len(groups[method])} ({_seeds(seeds)}) | "
+                     f"{rewarded} of {total} | {interval(row_of(rows, method, 'mean_return'))} | "
+                     f"{row_of(rows, method, 'final_return')['mean']:.1f} | {chance} |")
+    return lines
+
+
+def _arm_verdict(runs: list[dict], focus: str, other: str) -> str:
+    rows = leaderboard.table_rows(runs)
+    a, b = row_of(rows, focus, "mean_return"), row_of(rows, other, "mean_return")
+    chance = p_better(runs, focus, other)
+    if not overlaps(a, b):
+        word = "better" if a["iqm"] > b["iqm"] else "worse"
+        return f"{ARM_NAMES[focus]} **{word}** than {ARM_NAMES[other]} (P = {chance:.2f}, intervals apart)"
+    return f"{ARM_NAMES[focus]} **not told apart** from {ARM_NAMES[other]} (P = {chance:.2f}, intervals overlap)"
+
+
+def _kept(runs: list[dict]) -> int:
+    """Runs whose last 5 episodes are all rewarded: a found reward kept."""
+    return sum(all(value > 0 for value in run["metrics"]["return"][-5:]) for run in runs)
+
+
+def _returns_figure(runs: list[dict], name: str) -> str:
+    path = FIGURES / f"{name}_returns.png"
+    leaderboard.plot_returns(runs, path)
+    return f"![{name}: return curves](img/results/{path.name})"
+
+
+def arms_section() -> Section:
+    lines = ["## 5. Arm2D and Arm10: DSAA against soft Q-learning", "",
+             "The paper's budgets: 10 seeds; DSAA explores for 10 iterations of 100k reward-free steps (its options "
+             "drive iterations 2 to 10), then every method has 20 online episodes of 5000 steps with the reward, 1 "
+             "per step with the ball below the line (`arm2d_easy` y < 11, `arm2d_hard` y < 9, the paper's text). "
+             "Soft Q learns from the same uniform data and online; random actions are the floor. A seed is "
+             "rewarded when any of its episodes earned a reward; the mean return over a run's episodes is the "
+             "compared score.", ""]
+    summary = []
+    for name, methods, focus_pairs in (("arm2d_easy", ("random", "soft_q", "dsaa"), (("dsaa", "soft_q"),)),
+                                       ("arm2d_hard", ("random", "soft_q", "dsaa"), (("dsaa", "soft_q"),)),
+                                       ("arm10_easy", ("random", "soft_q", "dsaa", "dsaa_beta2"),
+                                        (("dsaa", "soft_q"), ("dsaa_beta2", "soft_q")))):
+        experiment = experiments.get(name)
+        runs = experiment_runs(name)
+        lines += [f"### `{experiment.task}`", "", _command(name), "", *_arm_table(runs, methods)]
+        if "dsaa_beta2" in methods:
+            beta2 = [r for r in runs if r["method"] != "dsaa"]
+            rows = {r["baseline"]: r["p_dsaa_better"] for r in leaderboard.improvements(beta2, "dsaa_beta2")}
+            lines += ["", "P(DSAA with beta 2 better): " + ", ".join(f"than {ARM_NAMES[m]} {p:.2f}"
+                                                                        for m, p in rows.items()) + "."]
+        verdicts = [_arm_verdict(runs, focus, other) for focus, other in focus_pairs]
+        kept = {m: _kept(g) for m, g in by_method(runs).items()}
+        lines += ["", _returns_figure(runs, name), "",
+                  f"Seeds {_span(experiment.seeds)}. Runs that kept the reward over their last 5 episodes: " +
+                  ", ".join(f"{ARM_NAMES[m]} {kept[m]}" for m in methods) + ". Verdict: " + "; ".join(verdicts) +
+                  ".", "", _provenance(name, runs), ""]
+        groups = by_method(runs)
+        here = "; ".join(f"{ARM_NAMES[m]} rewarded on {len(seeds_rewarded(groups[m]))} of {len(groups[m])} seeds"
+                         for m in methods)
+        summary.append((name, experiment.claim, here, "; ".join(verdicts)))
+    lines += ["The rewards are single episodes: no run keeps the ball below the line, whatever the method. The "
+              "abstractions of the paper's beta 25 are nearly collapsed in most exploration iterations "
+              "(`per_iteration` in the archives: balance), so DSAA has little graph to plan over; with beta 2 they "
+              "are not, and on the 10-joint arm DSAA then reaches the reward on more seeds. The next section "
+              "asks whether DSAA's SMDP values, rather than its abstraction and lazy walk, earn those rewards.", ""]
+    return Section(lines, summary)
+
+
+def _options(runs: list[dict]) -> tuple[int, int]:
+    episodes = [e for run in runs for e in run["episodes"][0]]
+    return sum(e["options_run"] for e in episodes), sum(e["option_successes"] for e in episodes)
+
+
+def smdp_section() -> Section:
+    lines = ["## 6. Ablation: DSAA's SMDP choice against its lazy walk alone", "",
+             "Online, DSAA picks the abstract action greedily from its SMDP values, or with probability epsilon "
+             "from its lazy walk (stay, the least visited or a random neighbour). With epsilon 1 (`dsaa_walk_only`) "
+             "every choice is the walk's. Run on the seeds where the main runs reached the reward: on the others "
+             "the values stay 0 and the walk alone repeats the run. Until a seed's first reward the two arms are "
+             "one run.", ""]
+    summary = []
+    for name in ("smdp_choice_arm2d_easy", "smdp_choice_arm2d_hard", "smdp_choice_arm10_easy"):
+        experiment = experiments.get(name)
+        runs = experiment_runs(name)
+        groups = by_method(runs)
+        lines += [f"### `{experiment.task}`" + (" (beta 2)" if "beta" in experiment.claim else ""), "",
+                  _command(name), "", "| arm | rewarded episodes | mean return, IQM [95% CI] | options run | options "
+                  "reaching their target | P(SMDP choice better) |", "|---|---|---|---|---|---|"]
+        rows = leaderboard.table_rows(runs)
+        chance = p_better(runs, "dsaa", "dsaa_walk_only")
+        for arm in ("dsaa", "dsaa_walk_only"):
+            rewarded, total = rewarded_episodes(groups[arm])
+            run_count, reached = _options(groups[arm])
+            lines.append(f"| {ARM_NAMES[arm]} | {rewarded} of {total} | {interval(row_of(rows, arm, 'mean_return'))} | "
+                         f"{run_count:,} | {reached:,} ({reached / max(run_count, 1):.2f}) | "
+                         f"{f'{chance:.2f}' if arm == 'dsaa' else '-'} |")
+        a, b = row_of(rows, "dsaa", "mean_return"), row_of(rows, "dsaa_walk_only", "mean_return")
+        verdict = "**no measurable difference**" if overlaps(a, b) else \
+            ("the SMDP values **help**" if a["iqm"] > b["iqm"] else "the SMDP values **hurt**")
+        lines += ["", f"Seeds {_seeds(experiment.seeds)}. Verdict: {verdict} (P(SMDP choice better) = {chance:.2f}).",
+                  "", _provenance(name, runs), ""]
+        summary.append((name, experiment.claim, f"rewarded episodes {rewarded_episodes(groups['dsaa'])[0]} with the "
+                        f"values, {rewarded_episodes(groups['dsaa_walk_only'])[0]} with the walk alone", verdict))
+    return Section(lines, summary)
+
+
+PROBE_COLUMNS = (("init_feature_similarity", "fresh CNN: cell similarity"), ("probe_ari", "trained on rooms: ARI"),
+                 ("centred_ari", "centred, trained on rooms: ARI"), ("rooms_loss", "DSAA loss, rooms"),
+                 ("constant_loss", "DSAA loss, constant"))
+
+
+def scalability_section() -> Section:
+    experiment = experiments.get("scalability")
+    lines = ["## 7. Scalability (appendix A.5): pixels and the 10-joint arm", "", _command("scalability"), "",
+             "DSAA's CNN encoder on pixels: the 19x19 grid images at a reduced budget (2k updates of 256) and the "
+             "paper's (5k of 1024), with beta 2 and the paper's 10; the point mass's and Arm2D's 64x64 renders at "
+             "the reduced budget (50k steps) and the paper's; the same reduced runs with the data's mean image "
+             "subtracted (`--centre-pixels`, this project's option); and the 10-joint arm's N=8 abstraction.", ""]
+    summary = []
+    rows_all = _sweep_block("scalability", lines, "pixels_grid_paper", "the grid's pixels at the paper's budget")
+    lines += ["The pixel probe (`python -m eval.probe_pixels`): can the CNN see the rooms when trained on them, "
+              "with and without the mean image subtracted, and which abstraction does DSAA's loss prefer?", "",
+              "| task | seeds | " + " | ".join(title for _, title in PROBE_COLUMNS) + " |",
+              "|---|---|" + "---|" * len(PROBE_COLUMNS)]
+    probes = {}
+    for task in ("fourrooms_grid", "fourrooms"):
+        rows = table("scalability", f"probe_pixels/{task}")
+        probes[task] = rows
+        means = [np.mean([float(r[field]) for r in rows]) for field, _ in PROBE_COLUMNS]
+        lines.append(f"| {task} | {len(rows)} | " + " | ".join(f"{m:.2f}" for m in means) + " |")
+    blind = sum(float(r["probe_ari"]) < 0.5 for r in probes["fourrooms"])
+    collapsed = [c for c in rows_all if _collapsed(rows_all, c)]
+    lines += ["", f"On the renders the fresh CNN sees every cell alike, and trained on the room labels it cannot tell "
+              f"the point mass's rooms apart on {blind} of {len(probes['fourrooms'])} seeds; centred, it can. Where "
+              "the constant's loss is below the rooms', DSAA's loss prefers the collapse whatever the encoder.", "",
+              _provenance("scalability"), ""]
+    grid = rows_all["pixels_grid_n4_paper"]
+    summary.append(("scalability", experiment.claim, f"grid pixels, paper budget, N=4: rooms on "
+                    f"{grid['rooms_recovered']}/{grid['n_seeds']} seeds; most seeds collapse in " +
+                    (", ".join(collapsed) or "none"),
+                    "grid **partial**; 64x64 renders **not reproduced**" if any("fourrooms_n4" in c or "arm2d" in c
+                                                                                for c in collapsed) else "reproduced"))
+    return Section(lines, summary)
+
+
+def legacy_section() -> Section:
+    """The fixed seeding against the runs made before it, per task and DSAA setting."""
+    lines = ["## 8. The runs made before the seeding fix", "",
+             "Until 2026-12-17 iterative DSAA seeded iteration k of seed s with s + k, so neighbouring seeds shared "
+             "random streams ([history](history.md)). Those runs are archived in "
+             "[`docs/archives/legacy_offset_seeding.jsonl.gz`](archives/legacy_offset_seeding.jsonl.gz); "
+             "`git checkout e335eaa` repeats them. The same seeds with the fix (the sections above), against the "
+             "same soft Q runs:", "",
+             "| task | DSAA | seeds rewarded, fixed | before | P(better than soft Q), fixed | before |",
+             "|---|---|---|---|---|---|"]
+    legacy = legacy_runs()
+    for task, arm in (("arm2d_easy", "dsaa"), ("arm2d_hard", "dsaa"), ("arm10_easy", "dsaa"),
+                      ("arm10_easy", "dsaa_beta2")):
+        current = experiment_runs(task)
+        fixed = [r for r in current if r["method"] == arm]
+        old = [r for r in legacy if r["task"] == task and r["method"] == arm]
+        soft_q = [r for r in current if r["method"] == "soft_q"]
+        p_fixed = p_better(fixed + soft_q, arm, "soft_q")
+        p_old = p_better(old + soft_q, arm, "soft_q")
+        lines.append(f"| `{task}` | {ARM_NAMES[arm]} | {len(seeds_rewarded(fixed))} of {len(fixed)} | "
+                     f"{len(seeds_rewarded(old))} of {len(old)} | {p_fixed:.2f} | {p_old:.2f} |")
+    texts = [r for r in _records("legacy_offset_seeding")[1] if r["kind"] == "text"]
+    lines += ["", "The archive also holds the legacy arms `dsaa_beta2` on `arm2d_hard` and the walk-alone runs of "
+              f"that seeding, and the {len(texts)} diagnostic outputs of those runs (`text` records: "
+              + ", ".join(f"`{t['name']}`" for t in texts) + ").", ""]
+    return Section(lines, [])
+
+
+# the paper's N > 4 abstractions with its entropy weight, and the same with beta 2 (eval.abstraction_sweep.CONFIGS)
+PAPER_BETA_LARGE_N = {"figure5": ("expert_n8", "options_n16", "noisy_n16"),
+                      "ablations": ("uniform_n8", "uniform_n16", "arm2d_n8", "arm10_n8")}
+BETA2_LARGE_N = {"figure5": ("expert_n8_beta2", "options_n16_beta2", "noisy_n16_beta2"),
+                 "ablations": ("uniform_n8_beta2", "uniform_n16_beta2", "arm2d_n8_beta2", "arm10_n8_beta2")}
+
+
+def _collapsed_runs(configs: dict[str, tuple[str, ...]]) -> tuple[int, int]:
+    collapsed = total = 0
+    for name, names in configs.items():
+        runs = abstraction_runs(name)
+        for (config, _), metrics in runs.items():
+            if config in names:
+                total += 1
+                collapsed += metrics["balance"] < COLLAPSE_BALANCE
+    return collapsed, total
+
+
+def discussion_section() -> Section:
+    paper, small = _collapsed_runs(PAPER_BETA_LARGE_N), _collapsed_runs(BETA2_LARGE_N)
+    arm_runs = [r for name in ("arm2d_easy", "arm2d_hard", "arm10_easy") for r in experiment_runs(name)]
+    kept = _kept(arm_runs)
+    fair = experiment_runs("table1_grid_fair")
+    lines = ["## 9. Discussion", "",
+             f"**The main finding.** With more than 4 abstract states and the paper's entropy weights (beta 10 on "
+             f"FourRooms, 25 on the arms), the abstraction collapses on {paper[0]} of {paper[1]} runs (Figure 5 "
+             f"(b)-(d), the ablations' N = 8 and 16, the arms' N = 8); with beta 2 on {small[0]} of {small[1]}. "
+             "The paper's loss then prefers a near-constant encoder whose Gumbel noise alone keeps the marginal "
+             "uniform, and everything downstream that plans over the abstraction (Figure 5, the arms) inherits "
+             "it. The paper gives no reason for its weights and shows one picture per setting, so it cannot say "
+             "how often its own runs avoided this.", "",
+             "**The arms.** Over the three arm tasks, the seeds rewarded: " + ", ".join(
+                 f"{ARM_NAMES[m]} {len(seeds_rewarded(g))} of {len(g)}" for m, g in by_method(arm_runs).items()) +
+             f". Of those {len(arm_runs)} runs, {kept} kept the reward over their last 5 episodes: a found reward "
+             "is not kept, and the SMDP values, which should route the agent back to it, make no measurable "
+             "difference (section 6). Random actions, which the paper does not run, are the floor every method "
+             "must clear.", "",
+             f"**The fair protocol.** The authors' Table 1 has one start, one pretraining seed and no interval; "
+             f"with 30 start-goal pairs from all cells and 5 seeds, P(DSAA better than contrastive) is "
+             f"{p_better(fair, 'dsaa', 'contrastive'):.2f} on the grid, and on the point mass contrastive is ahead. "
+             "DSAA is as reliable as its abstraction: its failures sit on the seeds whose abstraction missed the "
+             "rooms.", "",
+             "**Doubts about the paper.** The appendix puts beta on the SR term in one formula and on the entropy "
+             "everywhere else. The arms' lines differ between the paper (y < 11 and 9) and the authors' configs "
+             "(13 and 11); this project follows the paper's text. The paper's Random was scored by another rule "
+             "than the other methods.", ""]
+    return Section(lines, [])
+
+
+def sections() -> list[Section]:
+    return [table1_section(), figure1_section(), figure5_section(), ablations_section(), arms_section(),
+            smdp_section(), scalability_section(), legacy_section(), discussion_section()]
+
+
+def render_report(parts: list[Section]) -> str:
+    head = ["# Results: the paper's experiments, rerun", "",
+            "<!-- Rendered by `python -m eval.experiments render` from docs/archives/; edit eval/report.py, not "
+            "this file. -->", "",
+            "Every number, table and figure below is computed from the committed run archives "
+            "([`docs/archives/`](archives/), one per experiment; `python -m eval.experiments list` names them) "
+            "by `eval/report.py`. Each section gives the command that reruns its experiment: it resumes from the "
+            "store, runs any subset of seeds (`--seeds 8-9`), and `archive` adds its runs to the archive. A run "
+            "repeats bit for bit on the same kind of CPU, not across kinds ([history](history.md)). The paper: "
+            "\"Discrete State-Action Abstraction via the Successor Representation\" (Attali et al.).", "",
+            "## Summary", "", "| experiment | the paper's claim | here | verdict |", "|---|---|---|---|"]
+    for part in parts:
+        head += [f"| `{name}` | {claim} | {here} | {verdict} |" for name, claim, here, verdict in part.summary]
+    body = [line for part in parts for line in part.lines]
+    return "\n".join(head + [""] + body).rstrip() + "\n"
+
+
+def readme_table() -> str:
+    """One row per task: the headline numbers, as the report computes them."""
+    lines = [README_BEGIN, "", "| task | protocol | DSAA | best other method | P(DSAA better) | verdict |",
+             "|---|---|---|---|---|---|"]
+    for name in ("table1_grid_paper", "table1_grid_fair", "table1_fourrooms_fair"):
+        experiment = experiments.get(name)
+        runs = experiment_runs(name)
+        rows = [r for r in leaderboard.table_rows(runs) if r["metric"] == "diffusion_time"]
+        dsaa = next(r for r in rows if r["method"] == "dsaa")
+        best = min((r for r in rows if r["method"] != "dsaa"), key=lambda r: r["mean"])
+        chance = p_better(runs, "dsaa", best["method"])
+        lines.append(f"| `{experiment.task}` | {experiment.protocol} | {dsaa['mean']:.2f} episodes | "
+                     f"{ARM_NAMES[best['method']]} {best['mean']:.2f} | {chance:.2f} | "
+                     f"{table1_verdict(name)} |")
+    for name, focus in (("arm2d_easy", "dsaa"), ("arm2d_hard", "dsaa"), ("arm10_easy", "dsaa_beta2")):
+        experiment = experiments.get(name)
+        runs = experiment_runs(name)
+        groups = by_method(runs)
+        dsaa = groups[focus]
+        lines.append(f"| `{experiment.task}` | fair | {ARM_NAMES[focus]}: rewarded on {len(seeds_rewarded(dsaa))} of "
+                     f"{len(dsaa)} seeds | soft Q: {len(seeds_rewarded(groups['soft_q']))} of "
+                     f"{len(groups['soft_q'])} | {p_better(runs, focus, 'soft_q'):.2f} | "
+                     f"{_arm_verdict(runs, focus, 'soft_q').split(' (')[0]} |")
+    lines += ["", "Diffusion time: episodes to first reach the goal, mean over runs and goals (lower is better). "
+              "Arms: seeds on which any of the 20 online episodes earned a reward, at the paper's budgets. Details, "
+              "commands and seeds: [docs/results.md](docs/results.md).", "", README_END]
+    return "\n".join(lines)
+
+
+def table1_verdict(name: str) -> str:
+    part = table1_section()
+    return next(v for n, _, _, v in part.summary if n == name)
+
+
+def render_readme(text: str) -> str:
+    pattern = re.compile(re.escape(README_BEGIN) + ".*?" + re.escape(README_END), re.S)
+    if not pattern.search(text):
+        raise ValueError(f"README.md has no rendered results table (the lines {README_BEGIN!r} ... {README_END!r})")
+    return pattern.sub(lambda _: readme_table(), text)
+
+
+def rendered(figures: Path) -> dict[Path, bytes]:
+    """Every rendered file's bytes, figures written into `figures` (a scratch folder for --check)."""
+    global FIGURES
+    saved, FIGURES = FIGURES, Path(figures)
+    try:
+        FIGURES.mkdir(parents=True, exist_ok=True)
+        report = render_report(sections())
+        readme = render_readme(README.read_text())
+        out = {REPORT: report.encode(), README: readme.encode()}
+        for path in sorted(FIGURES.glob("*_returns.png")):
+            out[saved / path.name] = path.read_bytes()
+        return out
+    finally:
+        FIGURES = saved
+
+
+def main(check: bool = False) -> int:
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as scratch:
+        files = rendered(Path(scratch))
+    stale = [path for path, data in files.items() if not path.exists() or path.read_bytes() != data]
+    if check:
+        for path in stale:
+            print(f"{path.relative_to(ROOT)} differs from what the archives render", file=sys.stderr)
+        if stale:
+            print("run `python -m eval.experiments render` and commit the result", file=sys.stderr)
+        return 1 if stale else 0
+    for path, data in files.items():
+        path.write_bytes(data)
+    print(f"wrote {len(files)} files ({len(stale)} changed): " + ", ".join(str(p.relative_to(ROOT)) for p in files))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main("--check" in sys.argv[1:]))

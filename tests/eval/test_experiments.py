@@ -1,0 +1,83 @@
+"""The declared experiments (eval.experiments): their archives, their seeds, and run -> archive end to end."""
+
+import pytest
+
+from eval import archive, experiments, report
+from eval.experiments import EXPERIMENTS, RunExperiment
+
+
+def _run_experiments():
+    return [e for e in EXPERIMENTS.values() if isinstance(e, RunExperiment)]
+
+
+def test_list_names_every_experiment_and_each_has_its_archive(capsys):
+    assert experiments.main(["list"]) == 0
+    out = capsys.readouterr().out
+    for name in EXPERIMENTS:
+        assert name in out
+        header, records = archive.read(experiments.archive_path(name))
+        assert header["experiment"] == name and records
+
+
+@pytest.mark.parametrize("experiment", _run_experiments(), ids=lambda e: e.name)
+def test_an_experiments_archive_holds_each_declared_seed_of_each_arm_with_todays_config(experiment):
+    """Every own arm has exactly the declared seeds archived, and where a run recorded its config hash it is
+    the one today's code computes: a change of a default that would change these runs fails here."""
+    runs = archive.runs_of(experiments.archive_path(experiment.name))
+    for label, arm in experiment.arms.items():
+        source, source_arm = arm.shared_from or (experiment.name, label)
+        found = [r for r in archive.runs_of(experiments.archive_path(source)) if r["method"] == source_arm]
+        assert set(experiment.seeds) <= {r["seed"] for r in found}, label
+        if arm.shared_from is None:
+            assert sorted(r["seed"] for r in runs if r["method"] == label) == sorted(experiment.seeds), label
+        digest = experiments.config_hash(experiment, label)
+        assert {r["config_hash"] for r in found} - {None} <= {digest}, label
+        assert all(r["task"] == experiment.task and r["protocol"] == experiment.protocol for r in found)
+    assert {r["method"] for r in runs} <= set(experiment.arms)
+
+
+@pytest.mark.parametrize("name", ["smdp_choice_arm2d_easy", "smdp_choice_arm2d_hard", "smdp_choice_arm10_easy"])
+def test_an_smdp_ablation_runs_on_the_seeds_its_main_runs_rewarded(name):
+    """Elsewhere the SMDP values stay 0 and the walk alone would repeat the run."""
+    experiment = EXPERIMENTS[name]
+    source, arm = experiment.arms["dsaa"].shared_from
+    main = [r for r in report.experiment_runs(source) if r["method"] == arm]
+    assert tuple(report.seeds_rewarded(main)) == experiment.seeds
+
+
+def test_seeds_parse_and_bad_requests_are_named(capsys):
+    assert experiments.parse_seeds("0-3,7") == (0, 1, 2, 3, 7)
+    for text in ("a-b", "-1", ""):
+        with pytest.raises(ValueError, match="--seeds"):
+            experiments.parse_seeds(text)
+    assert experiments.main(["run", "nope"]) == 2
+    assert "unknown experiment 'nope'; valid experiments: table1_grid_paper" in capsys.readouterr().err
+    assert experiments.main(["run", "legacy_offset_seeding"]) == 2
+    assert "git checkout e335eaa" in capsys.readouterr().err
+    assert experiments.main(["run", "arm2d_hard", "--seeds", "12"]) == 2
+    assert "declares seeds 0-9, not 12" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        experiments.main(["frobnicate"])
+
+
+def test_run_then_archive_resumes_from_the_store_and_the_archive(tmp_path, monkeypatch, capsys):
+    """A tiny declared experiment: `run` stores its runs, `archive` writes them, a second `run` has nothing
+    to do, and an archived run that the store contradicts is refused."""
+    tiny = RunExperiment("tiny", "(a test)", "arm2d_hard", "fair", "quick",
+                         {"random": experiments.Arm("random")}, (0, 1))
+    monkeypatch.setitem(EXPERIMENTS, "tiny", tiny)
+    monkeypatch.setattr(experiments, "ARCHIVES", tmp_path / "archives")
+    out = tmp_path / "runs"
+    assert experiments.main(["run", "tiny", "--seeds", "1", "--out", str(out)]) == 0
+    assert "tiny/random: 1 runs, 0 already archived or in" in capsys.readouterr().out
+    path = experiments.archive_experiment("tiny", out, tmp_path / "archives")
+    _, records = archive.read(path)
+    assert [(r["arm"], r["seed"], r["config_hash"]) for r in records] == [
+        ("random", 1, experiments.config_hash(tiny, "random"))]
+    assert records[0]["provenance"]["cpu"]["torch_capability"]  # the CPU kind travels with the run
+    assert experiments.main(["run", "tiny", "--seeds", "1", "--out", str(tmp_path / "elsewhere")]) == 0
+    assert "1 already archived or in" in capsys.readouterr().out  # a fresh machine resumes from the archive
+    tampered = [{**records[0], "metrics": {**records[0]["metrics"], "final_return": 99.0}}]
+    archive.write(path, "tiny", tampered)
+    with pytest.raises(archive.ArchiveError, match="other results than the store's"):
+        experiments.archive_experiment("tiny", out, tmp_path / "archives")

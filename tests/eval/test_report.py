@@ -1,0 +1,53 @@
+"""docs/results.md, its figures and the README's table, rendered from the archives (eval.report)."""
+
+import re
+from pathlib import Path
+
+import pytest
+
+from eval import leaderboard, report
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_the_committed_report_is_what_the_archives_render(capsys):
+    """The formatter check: rendering the committed archives gives the committed files, byte for byte."""
+    assert report.main(check=True) == 0, capsys.readouterr().err
+
+
+def test_table_1_under_the_authors_protocol_comes_out_of_its_archive():
+    rows = {r["method"]: r for r in leaderboard.table_rows(report.experiment_runs("table1_grid_paper"))
+            if r["metric"] == "diffusion_time"}
+    means = {method: round(row["mean"], 2) for method, row in rows.items()}
+    assert means == {"dsaa": 1.73, "contrastive": 6.30, "eigenoptions": 11.60, "random": 27.70,
+                     "successor_options": 27.47}
+    assert round(rows["dsaa"]["std"], 2) == 1.71 and rows["dsaa"]["unsolved"] == 0
+
+
+def _arm_run(method, seed, returns):
+    return {"task": "arm2d_hard", "protocol": "fair", "preset": "paper", "method": method, "seed": seed,
+            "config_hash": "h", "provenance": {}, "metrics": {"return": returns, "final_return": returns[-1]}}
+
+
+def test_an_arm_verdict_says_better_only_when_the_intervals_are_apart():
+    ahead = [_arm_run("dsaa", s, [100.0 + s, 200.0]) for s in range(6)]
+    behind = [_arm_run("soft_q", s, [0.0, float(s % 2)]) for s in range(6)]
+    assert "**better** than soft Q" in report._arm_verdict(ahead + behind, "dsaa", "soft_q")
+    mixed = [_arm_run("dsaa", s, [0.0, 100.0 * (s % 2)]) for s in range(6)]
+    assert "**not told apart** from soft Q" in report._arm_verdict(mixed + behind, "dsaa", "soft_q")
+    assert report.seeds_rewarded(mixed) == [1, 3, 5] and report.rewarded_episodes(mixed) == (3, 12)
+
+
+def test_the_readme_table_is_the_rendered_one_and_a_missing_marker_is_named():
+    text = (ROOT / "README.md").read_text()
+    assert report.readme_table() in text
+    with pytest.raises(ValueError, match="no rendered results table"):
+        report.render_readme("# a README without the markers\n")
+
+
+@pytest.mark.parametrize("doc", ["README.md", "docs/results.md", "docs/history.md"])
+def test_every_file_a_document_links_is_committed(doc):
+    path = ROOT / doc
+    targets = [t for t in re.findall(r"\]\(([^)#\s]+)", path.read_text()) if not t.startswith(("http:", "https:"))]
+    assert targets
+    assert [t for t in targets if not (path.parent / t).exists()] == []
