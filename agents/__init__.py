@@ -2,12 +2,13 @@
 building blocks they share.
 
 - `agents.base`: the protocol every method implements (`pretrain(dataset)`, `solve(env, ...)`).
-- `agents.registry`: methods by name (`make_method`, `METHODS`).
-- DSAA: `agents.abstraction` (the model M(phi, psi), training, metrics; CLI `python -m agents.abstraction`),
-  `agents.graph`, `agents.options`, `agents.dsaa`.
-- Baselines: `agents.random_agent`, `agents.eigenoptions`, `agents.successor_options`,
-  `agents.contrastive`, `agents.soft_q_agent`; the option baselines share `agents.option_agent`,
-  `agents.tabular` and `agents.feature_options`.
-- Shared by all: `agents.networks` (MLP and CNN encoders), `agents.soft_q` (canonical soft Q-learning),
-  `agents.replay`, `agents.smdp` (running an option), `agents.explore` (the reward-free datasets).
+- `agents.registry`: the method table (`make_method`, `METHODS`, `default_config`).
+- `agents.dsaa`: DSAA itself: `abstraction` (the model M(phi, psi), training, metrics; CLI
+  `python -m agents.dsaa.abstraction`), `graph` (the abstract graph), `abstract_options` (options between
+  abstract states), `agent` (the goal and reward agents, iterative DSAA), `checkpoint`.
+- `agents.baselines`: `random`, `eigenoptions`, `successor_options`, `contrastive`, `flat_soft_q`; the two
+  option baselines share `option_methods`, `tabular` and `learned_options`.
+- `agents.common`: shared by all: `networks` (MLP and CNN encoders), `soft_q_learner` (canonical soft
+  Q-learning), `replay`, `smdp` (running an option), `explore` (the reward-free datasets), `plots`,
+  `config_checks`.
 """

@@ -2,7 +2,7 @@
 
 A method sees a task in two phases:
 
-1. `pretrain(dataset)`: reward-free. The dataset is a `TransitionDataset` (`agents.explore`); its length
+1. `pretrain(dataset)`: reward-free. The dataset is a `TransitionDataset` (`agents.common.explore`); its length
    is the method's budget in environment steps. `explore(task, n_steps, seed)` collects the default one
    (the uniform random walk of the paper's Table 1), so that every method can get the same data.
 2. `solve(env, n_episodes, reset_options, seed)`: online, on one task (one start and goal, or one reward).
@@ -19,7 +19,7 @@ import abc
 from dataclasses import dataclass
 from typing import Callable
 
-from agents.explore import TransitionDataset, collect
+from agents.common.explore import TransitionDataset, collect
 
 
 @dataclass
@@ -53,6 +53,12 @@ class Method(abc.ABC):
     @abc.abstractmethod
     def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int) -> list[EpisodeRecord]:
         """Runs `n_episodes` episodes of one task (the same reset options), learning from its reward."""
+
+    def tabular_walk(self, dataset: TransitionDataset):
+        """Optional: (the data's empirical transition model [cells, actions, cells], each option's paths or
+        None) for Machado's exact diffusion time of a random walk over the primitives plus the options,
+        where both are tables (`eval.metrics.exact_diffusion_time`); None where they are not (the default)."""
+        return None
 
 
 def run_episodes(env, n_episodes: int, reset_options: dict | None, seed: int,

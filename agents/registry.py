@@ -1,56 +1,70 @@
-"""Methods by name: `make_method("eigenoptions", task, obs_space, n_actions, seed)`.
+"""The method table: `make_method("eigenoptions", task, obs_space, n_actions, seed)`.
 
 Every method implements `agents.base.Method`: `pretrain(dataset)` then `solve(env, n_episodes,
-reset_options, seed)`. Configs default to the paper's values for the task (`for_task`); pass `config`
-to override.
+reset_options, seed)`, and is built as `Class(obs_space, n_actions, seed, config)` (a method without a
+config, random, as `Class(obs_space, n_actions, seed)`). Configs default to the paper's values for the
+task (`for_task`); pass `config` to override.
 """
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
+from typing import Callable
 
+import suite
 from agents.base import Method
-from agents.contrastive import Contrastive, ContrastiveConfig
-from agents.dsaa import DSAAConfig, DSAAGoalAgent, DSAARewardAgent
-from agents.eigenoptions import Eigenoptions, EigenoptionsConfig
-from agents.random_agent import RandomAgent
-from agents.soft_q_agent import SoftQAgent, SoftQAgentConfig
-from agents.successor_options import SuccessorOptions, SuccessorOptionsConfig
-
-#: every method name, in the order tables list them
-METHODS: tuple[str, ...] = ("random", "eigenoptions", "successor_options", "contrastive", "soft_q", "dsaa")
+from agents.baselines.contrastive import Contrastive, ContrastiveConfig
+from agents.baselines.eigenoptions import Eigenoptions, EigenoptionsConfig
+from agents.baselines.flat_soft_q import SoftQAgent, SoftQAgentConfig
+from agents.baselines.random import RandomAgent
+from agents.baselines.successor_options import SuccessorOptions, SuccessorOptionsConfig
+from agents.dsaa.agent import DSAAConfig, DSAAGoalAgent, DSAARewardAgent
 
 
-def default_config(name: str, task: str):
-    """The config `make_method` uses when none is given (None for methods without one)."""
-    check_method(name)
-    if name == "dsaa":
-        return DSAAConfig.for_task(task)
-    if name == "soft_q":
-        return SoftQAgentConfig.for_task(task)
-    if name == "contrastive":
-        return replace(ContrastiveConfig(), agent=SoftQAgentConfig.for_task(task))
-    if name == "eigenoptions":
-        return EigenoptionsConfig()
-    if name == "successor_options":
-        return SuccessorOptionsConfig()
+@dataclass(frozen=True)
+class MethodEntry:
+    """One row of the table: the class for a task, and the paper's config for it (None: no config)."""
+    method_class: Callable[[str], type[Method]]
+    default_config: Callable[[str], object]
+
+
+def _no_config(task: str) -> None:
     return None
 
 
+_TABLE: dict[str, MethodEntry] = {  # in the order tables list them
+    "random": MethodEntry(lambda task: RandomAgent, _no_config),
+    "eigenoptions": MethodEntry(lambda task: Eigenoptions, lambda task: EigenoptionsConfig()),
+    "successor_options": MethodEntry(lambda task: SuccessorOptions, lambda task: SuccessorOptionsConfig()),
+    # contrastive's online learner is the flat soft-Q agent's for the task, with its shaping on top
+    "contrastive": MethodEntry(lambda task: Contrastive,
+                               lambda task: replace(ContrastiveConfig(), agent=SoftQAgentConfig.for_task(task))),
+    "soft_q": MethodEntry(lambda task: SoftQAgent, SoftQAgentConfig.for_task),
+    # goal reaching plans to the goal's abstract state; reward maximization learns SMDP values over the graph
+    "dsaa": MethodEntry(lambda task: DSAAGoalAgent if suite.is_goal_task(task) else DSAARewardAgent,
+                        DSAAConfig.for_task),
+}
+
+#: every method name, in the order tables list them
+METHODS: tuple[str, ...] = tuple(_TABLE)
+
+
 def check_method(name: str) -> str:
-    if name not in METHODS:
+    if name not in _TABLE:
         raise ValueError(f"unknown method {name!r}; valid methods: {', '.join(METHODS)}")
     return name
 
 
+def default_config(name: str, task: str):
+    """The config `make_method` uses when none is given (None for methods without one)."""
+    return _TABLE[check_method(name)].default_config(task)
+
+
 def make_method(name: str, task: str, obs_space, n_actions: int, seed: int, config=None) -> Method:
     """A fresh, untrained method for `task`."""
-    config = default_config(name, task) if config is None else config
-    if name == "random":
-        return RandomAgent(obs_space, n_actions, seed)
-    if name == "dsaa":
-        agent_class = DSAAGoalAgent if task.startswith("fourrooms") else DSAARewardAgent
-        return agent_class(obs_space, n_actions, config, seed)
-    classes = {"eigenoptions": Eigenoptions, "successor_options": SuccessorOptions, "contrastive": Contrastive,
-               "soft_q": SoftQAgent}
-    return classes[name](obs_space, n_actions, seed, config)
+    entry = _TABLE[check_method(name)]
+    config = entry.default_config(task) if config is None else config
+    method_class = entry.method_class(task)
+    if config is None:
+        return method_class(obs_space, n_actions, seed)
+    return method_class(obs_space, n_actions, seed, config)

@@ -3,10 +3,10 @@
     python bench/cnn_denormals.py                   # about two minutes on one core
     python bench/cnn_denormals.py --updates 1000 --block 200
 
-Runs `agents.abstraction.train_abstraction` with the CNN encoder, the paper's FourRooms settings (N=4,
+Runs `agents.dsaa.abstraction.train_abstraction` with the CNN encoder, the paper's FourRooms settings (N=4,
 batch 1024) and the project's pixel beta, on 19x19 one-channel images with one lit pixel each (what
 `fourrooms_grid` renders), twice from the same seed: as it is, flushing denormals for images
-(`agents.networks.flush_denormals`), and with that flush swapped for a no-op, torch's default. It prints
+(`agents.common.networks.flush_denormals`), and with that flush swapped for a no-op, torch's default. It prints
 the seconds of every block of updates side by side. With the default, the blocks grow as the small
 gradients and Adam's second moments drift below 1.2e-38; flushed, they stay flat. One thread, as in
 every sweep job. Figures go to docs/performance.md by hand, with the date and the machine.
@@ -24,7 +24,7 @@ import numpy as np
 import torch
 from gymnasium import spaces
 
-from agents.abstraction import AbstractionConfig, train_abstraction
+from agents.dsaa.abstraction import AbstractionConfig, train_abstraction
 
 
 def block_seconds(images: np.ndarray, updates: int, block: int, flush: bool, seed: int = 0) -> list[float]:
@@ -41,7 +41,7 @@ def block_seconds(images: np.ndarray, updates: int, block: int, flush: bool, see
             times.append(time.perf_counter() - tic[0])
             tic[0] = time.perf_counter()
 
-    keep = contextlib.nullcontext() if flush else mock.patch("agents.abstraction.flush_denormals",
+    keep = contextlib.nullcontext() if flush else mock.patch("agents.dsaa.abstraction.flush_denormals",
                                                             contextlib.nullcontext)
     with keep:  # next obs = obs: the cost of an update, not the SR, is measured
         train_abstraction(images, images, np.zeros(len(images)), space, config, seed=seed, progress=progress)

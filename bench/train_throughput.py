@@ -20,9 +20,9 @@ import numpy as np
 import torch
 from gymnasium import spaces
 
-from agents.abstraction import AbstractionConfig, AbstractionModel
-from agents.options import OptionConfig, Options, option_loss
-from agents.soft_q import soft_value
+from agents.dsaa.abstraction import AbstractionConfig, AbstractionModel
+from agents.dsaa.abstract_options import OptionConfig, Options, option_loss
+from agents.common.soft_q_learner import soft_value
 
 BATCH, N_STATES, N_ACTIONS, OBS_DIM, DATA = 512, 8, 6, 5, 100_000
 

@@ -1,6 +1,6 @@
 """Abstraction experiments over seeds: the paper's Figure 5 (exploration data) and its appendix ablations.
 
-Each configuration is one `python -m agents.abstraction` command; the sweep runs it for every seed on a
+Each configuration is one `python -m agents.dsaa.abstraction` command; the sweep runs it for every seed on a
 process pool (one thread per run), skips runs whose `metrics.json` already holds the same command (so an
 interrupted sweep resumes), and summarizes the metrics over seeds:
 
@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-# name -> (task, the agents.abstraction arguments); every other setting is the paper's default
+# name -> (task, the agents.dsaa.abstraction arguments); every other setting is the paper's default
 CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     # Figure 5: the exploration data (paper Sec. 5.2)
     "uniform_n4": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4")),
@@ -69,7 +69,7 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     "pixels_arm2d_n16": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "16", "--obs-type", "pixels",
                                         "--steps", "50000", "--updates", "2000", "--batch-size", "256")),
     # The 19x19 grid at the paper's budget (5k updates of 1024): about 80 ms an update on one core of the
-    # dev VM once denormals are flushed (agents.networks.flush_denormals), so 7 min a run. With the
+    # dev VM once denormals are flushed (agents.common.networks.flush_denormals), so 7 min a run. With the
     # project's pixel beta (2), and with the paper's FourRooms beta (10)
     "pixels_grid_n4_paper": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "4", "--obs-type", "pixels")),
     "pixels_grid_n8_paper": ("fourrooms_grid", ("--dataset", "uniform", "--n-states", "8", "--obs-type", "pixels")),
@@ -126,14 +126,14 @@ SUMMARY_FIELDS = ("adjusted_rand_index", "room_purity", "balance", "dataset_bala
 
 
 def command(name: str, seed: int, out: Path, extra: tuple[str, ...] = ()) -> list[str]:
-    """The agents.abstraction arguments of one run."""
+    """The agents.dsaa.abstraction arguments of one run."""
     task, args = CONFIGS[name]
     return ["--task", task, *args, *extra, "--seed", str(seed), "--out", str(out / name / f"seed{seed}")]
 
 
 def run_one(spec: dict) -> dict:
     """One abstraction run in a fresh worker: one thread, like every eval run."""
-    from agents.abstraction import main
+    from agents.dsaa.abstraction import main
     from eval.runner import one_thread
 
     with one_thread():
@@ -147,7 +147,7 @@ def finished(folder: Path, argv: list[str]) -> dict | None:
     if not path.exists():
         return None
     metrics = json.loads(path.read_text())
-    return metrics if metrics.get("command") == "python -m agents.abstraction " + " ".join(argv) else None
+    return metrics if metrics.get("command") == "python -m agents.dsaa.abstraction " + " ".join(argv) else None
 
 
 def summarize(name: str, runs: list[dict]) -> dict:
@@ -209,7 +209,7 @@ def _pm(row: dict, field: str, digits: int = 2) -> str:
 
 def montage(names: list[str], seeds: list[int], out: Path, path: Path) -> None:
     """Every run's abstraction.png, one row per configuration and one column per seed."""
-    from agents.plots import headless_pyplot
+    from agents.common.plots import headless_pyplot
 
     plt = headless_pyplot()
     fig, axes = plt.subplots(len(names), len(seeds), figsize=(1.9 * len(seeds), 1.9 * len(names)), squeeze=False)
@@ -238,7 +238,7 @@ def main(argv=None) -> int:
                         help="these seeds instead of 0..N-1, e.g. 0,3,4 (eval.experiments runs a subset)")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", default="runs/abstractions")
-    parser.add_argument("--extra", default="", help="more agents.abstraction arguments for every run, e.g. "
+    parser.add_argument("--extra", default="", help="more agents.dsaa.abstraction arguments for every run, e.g. "
                                                     "'--steps 20000 --updates 200' (a smoke test)")
     args = parser.parse_args(argv)
     if args.group not in GROUPS:

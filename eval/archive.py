@@ -11,7 +11,7 @@ wall times). Each further line is one record, sorted by its key:
   wall seconds, finish time) plus `arm`, the experiment's name for the method's setting (`dsaa_walk_only`
   is DSAA with `walk.epsilon=1`). `into_store` writes runs back into a store, so a sweep resumes from an
   archive on a machine that never ran it.
-- `abstraction`: one `agents.abstraction` run of an abstraction sweep (its configuration name, seed
+- `abstraction`: one `agents.dsaa.abstraction` run of an abstraction sweep (its configuration name, seed
   and metrics.json).
 - `table`: rows a deterministic computation produced (Figure 1's exact SR distances, a probe's rows).
 - `text`: the printed output of a diagnostic command, verbatim, with the command.

@@ -6,9 +6,9 @@
     python -m eval.check_iterations --task arm2d_hard --experiment legacy_offset_seeding --arm dsaa_beta2 \
         --set dsaa.abstraction.beta=2 --seed 0
 
-Runs `agents.dsaa.iterative_dsaa` with the paper preset's budget and DSAA's default config (one thread,
+Runs `agents.dsaa.agent.iterative_dsaa` with the paper preset's budget and DSAA's default config (one thread,
 as every sweep run; `--set` changes a setting as `eval.run --set` does) and the committed run's seeding
-(`agents.dsaa.iteration_seeds`; "offset" for a run made before 2026-12-17), then prints, per iteration,
+(`agents.dsaa.agent.iteration_seeds`; "offset" for a run made before 2026-12-17), then prints, per iteration,
 the data balance and graph edges next to the archived run's (docs/archives/EXPERIMENT.jsonl.gz, the
 task's experiment unless `--experiment` names another; an arm declared in eval/experiments.py brings its
 `--set` overrides), how many training batches had an abstract state with a
@@ -66,8 +66,8 @@ def main(argv=None) -> int:
     # the seeding the committed run used: runs made before 2026-12-17 name none and used "offset"
     seeding = committed[0].get("seeding") or run["provenance"].get("iteration_seeding") or "offset"
 
-    import agents.abstraction as abstraction
-    import agents.dsaa as dsaa
+    import agents.dsaa.abstraction as abstraction
+    import agents.dsaa.agent as dsaa
     from eval.presets import budget
     from eval.runner import method_config, one_thread
     from suite.arm import TASK_LINES
@@ -111,7 +111,7 @@ def main(argv=None) -> int:
                                                  config, seed=args.seed, seeding=seeding)
     finally:  # the counting wrappers are for this check only
         abstraction.negative_entropy, dsaa.train_abstraction, dsaa.coverage = entropy, train, coverage
-    print(f"Retrained with the archived run's seeding, {seeding!r} (agents.dsaa.iteration_seeds).\n")
+    print(f"Retrained with the archived run's seeding, {seeding!r} (agents.dsaa.agent.iteration_seeds).\n")
     print(f"| iteration | data balance | committed | edges | committed | batches with a probability of 0 | "
           f"samples with the ball below y = {line:g} |")
     print("|---|---|---|---|---|---|---|")

@@ -183,7 +183,7 @@ def write_csv(rows, path: Path) -> None:
 
 
 def _pyplot():
-    from agents.plots import headless_pyplot
+    from agents.common.plots import headless_pyplot
 
     return headless_pyplot()
 
@@ -384,7 +384,7 @@ def main(argv=None) -> int:
     parser.add_argument("--seeds", nargs="+", type=int, default=None, metavar="SEED",
                         help="only these seeds' runs, each of which every method must have (to compare the "
                              "methods on the same seeds)")
-    parser.add_argument("--focus", default=FOCUS, metavar="METHOD",
+    parser.add_argument("--focus", default=None, metavar="METHOD",
                         help=f"the method whose P(better) against each other method is tabled (default {FOCUS})")
     parser.add_argument("--out", default=None,
                         help="where to write (default: the one --runs folder; required to pool several sources)")
@@ -403,9 +403,9 @@ def main(argv=None) -> int:
     except ValueError as error:
         parser.error(str(error))
     methods = sorted({run["method"] for run in runs})
-    if runs and args.focus not in methods:
+    if args.focus is not None and runs and args.focus not in methods:
         parser.error(f"--focus {args.focus!r}: the pool has no runs of it; it holds {', '.join(methods)}")
-    result = export(runs, args.out, args.focus)
+    result = export(runs, args.out, args.focus or FOCUS)
     print((Path(args.out) / "leaderboard.md").read_text(), end="")
     print(f"wrote {args.out}/leaderboard.md, leaderboard.csv, leaderboard.html, "
           f"{', '.join(result['pictures']) or 'no plots'}")

@@ -12,7 +12,7 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 
 import suite
-from agents.explore import collect
+from agents.common.explore import collect
 from agents.registry import default_config
 
 PRESETS = ("quick", "paper")
@@ -33,7 +33,7 @@ class Budget:
 
 
 def is_goal_task(task: str) -> bool:
-    return task.startswith("fourrooms")
+    return suite.is_goal_task(task)
 
 
 def default_methods(task: str) -> tuple[str, ...]:

@@ -67,7 +67,7 @@ def train_room_classifier(phi, images: torch.Tensor, rooms: torch.Tensor, update
                           seed: int) -> float:
     """Cross-entropy training of phi's logits on the room labels, with DSAA's optimizer and batch draws.
     Returns the training seconds."""
-    from agents.networks import flush_denormals
+    from agents.common.networks import flush_denormals
 
     generator = torch.Generator().manual_seed(seed)
     optimizer = torch.optim.Adam(phi.parameters(), lr=lr)
@@ -84,8 +84,8 @@ def train_room_classifier(phi, images: torch.Tensor, rooms: torch.Tensor, update
 
 def classifier_scores(phi, data_images: np.ndarray, data_rooms: np.ndarray, points, n_states: int) -> dict:
     """Accuracy on the training samples (doors left out) and the metrics of the argmax on every free cell."""
-    from agents.abstraction import abstraction_metrics
-    from agents.networks import predict
+    from agents.dsaa.abstraction import abstraction_metrics
+    from agents.common.networks import predict
 
     accuracy = float((predict(phi, data_images).argmax(axis=-1) == data_rooms).mean())
     metrics = abstraction_metrics(predict(phi, points["obs"]).argmax(axis=-1), n_states, points["rooms"])
@@ -112,8 +112,8 @@ def loss_of_fixed_abstraction(logits: torch.Tensor, next_logits: torch.Tensor, t
     The model's own `loss` computes every term (Gumbel sample, SR target, TD error, marginal entropy); phi
     is replaced by the identity, so that its input is the given logits.
     """
-    from agents.abstraction import AbstractionModel
-    from agents.networks import seeded
+    from agents.dsaa.abstraction import AbstractionModel
+    from agents.common.networks import seeded
 
     with seeded(seed):
         model = AbstractionModel(space, config)  # psi's initial weights as in the sweep's run of this seed
@@ -138,9 +138,9 @@ def loss_of_fixed_abstraction(logits: torch.Tensor, next_logits: torch.Tensor, t
 
 def probe_seed(task: str, seed: int, steps: int, updates: int, batch_size: int) -> dict:
     import suite
-    from agents.abstraction import AbstractionConfig, AbstractionModel, evaluation_points
-    from agents.explore import collect
-    from agents.networks import seeded
+    from agents.dsaa.abstraction import AbstractionConfig, AbstractionModel, evaluation_points
+    from agents.common.explore import collect
+    from agents.common.networks import seeded
 
     config = AbstractionConfig.for_task(task, "pixels", n_states=4, n_updates=updates, batch_size=batch_size)
     data = collect(task, "uniform", n_steps=steps, seed=seed, obs_type="pixels")

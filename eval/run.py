@@ -19,7 +19,7 @@ import suite
 from agents.registry import METHODS, check_method
 from eval import leaderboard, overrides, sweep
 from eval.presets import PRESETS, PROTOCOLS, budget, default_methods, is_goal_task
-from eval.runner import make_specs, method_config
+from eval.runner import make_specs
 from eval.store import ResultsStore, RunKey, StoreError
 
 DEVICES = ("cpu", "cuda")
@@ -80,8 +80,10 @@ def parse_args(argv=None) -> argparse.Namespace:
             default_methods(args.task)
         args.overrides = [overrides.parse(text, args.methods) for text in args.overrides]
         plan = budget(args.task, args.preset, args.protocol)
-        for method in args.methods:  # a bad field or value fails here, before any run starts
-            method_config(method, args.task, plan, [str(o) for o in args.overrides if o.method == method])
+        n_seeds = args.seeds or plan.n_seeds
+        # every method's config, built once: a bad field or value fails here, before any run starts
+        args.specs = make_specs(args.task, args.methods, list(range(args.first_seed, args.first_seed + n_seeds)),
+                                args.protocol, args.preset, plan, args.out, args.video, args.overrides)
     except ValueError as error:
         parser.error(str(error))
     if args.device == "cuda":
@@ -111,11 +113,9 @@ def _check_one_config_per_method(store: ResultsStore, specs: list[dict]) -> None
 
 def main(argv=None) -> int:
     args = parse_args(argv)
-    plan = budget(args.task, args.preset, args.protocol)
-    n_seeds = args.seeds or plan.n_seeds
-    seeds = list(range(args.first_seed, args.first_seed + n_seeds))
-    specs = make_specs(args.task, args.methods, seeds, args.protocol, args.preset, plan, args.out,
-                       args.video, args.overrides)
+    specs = args.specs
+    seeds = sorted({spec["seed"] for spec in specs})
+    n_seeds = len(seeds)
     try:
         store = ResultsStore(args.out)
     except (StoreError, ValueError) as error:

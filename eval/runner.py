@@ -1,7 +1,8 @@
 """One run: (task, method, seed) under a protocol and preset -> one record for the results store.
 
-`execute(spec)` is a plain function of a JSON-friendly spec, so that a process pool and Ray run the
-same code and return the same record; only the driver writes the store. Per run: the seed's reward-free
+`execute(spec)` is a plain function of a picklable spec (JSON-friendly but for the method's config
+dataclass, built once by `make_specs`), so that a process pool and Ray run the same code and return the
+same record; only the driver writes the store. Per run: the seed's reward-free
 data (the same for every method), `pretrain`, then `solve` on every task of the protocol.
 """
 
@@ -21,13 +22,10 @@ import torch
 from threadpoolctl import threadpool_limits
 
 import suite
-from agents.abstraction import picture_abstraction
+from agents.dsaa.abstraction import picture_abstraction
 from agents.base import Method
-from agents.dsaa import SEEDINGS, iterative_dsaa
+from agents.dsaa.agent import SEEDINGS, iterative_dsaa
 from agents.registry import make_method
-from agents.option_agent import TabularOptionSet
-from agents.random_agent import RandomAgent
-from agents.tabular import StateIndex, fits_tabular, option_paths, transition_model
 from eval.metrics import diffusion_time, exact_diffusion_time
 from eval.overrides import apply_all
 from eval.overrides import parse as parse_override
@@ -68,7 +66,7 @@ def method_config(method: str, task: str, budget: Budget, overrides: list[str]):
 
 
 def is_iterative(method: str, budget: Budget) -> bool:
-    """Whether a run is iterative DSAA (`agents.dsaa.iterative_dsaa`): `make_specs` hashes its seeding and
+    """Whether a run is iterative DSAA (`agents.dsaa.agent.iterative_dsaa`): `make_specs` hashes its seeding and
     `_execute` runs it, so both ask here and cannot disagree."""
     return method == "dsaa" and budget.exploration_iterations > 1
 
@@ -81,15 +79,17 @@ def make_specs(task: str, methods, seeds, protocol: str, preset: str, budget: Bu
     specs = []
     for method in methods:
         changed = [str(o) for o in overrides if o.method == method]
-        config = config_json(method_config(method, task, budget, changed))
+        built = method_config(method, task, budget, changed)  # once per method: every run of it uses this one
+        config = config_json(built)
         payload = {"budget": asdict(budget), "config": config, "tasks": tasks}
         if is_iterative(method, budget):
-            # iterative DSAA's seeds changed on 2026-12-17 at an unchanged config (agents.dsaa.iteration_seeds):
+            # iterative DSAA's seeds changed on 2026-12-17 at an unchanged config (agents.dsaa.agent.iteration_seeds):
             # the hash names the seeding, so a store filled before never resumes as runs of this code
             payload["iteration_seeding"] = SEEDINGS[0]
         for seed in seeds:
             specs.append({"task": task, "method": method, "seed": int(seed), "protocol": protocol, "preset": preset,
-                          "budget": asdict(budget), "tasks": tasks, "config": config, "overrides": changed,
+                          "budget": asdict(budget), "tasks": tasks, "config": config, "method_config": built,
+                          "overrides": changed,
                           "config_hash": config_hash(payload), "out": out,
                           "video": bool(video and seed == seeds[0])})
     return specs
@@ -147,7 +147,7 @@ def one_thread():
 def _execute(spec: dict, progress) -> dict:
     start = time.perf_counter()
     task, budget = spec["task"], Budget(**spec["budget"])
-    config = method_config(spec["method"], task, budget, spec.get("overrides", []))
+    config = spec["method_config"]  # the dataclass make_specs built (picklable, for the pool and Ray)
     # goal reaching ends at the goal; reward maximization runs whole episodes earning 1 per step below the
     # line (the paper's Arm2D reward), so its return measures how soon and how stably the ball got there
     env_kwargs = {"max_episode_steps": budget.episode_steps, "terminate_on_success": is_goal_task(task)}
@@ -197,20 +197,16 @@ def _execute(spec: dict, progress) -> dict:
 def exact_diffusion(method, dataset) -> float | None:
     """Machado's exact diffusion time of a method's primitives plus options, where both are tables.
 
-    The random walk uses the empirical model of the reward-free data. `random` has primitives only;
-    methods with tabular options (eigenoptions, successor options on fourrooms_grid) add theirs. Methods
-    with learned, stochastic options (DSAA, the neural variants) or none (soft Q, contrastive) get None.
+    The random walk uses the empirical model of the reward-free data, which the method's optional
+    `tabular_walk` hook gives with its options' paths (`agents.base.Method`): `random` has primitives only,
+    the tabular eigenoptions and successor options add theirs, and methods with learned, stochastic options
+    (DSAA, the neural variants) or none (soft Q, contrastive) have no hook and get None.
     """
-    option_set = getattr(method, "option_set", None)
-    if isinstance(option_set, TabularOptionSet):
-        paths = option_paths(method.model, option_set.options, method.config.max_option_steps)
-        return float(exact_diffusion_time(method.model, paths))
-    if isinstance(method, RandomAgent) and fits_tabular(dataset):
-        index = StateIndex.from_dataset(dataset)
-        model = transition_model(index.many(dataset.obs), dataset.actions, index.many(dataset.next_obs), len(index),
-                                 method.n_actions)
-        return float(exact_diffusion_time(model))
-    return None
+    walk = method.tabular_walk(dataset) if isinstance(method, Method) else None
+    if walk is None:
+        return None
+    model, paths = walk
+    return float(exact_diffusion_time(model, paths))
 
 
 def _jsonable(value) -> bool:

@@ -107,7 +107,7 @@ def room_contrast(layout: Layout, distance: np.ndarray, reference) -> float:
 
 
 def figure(out: Path, gamma: float = GAMMA, references=REFERENCE_CELLS) -> dict:
-    from agents.plots import headless_pyplot
+    from agents.common.plots import headless_pyplot
 
     plt = headless_pyplot()
     layout = get_layout("tworooms")

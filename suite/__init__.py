@@ -14,6 +14,6 @@ from suite import _gl
 _gl.select_backend()  # must run before anything imports mujoco
 
 from suite._gl import RenderingUnavailableError  # noqa: E402
-from suite.registry import TASKS, gym_id, load, make  # noqa: E402
+from suite.registry import TASKS, domain, gym_id, is_goal_task, load, make  # noqa: E402
 
-__all__ = ["TASKS", "RenderingUnavailableError", "gym_id", "load", "make"]
+__all__ = ["TASKS", "RenderingUnavailableError", "domain", "gym_id", "is_goal_task", "load", "make"]

@@ -21,7 +21,7 @@ _MOTOR_GEAR = 5.0
 _DEFAULT_SUBSTEPS = {False: 60, True: 10}  # keyed by `continuous`
 _WALL_HALF_HEIGHT = 0.5
 # Observation bound on each velocity component, in cells/s: a servo move peaks
-# near 4 cells/s and full force tends to 5 cells/s (tests/test_physics.py checks).
+# near 4 cells/s and full force tends to 5 cells/s (tests/suite/test_physics.py checks).
 _SPEED_BOUND = 10.0
 
 

@@ -12,20 +12,26 @@ from suite.fourrooms import FourRoomsEnv
 from suite.fourrooms_grid import FourRoomsGridEnv
 
 
+DOMAINS = ("maze", "arm")
+OBJECTIVES = ("goal", "reward")
+
+
 @dataclass(frozen=True)
 class TaskSpec:
     env_class: type
     gym_id: str
+    domain: str  # "maze": FourRooms' cells and rooms; "arm": joint angles and a ball
+    objective: str  # "goal": reach a goal given at reset (diffusion time); "reward": maximize the task reward
     fixed: dict = field(default_factory=dict)  # arguments the task name decides
 
 
 _SPECS: dict[str, TaskSpec] = {
-    "fourrooms_grid": TaskSpec(FourRoomsGridEnv, "dsaa/FourRoomsGrid-v0"),
-    "fourrooms": TaskSpec(FourRoomsEnv, "dsaa/FourRooms-v0"),
-    "arm2d_easy": TaskSpec(Arm2DEnv, "dsaa/Arm2D-Easy-v0", {"difficulty": "easy"}),
-    "arm2d_hard": TaskSpec(Arm2DEnv, "dsaa/Arm2D-Hard-v0", {"difficulty": "hard"}),
-    "arm10_easy": TaskSpec(Arm10Env, "dsaa/Arm10-Easy-v0", {"difficulty": "easy"}),
-    "arm10_hard": TaskSpec(Arm10Env, "dsaa/Arm10-Hard-v0", {"difficulty": "hard"}),
+    "fourrooms_grid": TaskSpec(FourRoomsGridEnv, "dsaa/FourRoomsGrid-v0", "maze", "goal"),
+    "fourrooms": TaskSpec(FourRoomsEnv, "dsaa/FourRooms-v0", "maze", "goal"),
+    "arm2d_easy": TaskSpec(Arm2DEnv, "dsaa/Arm2D-Easy-v0", "arm", "reward", {"difficulty": "easy"}),
+    "arm2d_hard": TaskSpec(Arm2DEnv, "dsaa/Arm2D-Hard-v0", "arm", "reward", {"difficulty": "hard"}),
+    "arm10_easy": TaskSpec(Arm10Env, "dsaa/Arm10-Easy-v0", "arm", "reward", {"difficulty": "easy"}),
+    "arm10_hard": TaskSpec(Arm10Env, "dsaa/Arm10-Hard-v0", "arm", "reward", {"difficulty": "hard"}),
 }
 
 #: Every task name, in a fixed order.
@@ -41,6 +47,16 @@ def _spec(task: str) -> TaskSpec:
 def gym_id(task: str) -> str:
     """The Gymnasium id of a task, e.g. 'dsaa/Arm2D-Hard-v0'."""
     return _spec(task).gym_id
+
+
+def domain(task: str) -> str:
+    """'maze' (FourRooms: cells, rooms) or 'arm' (joint angles and a ball)."""
+    return _spec(task).domain
+
+
+def is_goal_task(task: str) -> bool:
+    """Goal reaching (a goal given at reset, scored by diffusion time), not reward maximization."""
+    return _spec(task).objective == "goal"
 
 
 def valid_kwargs(task: str) -> tuple[str, ...]:

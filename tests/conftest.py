@@ -47,6 +47,6 @@ def task(request):
 @pytest.fixture(scope="session")
 def uniform_data():
     """The paper's reward-free data on fourrooms_grid (a uniform walk from (2, 2)) at a quarter of its 200k steps."""
-    from agents.explore import collect
+    from agents.common.explore import collect
 
     return collect("fourrooms_grid", "uniform", n_steps=50_000, seed=0)

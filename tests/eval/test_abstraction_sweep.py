@@ -6,7 +6,7 @@ import json
 import numpy as np
 import pytest
 
-from agents.abstraction import abstraction_metrics, room_purity
+from agents.dsaa.abstraction import abstraction_metrics, room_purity
 from eval import abstraction_sweep
 
 
@@ -71,7 +71,7 @@ def test_arm_points_follow_the_links_from_the_base_to_the_fingertip(task):
 
 
 def test_arm_abstraction_cli_draws_poses_per_abstract_state(tmp_path):
-    from agents.abstraction import main
+    from agents.dsaa.abstraction import main
 
     assert main(["--task", "arm2d_hard", "--steps", "2000", "--updates", "20", "--out", str(tmp_path)]) == 0
     assert (tmp_path / "poses.png").stat().st_size > 10_000

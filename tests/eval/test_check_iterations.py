@@ -9,26 +9,27 @@ import pytest
 def test_check_iterations_compares_a_rerun_with_the_archived_iterations(monkeypatch, capsys):
     """On a tiny budget it cannot match the paper-budget run, and must say so; it takes the seeding and the
     overrides from the archived run and its declared arm."""
-    import agents.abstraction
-    import agents.dsaa
+    import agents.dsaa.abstraction
+    import agents.dsaa.agent
     from eval import check_iterations as check
     from eval import presets
 
     tiny = presets.Budget(2000, 1, 1, 1, 100, training_scale=0.01, exploration_iterations=2)
     monkeypatch.setattr(presets, "budget", lambda task, preset, protocol: tiny)
-    entropy, train = agents.abstraction.negative_entropy, agents.dsaa.train_abstraction
-    coverage = agents.dsaa.coverage
+    entropy, train = agents.dsaa.abstraction.negative_entropy, agents.dsaa.agent.train_abstraction
+    coverage = agents.dsaa.agent.coverage
     assert check.main(["--task", "arm2d_hard", "--experiment", "legacy_offset_seeding", "--arm", "dsaa_beta2",
                        "--set", "dsaa.abstraction.beta=2", "--seed", "0"]) == 1
     out = capsys.readouterr().out
     assert "| iteration | data balance | committed |" in out and "some iterations differ" in out
-    assert "Retrained with the archived run's seeding, 'offset' (agents.dsaa.iteration_seeds)." in out
+    assert "Retrained with the archived run's seeding, 'offset' (agents.dsaa.agent.iteration_seeds)." in out
     assert re.search(r"^\| 1 \| [0-9.]+ \| [0-9.]+ \| \d+ \| \d+ \| \d+ \| [\d,]+ \|", out, re.M)
     final = re.findall(r"^\| (\d) \| ([\d,]+) \| ([\d,]+) \| [-\d, ]+ \|$", out, re.M)
     assert [int(s) for s, _, _ in final] == list(range(8))  # the arms' N = 8 abstract states
     assert sum(int(n.replace(",", "")) for _, n, _ in final) == tiny.reward_free_steps
     assert all(int(b.replace(",", "")) <= int(n.replace(",", "")) for _, n, b in final)
-    restored = (agents.abstraction.negative_entropy, agents.dsaa.train_abstraction, agents.dsaa.coverage)
+    restored = (agents.dsaa.abstraction.negative_entropy, agents.dsaa.agent.train_abstraction,
+                agents.dsaa.agent.coverage)
     assert restored == (entropy, train, coverage)
     # --iterations 1: the abstraction of the seed's uniform data alone, against the archived iteration 0
     check.main(["--task", "arm10_easy", "--arm", "dsaa_beta2", "--seed", "8", "--iterations", "1"])

@@ -8,14 +8,14 @@ import numpy as np
 import pytest
 import torch
 
-from agents.abstraction import (AbstractionConfig, AbstractionModel, balance, gumbel_softmax, marginal_negentropy,
+from agents.dsaa.abstraction import (AbstractionConfig, AbstractionModel, balance, gumbel_softmax, marginal_negentropy,
                                 negative_entropy, per_sample_negentropy, sr_target, sr_td_loss)
-from agents.graph import AbstractGraph
-from agents.networks import flush_denormals
-from agents.options import OptionConfig, option_loss
-from agents.replay import ReplayBuffer
-from agents.smdp import OptionRun
-from agents.soft_q import SoftQConfig, soft_policy, soft_value, td_target
+from agents.dsaa.graph import AbstractGraph
+from agents.common.networks import flush_denormals
+from agents.dsaa.abstract_options import OptionConfig, option_loss
+from agents.common.replay import ReplayBuffer
+from agents.common.smdp import OptionRun
+from agents.common.soft_q_learner import SoftQConfig, soft_policy, soft_value, td_target
 
 
 def test_marginal_negentropy_of_uniform_and_of_collapsed_assignments():
@@ -48,7 +48,7 @@ def test_negative_entropy_has_a_finite_gradient_where_a_probability_is_exactly_z
 
 
 def test_assign_in_chunks_gives_the_labels_of_one_pass(monkeypatch):
-    import agents.abstraction as abstraction
+    import agents.dsaa.abstraction as abstraction
     from gymnasium import spaces
 
     space = spaces.Box(0, 255, (6, 6, 3), np.uint8)
@@ -65,7 +65,7 @@ def test_assign_in_chunks_gives_the_labels_of_one_pass(monkeypatch):
 def test_a_diverged_abstraction_is_an_error_not_one_abstract_state():
     from gymnasium import spaces
 
-    from agents.abstraction import train_abstraction
+    from agents.dsaa.abstraction import train_abstraction
 
     obs = np.full((8, 2), np.nan, np.float32)
     space = spaces.Box(-1.0, 1.0, (2,), np.float32)
@@ -227,9 +227,9 @@ def _reward_agent_on_a_star_graph():
     """A reward agent whose graph is state 0 with neighbours 1, 2, 3 (no training needed)."""
     from gymnasium import spaces
 
-    from agents.dsaa import DSAAConfig, DSAARewardAgent
+    from agents.dsaa.agent import DSAAConfig, DSAARewardAgent
 
-    agent = DSAARewardAgent(spaces.Box(-1, 1, (2,)), 4, DSAAConfig(abstraction=AbstractionConfig(n_states=4)), 0)
+    agent = DSAARewardAgent(spaces.Box(-1, 1, (2,)), 4, 0, DSAAConfig(abstraction=AbstractionConfig(n_states=4)))
     states = np.array([0, 0, 0, 1, 2, 3] * 10)
     next_states = np.array([1, 2, 3, 0, 0, 0] * 10)
     agent.graph = AbstractGraph.from_transitions(states, next_states, 4)
@@ -276,7 +276,7 @@ def test_flush_denormals_zeroes_denormal_results_inside_and_leaves_the_default_a
 def test_train_abstraction_flushes_denormals_for_images_only_and_restores_the_default():
     from gymnasium import spaces
 
-    from agents.abstraction import train_abstraction
+    from agents.dsaa.abstraction import train_abstraction
 
     seen = []
 
@@ -297,7 +297,7 @@ def test_train_abstraction_flushes_denormals_for_images_only_and_restores_the_de
 def test_iteration_seeds_give_every_seed_and_iteration_streams_of_its_own():
     """Iterative DSAA's seeds: before 2026-12-17 ("offset") iteration k of seed s reused iteration k-1 of seed
     s+1's agent and walk seeds; "independent" shares none across the paper's 10 seeds and 10 iterations."""
-    from agents.dsaa import iteration_seeds
+    from agents.dsaa.agent import iteration_seeds
 
     pairs = [(seed, iteration) for seed in range(10) for iteration in range(10)]
     for seed, iteration in pairs[1:]:

@@ -1,6 +1,6 @@
 """Flat soft Q-learning (Haarnoja et al. 2017) on the task reward: the paper's Arm2D baseline.
 
-One `agents.soft_q.SoftQLearner` over primitive actions, with the appendix's network sizes, a target
+One `agents.common.soft_q_learner.SoftQLearner` over primitive actions, with the appendix's network sizes, a target
 network and one update per environment step. It uses no reward-free data (pretraining is a no-op), so
 it sees only the online episodes; `shaped_reward` is the hook the contrastive method fills in.
 """
@@ -9,16 +9,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import suite
 from agents.base import EpisodeRecord, Method, run_episodes
-from agents.config_checks import check_ranges
-from agents.dsaa import DSAAConfig
-from agents.soft_q import SoftQConfig, SoftQLearner
+from agents.common.config_checks import check_ranges
+from agents.common.soft_q_learner import SoftQConfig, SoftQLearner, goal_learner_config
 
 
 @dataclass(frozen=True)
 class SoftQAgentConfig:
     # the appendix's soft-Q trunk (64-128-256-512), gamma 0.95, alpha 0.1, batch 512, target copy every 20
-    # updates, lr 1e-3: the authors' Arm2D config (agents.soft_q.SoftQConfig defaults)
+    # updates, lr 1e-3: the authors' Arm2D config (agents.common.soft_q_learner.SoftQConfig defaults)
     learner: SoftQConfig = field(default_factory=SoftQConfig)
     updates_per_step: int = 1  # this project
 
@@ -27,10 +27,10 @@ class SoftQAgentConfig:
 
     @classmethod
     def for_task(cls, task: str) -> "SoftQAgentConfig":
-        """FourRooms: the learner DSAA uses inside the goal's abstract state (agents.dsaa), so that every
+        """FourRooms: the learner DSAA uses inside the goal's abstract state (agents.dsaa.agent), so that every
         goal-reaching method learns the task with the same learner; the arms: the paper's baseline."""
-        if task.startswith("fourrooms"):
-            return cls(learner=DSAAConfig().goal_learner)
+        if suite.is_goal_task(task):
+            return cls(learner=goal_learner_config())
         return cls()
 
 

@@ -6,7 +6,7 @@ Reward-free: an encoder z(x) in R^2 trained on the data with the DSAA authors' l
     E_(x, x')[ ||z(x) - z(x')||^2 ] + E_(x_i, x_j)[ exp(-||z(x_i) - z(x_j)||_1) ]
 
 (consecutive pairs pulled together, independent pairs pushed apart). Online: flat soft Q-learning
-(`agents.soft_q_agent`) on the task reward plus the potential-based shaping (Ng et al. 1999)
+(`agents.baselines.flat_soft_q`) on the task reward plus the potential-based shaping (Ng et al. 1999)
 F = gamma Phi(x') - Phi(x), Phi(x) = -weight ||z(x) - z(x_goal)|| / d, d the mean latent distance
 between random pairs of the data. Potential-based shaping leaves the optimal policy unchanged; the
 heuristic still steers exploration, into dead ends where the latent straight line crosses a wall (the
@@ -20,9 +20,9 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 
-from agents.config_checks import check_ranges
-from agents.networks import make_encoder, predict, seeded
-from agents.soft_q_agent import SoftQAgent, SoftQAgentConfig
+from agents.common.config_checks import check_ranges
+from agents.common.networks import make_encoder, predict, seeded
+from agents.baselines.flat_soft_q import SoftQAgent, SoftQAgentConfig
 
 
 @dataclass(frozen=True)

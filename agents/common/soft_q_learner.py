@@ -18,9 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from agents.config_checks import check_ranges
-from agents.networks import make_encoder, seeded
-from agents.replay import ReplayBuffer
+from agents.common.config_checks import check_ranges
+from agents.common.networks import make_encoder, seeded
+from agents.common.replay import ReplayBuffer
 
 
 def soft_value(q: torch.Tensor, alpha: float) -> torch.Tensor:
@@ -58,6 +58,15 @@ class SoftQConfig:
         check_ranges(self, discount=("gamma",), positive=("alpha", "lr"),
                      count=("batch_size", "target_every", "buffer_size"), non_negative_count=("learning_starts",),
                      layers=("hidden",))
+
+
+def goal_learner_config() -> SoftQConfig:
+    """The learner that reaches a goal from the goal's reward of 1 (DSAA's inside the goal's abstract state,
+    and every goal-reaching baseline's, so that all learn the task with the same learner). The paper does
+    not specify it; this project's choice: a small net learning from its first transitions, with alpha
+    scaled to the sparse reward of 1 (options get 200 with alpha 1) so that it turns greedy once the goal's
+    value has spread."""
+    return SoftQConfig(hidden=(128, 128), alpha=0.01, batch_size=64, learning_starts=32, buffer_size=20_000)
 
 
 class SoftQLearner:

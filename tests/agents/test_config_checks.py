@@ -1,21 +1,21 @@
-"""The agents' configs refuse values out of range where they are built (agents/config_checks.py)."""
+"""The agents' configs refuse values out of range where they are built (agents/common/config_checks.py)."""
 
 from dataclasses import fields, is_dataclass, replace
 
 import pytest
 
 import suite
-from agents.config_checks import RANGES, check_ranges
-from agents.contrastive import ContrastiveConfig
-from agents.dsaa import WalkConfig
-from agents.eigenoptions import EigenoptionsConfig, LaplacianConfig
-from agents.feature_options import FeatureOptionConfig
-from agents.option_agent import OptionAgentConfig
-from agents.options import OptionConfig
+from agents.common.config_checks import RANGES, check_ranges
+from agents.baselines.contrastive import ContrastiveConfig
+from agents.dsaa.agent import WalkConfig
+from agents.baselines.eigenoptions import EigenoptionsConfig, LaplacianConfig
+from agents.baselines.learned_options import FeatureOptionConfig
+from agents.baselines.option_methods import OptionAgentConfig
+from agents.dsaa.abstract_options import OptionConfig
 from agents.registry import METHODS, default_config
-from agents.soft_q import SoftQConfig
-from agents.soft_q_agent import SoftQAgentConfig
-from agents.successor_options import SuccessorOptionsConfig
+from agents.common.soft_q_learner import SoftQConfig
+from agents.baselines.flat_soft_q import SoftQAgentConfig
+from agents.baselines.successor_options import SuccessorOptionsConfig
 from eval.presets import PRESETS, budget, scaled_config
 
 

@@ -11,7 +11,7 @@ transition, plus beta times the negative entropy of the marginal over abstract s
 the authors' code; the paper's Eq. 1 reads as a per-sample entropy, available as `entropy="per_sample"`).
 The squared norm is summed over the N components and averaged over the batch.
 
-    python -m agents.abstraction --task fourrooms_grid --n-states 4 --dataset uniform --seed 0 --out runs/abs
+    python -m agents.dsaa.abstraction --task fourrooms_grid --n-states 4 --dataset uniform --seed 0 --out runs/abs
 """
 
 from __future__ import annotations
@@ -30,8 +30,8 @@ from gymnasium import spaces
 from torch import nn
 
 import suite
-from agents.config_checks import check_ranges
-from agents.networks import flush_denormals, is_image_space, make_encoder, mlp, predict, seeded
+from agents.common.config_checks import check_ranges
+from agents.common.networks import flush_denormals, is_image_space, make_encoder, mlp, predict, seeded
 
 ENTROPY_MODES = ("marginal", "per_sample")
 RELAXATIONS = ("gumbel", "softmax")
@@ -70,7 +70,7 @@ class AbstractionConfig:
     @classmethod
     def for_task(cls, task: str, obs_type: str = "proprio", **overrides) -> "AbstractionConfig":
         """The paper's settings for a task family (and observation type), with overrides."""
-        if task.startswith("fourrooms"):
+        if suite.domain(task) == "maze":
             # FourRooms: N=4, tau 0.75, gamma 0.9, batch 1024, 5k updates, beta 10 (authors' code)
             base = cls(n_states=4, tau=0.75, gamma=0.9, beta=10.0, batch_size=1024, n_updates=5000)
         else:
@@ -293,7 +293,7 @@ def room_purity(labels: np.ndarray, rooms: np.ndarray) -> float:
 
 def save_checkpoint(model: AbstractionModel, directory: Path, extra: dict | None = None) -> Path:
     """Writes abstraction.pt (state dict) and abstraction.json (config and observation space)."""
-    from agents.checkpoint import save
+    from agents.dsaa.checkpoint import save
 
     return save(
         directory, "abstraction", model.state_dict(),
@@ -302,7 +302,7 @@ def save_checkpoint(model: AbstractionModel, directory: Path, extra: dict | None
 
 
 def load_checkpoint(directory: Path) -> AbstractionModel:
-    from agents.checkpoint import load
+    from agents.dsaa.checkpoint import load
 
     state, meta = load(directory, "abstraction")
     try:
@@ -333,7 +333,7 @@ def evaluation_points(env, task: str, dataset_name: str):
     Arms: a slice over joints 1 and 2 in 5-degree steps, other joints at 0, ball at its start.
     """
     base = env.unwrapped
-    if task.startswith("fourrooms"):
+    if suite.domain(task) == "maze":
         cells = list(base.layout.free_cells)
         obs = np.array([base.observation_at(cell) for cell in cells])
         if dataset_name == "noisy":
@@ -351,7 +351,7 @@ def picture_abstraction(model: AbstractionModel, graph, task: str, obs_type: str
     and on the arms, given the proprio `data` the model was trained on, poses.png (poses per abstract state
     and at the crossings between them); returns the abstraction's metrics (adjusted Rand index against the
     rooms where there are rooms)."""
-    from agents.plots import plot_cells, plot_graph, plot_poses, plot_slice
+    from agents.common.plots import plot_cells, plot_graph, plot_poses, plot_slice
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -380,9 +380,9 @@ def picture_abstraction(model: AbstractionModel, graph, task: str, obs_type: str
 def main(argv=None) -> int:
     import argparse
 
-    from agents.explore import DATASETS, TransitionDataset, collect
-    from agents.graph import AbstractGraph
-    parser = argparse.ArgumentParser(prog="python -m agents.abstraction",
+    from agents.common.explore import DATASETS, TransitionDataset, collect
+    from agents.dsaa.graph import AbstractGraph
+    parser = argparse.ArgumentParser(prog="python -m agents.dsaa.abstraction",
                                      description="Train a DSAA abstraction and picture it.")
     parser.add_argument("--task", default="fourrooms_grid", help=f"one of: {', '.join(suite.TASKS)}")
     parser.add_argument("--n-states", type=int, default=None, help="N (default: the paper's for the task)")
@@ -419,7 +419,7 @@ def main(argv=None) -> int:
             data = TransitionDataset.load(args.dataset)
             dataset_name = data.meta["policy"]
         else:
-            steps = args.steps or (200_000 if args.task.startswith("fourrooms") else 100_000)
+            steps = args.steps or (200_000 if suite.domain(args.task) == "maze" else 100_000)
             data = collect(args.task, args.dataset, n_steps=steps, seed=args.seed, obs_type=args.obs_type)
             dataset_name = args.dataset
     except ValueError as error:
@@ -444,7 +444,7 @@ def main(argv=None) -> int:
         "n_transitions": len(data),
         "config": asdict(config),
         "dataset": {k: data.meta[k] for k in ("task", "policy", "n_steps", "seed", "obs_type")},
-        "command": "python -m agents.abstraction " + " ".join(argv if argv is not None else sys.argv[1:]),
+        "command": "python -m agents.dsaa.abstraction " + " ".join(argv if argv is not None else sys.argv[1:]),
     })
     (out / "metrics.json").write_text(json.dumps(metrics, indent=2))
     save_checkpoint(model, out, {"dataset": metrics["dataset"]})

@@ -121,7 +121,7 @@ def collect(
     """
     if dataset not in DATASETS:
         raise ValueError(f"unknown dataset {dataset!r}; valid datasets: {', '.join(DATASETS)}")
-    maze = task.startswith("fourrooms")
+    maze = suite.domain(task) == "maze"
     if dataset in MAZE_ONLY and not maze:
         raise ValueError(f"dataset {dataset!r} needs a FourRooms task, got {task!r}")
     if dataset == "noisy" and (task != "fourrooms_grid" or obs_type != "proprio"):

@@ -9,7 +9,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import networkx as nx  # noqa: E402
 import numpy as np  # noqa: E402
 
-from agents.graph import AbstractGraph  # noqa: E402
+from agents.dsaa.graph import AbstractGraph  # noqa: E402
 
 
 def headless_pyplot():

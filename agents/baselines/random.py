@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from agents.base import EpisodeRecord, Method, run_episodes
+from agents.baselines.tabular import StateIndex, fits_tabular, transition_model
 
 
 class RandomAgent(Method):
@@ -12,6 +13,15 @@ class RandomAgent(Method):
 
     def pretrain(self, dataset) -> dict:
         return {}
+
+    def tabular_walk(self, dataset):
+        """The primitives alone, on the data's empirical model (tabular data only)."""
+        if not fits_tabular(dataset):
+            return None
+        index = StateIndex.from_dataset(dataset)
+        model = transition_model(index.many(dataset.obs), dataset.actions, index.many(dataset.next_obs), len(index),
+                                 self.n_actions)
+        return model, None
 
     def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int) -> list[EpisodeRecord]:
         rng = np.random.default_rng(seed)

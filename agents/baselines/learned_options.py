@@ -5,7 +5,7 @@ similarities for successor options), option k maximizes the intrinsic reward
 
     r_k(x, a, x') = (f_k(x') - f_k(x)) / scale_k      (scale_k: the std of f_k(x') - f_k(x) over the data)
 
-One network with K heads of |A| soft Q-values (the canonical soft Q of `agents.soft_q`) is trained
+One network with K heads of |A| soft Q-values (the canonical soft Q of `agents.common.soft_q_learner`) is trained
 off-policy on the reward-free transitions, every transition training every head. Option k terminates
 where its potential has stopped rising: f_k now is no higher than `patience` steps ago (a peak, or a
 wall in the way), or after the agent's step cap. The tabular rule, stop where no action has a positive
@@ -24,16 +24,16 @@ from typing import Callable
 import numpy as np
 import torch
 
-from agents.config_checks import check_ranges
-from agents.networks import make_encoder, seeded
-from agents.replay import ReplayBuffer
-from agents.soft_q import SoftQConfig, sample_action, soft_value, td_target
+from agents.common.config_checks import check_ranges
+from agents.common.networks import make_encoder, seeded
+from agents.common.replay import ReplayBuffer
+from agents.common.soft_q_learner import SoftQConfig, sample_action, soft_value, td_target
 
 
 @dataclass(frozen=True)
 class FeatureOptionConfig:
     # alpha 0.1 suits rewards of unit scale (the potentials are scaled to unit std); the rest as the
-    # DSAA options (agents.options, the authors' config).
+    # DSAA options (agents.dsaa.abstract_options, the authors' config).
     soft_q: SoftQConfig = field(default_factory=lambda: SoftQConfig(gamma=0.9, alpha=0.1, hidden=(256, 256)))
     n_updates: int = 2000  # as DSAA's Arm2D options (authors' config)
     patience: int = 3  # stop when the potential has not risen over this many steps (this project)

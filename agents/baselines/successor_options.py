@@ -8,12 +8,12 @@ Tabular (`fourrooms_grid`):
 2. k-means over the rows M[s] (scikit-learn); the subgoal of a cluster is the state whose row is
    nearest its centroid;
 3. option g's reward psi_g(s') - psi_g(s) with psi_g = M[g] (how much g's future visits s), by value
-   iteration with a terminate action (agents.tabular).
+   iteration with a terminate action (agents.baselines.tabular).
 
 Continuous (`fourrooms`, arms): the same with successor features. Base features phi(x) are Gaussian
 radial basis functions around observations drawn from the data; psi(x) ~ phi(x) + gamma psi(x') is
 learned by TD with a target network; k-means over psi of the data; psi_g(x) = psi(g) . phi(x), the
-continuous form of M[g, s]. Options: `agents.feature_options`.
+continuous form of M[g, s]. Options: `agents.baselines.learned_options`.
 """
 
 from __future__ import annotations
@@ -25,9 +25,9 @@ import numpy as np
 import torch
 from sklearn.cluster import KMeans
 
-from agents.config_checks import check_ranges
-from agents.networks import Normalize, make_encoder, predict, seeded
-from agents.option_agent import OptionAgentConfig, PotentialOptionsMethod
+from agents.common.config_checks import check_ranges
+from agents.common.networks import Normalize, make_encoder, predict, seeded
+from agents.baselines.option_methods import OptionAgentConfig, PotentialOptionsMethod
 
 
 @dataclass(frozen=True)

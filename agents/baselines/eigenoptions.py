@@ -8,7 +8,7 @@ Tabular (`fourrooms_grid`):
    eigenvalue up, skipping the trivial ones (eigenvalue 0: D^1/2 1 on each connected component) and any
    constant vector;
 3. `n_eigenvectors` of them with both signs: eigenpurpose r(s, s') = e[s'] - e[s], option policy by
-   value iteration with a terminate action (agents.tabular).
+   value iteration with a terminate action (agents.baselines.tabular).
 
 Continuous (`fourrooms`, arms): the Laplacian eigenfunctions are learned from the reward-free data
 with the generalized graph-drawing objective (Wu et al. 2019; the ordered form of Wang et al. 2021),
@@ -17,7 +17,7 @@ with the generalized graph-drawing objective (Wu et al. 2019; the ordered form o
          + beta E_(x, y)[ (f_1:k(x) . f_1:k(y))^2 - ||f_1:k(x)||^2 - ||f_1:k(y)||^2 + k ],
 
 (x, x') consecutive, x and y independent draws from the data) whose minimizer's coordinates are the
-eigenfunctions in order; the first (constant) one is dropped. Options: `agents.feature_options`.
+eigenfunctions in order; the first (constant) one is dropped. Options: `agents.baselines.learned_options`.
 """
 
 from __future__ import annotations
@@ -28,9 +28,9 @@ import networkx as nx
 import numpy as np
 import torch
 
-from agents.config_checks import check_ranges
-from agents.networks import make_encoder, predict, seeded
-from agents.option_agent import OptionAgentConfig, PotentialOptionsMethod
+from agents.common.config_checks import check_ranges
+from agents.common.networks import make_encoder, predict, seeded
+from agents.baselines.option_methods import OptionAgentConfig, PotentialOptionsMethod
 
 TRIVIAL_EIGENVALUE = 1e-8
 

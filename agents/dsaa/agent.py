@@ -36,37 +36,32 @@ from pathlib import Path
 import numpy as np
 
 import suite
-from agents.abstraction import (AbstractionConfig, AbstractionModel, balance, load_checkpoint, save_checkpoint,
+from agents.dsaa.abstraction import (AbstractionConfig, AbstractionModel, balance, load_checkpoint, save_checkpoint,
                                 train_abstraction)
 from agents.base import EpisodeRecord, Method, run_episodes
-from agents.checkpoint import load, save
-from agents.config_checks import check_ranges, check_sum_at_most_one
-from agents.explore import TransitionDataset, collect, dataset_meta
-from agents.graph import AbstractGraph
-from agents.options import OptionConfig, Options
-from agents.smdp import run_option
-from agents.soft_q import SoftQConfig, SoftQLearner
+from agents.dsaa.checkpoint import load, save
+from agents.common.config_checks import check_ranges, check_sum_at_most_one
+from agents.common.explore import TransitionDataset, collect, dataset_meta
+from agents.dsaa.graph import AbstractGraph
+from agents.dsaa.abstract_options import OptionConfig, Options
+from agents.common.smdp import run_option
+from agents.common.soft_q_learner import SoftQConfig, SoftQLearner, goal_learner_config
 
 
 @dataclass(frozen=True)
 class DSAAConfig:
     abstraction: AbstractionConfig = field(default_factory=AbstractionConfig)
     options: OptionConfig = field(default_factory=OptionConfig)
-    # The learner inside the goal's abstract state (the paper does not specify it; this project's choice):
-    # a small net learning from its first transitions, with alpha scaled to the sparse reward of 1
-    # (options get 200 with alpha 1) so that it turns greedy once the goal's value has spread.
     walk: "WalkConfig" = field(default_factory=lambda: WalkConfig())
-    goal_learner: SoftQConfig = field(
-        default_factory=lambda: SoftQConfig(hidden=(128, 128), alpha=0.01, batch_size=64, learning_starts=32,
-                                            buffer_size=20_000)
-    )
+    # the learner inside the goal's abstract state (agents.common.soft_q_learner.goal_learner_config says why)
+    goal_learner: SoftQConfig = field(default_factory=goal_learner_config)
 
     @classmethod
     def for_task(cls, task: str) -> "DSAAConfig":
-        if task.startswith("fourrooms"):
+        if suite.domain(task) == "maze":
             # FourRooms options: the Arm2D option settings with 6000 updates rather than 2000: measured with
             # alpha 0.1, 4000 updates left 36% of options reaching their target from random starts, 6000 81%
-            # (and 97.5% with alpha 1); tests/test_agents_behaviour.py checks the rate.
+            # (and 97.5% with alpha 1); tests/agents/test_behaviour.py checks the rate.
             return cls(abstraction=AbstractionConfig.for_task(task), options=OptionConfig(n_updates=6000))
         return cls(abstraction=AbstractionConfig.for_task(task))
 
@@ -98,8 +93,9 @@ class DSAA(Method):
 
     name = "dsaa"
 
-    def __init__(self, obs_space, n_actions: int, config: DSAAConfig, seed: int):
+    def __init__(self, obs_space, n_actions: int, seed: int, config: DSAAConfig | None = None):
         super().__init__(obs_space, n_actions, seed)
+        config = DSAAConfig() if config is None else config
         self.config = config
         self.abstraction: AbstractionModel | None = None
         self.graph: AbstractGraph | None = None
@@ -144,7 +140,7 @@ class DSAA(Method):
                 "has no dataset (a checkpoint keeps none: load it into an agent of the class you need)")
             raise ValueError(f"from_pretrained needs an agent that pretrain(dataset) trained; this "
                              f"{type(agent).__name__} {why}")
-        new = cls(agent.obs_space, agent.n_actions, agent.config, agent.seed)
+        new = cls(agent.obs_space, agent.n_actions, agent.seed, agent.config)
         new.abstraction, new.graph, new.options = copy.deepcopy((agent.abstraction, agent.graph, agent.options))
         new.options.config = agent.config.options  # not the reward agent's rewarded copy: _pretrained sets that
         new.dataset = agent.dataset  # read only, so shared
@@ -259,8 +255,8 @@ class DSAAGoalAgent(DSAA):
 class DSAARewardAgent(DSAA):
     """Reward maximization by SMDP Q-learning over abstract actions (see the module docstring)."""
 
-    def __init__(self, obs_space, n_actions: int, config: DSAAConfig, seed: int):
-        super().__init__(obs_space, n_actions, config, seed)
+    def __init__(self, obs_space, n_actions: int, seed: int, config: DSAAConfig | None = None):
+        super().__init__(obs_space, n_actions, seed, config)
         n = config.abstraction.n_states
         self.q = np.zeros((n, n))  # Q[s, t]: abstract action "go to t" (t == s: explore inside s)
         self.visits = np.zeros(n, dtype=np.int64)
@@ -344,7 +340,7 @@ class DSAARewardAgent(DSAA):
 
 def explore_with_options(agent: DSAA, task: str, n_steps: int, seed: int, obs_type: str = "proprio"):
     """A dataset from a walk over the agent's graph that prefers rarely visited abstract states."""
-    maze = task.startswith("fourrooms")
+    maze = suite.domain(task) == "maze"
     env = suite.make(task, obs_type=obs_type, max_episode_steps=n_steps if maze else 5000, terminate_on_success=False)
     base = env.unwrapped
     cell_of = base.cell_of if maze else (lambda _obs: (-1, -1))  # the cells are for analysis only
@@ -410,8 +406,8 @@ def iterative_dsaa(task: str, n_iterations: int, steps_per_iteration: int, confi
     history = []
     for iteration in range(n_iterations):
         agent_seed, walk_seed = iteration_seeds(seed, iteration, seeding)
-        agent_class = DSAAGoalAgent if task.startswith("fourrooms") else DSAARewardAgent
-        agent = agent_class(env.observation_space, int(env.action_space.n), config, seed=agent_seed)
+        agent_class = DSAAGoalAgent if suite.is_goal_task(task) else DSAARewardAgent
+        agent = agent_class(env.observation_space, int(env.action_space.n), agent_seed, config)
         result = agent.pretrain(data)
         history.append({"iteration": iteration, "policy": data.meta["policy"], **coverage(task, data),
                         "balance": balance(result["states"], config.abstraction.n_states),
@@ -424,7 +420,7 @@ def iterative_dsaa(task: str, n_iterations: int, steps_per_iteration: int, confi
 def coverage(task: str, data) -> dict:
     """How much of the task a dataset saw: distinct cells (FourRooms), or distinct poses at 10-degree
     resolution and the farthest the ball was pushed (arms; proprio observations)."""
-    if task.startswith("fourrooms"):
+    if suite.domain(task) == "maze":
         return {"distinct_cells": int(len(np.unique(data.next_cells, axis=0)))}
     angles, ball = data.next_obs[:, :-2], data.next_obs[:, -2:]
     return {"distinct_poses": int(len(np.unique(np.round(angles / 10), axis=0))),

@@ -1,4 +1,4 @@
-"""eval: metrics against closed forms and rliable, the results store, and `python -m eval.run` end to end."""
+"""eval.run and eval.runner: presets, protocols, overrides, config hashes, sweeps that resume and stop cleanly."""
 
 import csv
 import os
@@ -10,135 +10,16 @@ import textwrap
 import time
 from pathlib import Path
 
-import numpy as np
 import pytest
 import torch
-from rliable import metrics as rly_metrics
-from scipy import stats
 
 import eval.run as eval_run
 from eval import leaderboard, runner
-from eval.metrics import (bootstrap_mean_interval, diffusion_time, exact_diffusion_time, probability_of_improvement,
-                          summarize)
 from eval.presets import Budget, budget, goal_tasks, scaled_config
-from eval.store import ResultsStore, RunKey, StoreError
+from eval.store import ResultsStore, RunKey
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 TINY = Budget(reward_free_steps=3000, n_seeds=1, n_tasks=2, n_episodes=3, episode_steps=40, training_scale=0.01)
-
-
-# ---------------------------------------------------------------------------- metrics
-
-
-def test_diffusion_time_is_the_first_success_and_censors_at_the_cap():
-    assert diffusion_time([False, False, True, True], cap=10) == (3, True)
-    assert diffusion_time([True], cap=1) == (1, True)
-    assert diffusion_time([False] * 5, cap=5) == (6, False)
-    assert diffusion_time([False, False, True], cap=2) == (3, False)  # a success after the cap does not count
-    with pytest.raises(ValueError, match="cap"):
-        diffusion_time([True], cap=0)
-
-
-def test_summary_matches_rliable_and_scipy_on_fixed_scores():
-    scores = np.array([[1, 2, 3, 4], [5, 6, 7, 100], [2, 2, 2, 2]], dtype=float)
-    summary = summarize(scores)
-    assert summary.n == 12 and summary.mean == pytest.approx(scores.mean())
-    assert summary.std == pytest.approx(scores.std())  # population std, as the paper
-    assert summary.iqm == pytest.approx(rly_metrics.aggregate_iqm(scores))
-    assert summary.iqm == pytest.approx(stats.trim_mean(scores.ravel(), 0.25))
-    assert summary.ci_low <= summary.iqm <= summary.ci_high
-    assert summarize(scores) == summary  # the bootstrap is seeded
-
-
-def test_probability_of_improvement_counts_lower_times_and_higher_returns_as_better():
-    assert probability_of_improvement([1, 1, 1], [5, 5, 5], lower_is_better=True) == pytest.approx(1.0)
-    assert probability_of_improvement([5, 5], [1, 1], lower_is_better=True) == pytest.approx(0.0)
-    assert probability_of_improvement([2, 2], [2, 2], lower_is_better=True) == pytest.approx(0.5)
-    assert probability_of_improvement([5, 5], [1, 1], lower_is_better=False) == pytest.approx(1.0)
-    # two of four runs beat every run of a baseline that never scores; the other two tie: (2 + 2 * 0.5) / 4
-    assert probability_of_improvement([0, 0, 3, 7], [0, 0, 0], lower_is_better=False) == pytest.approx(0.75)
-
-
-def test_exact_diffusion_of_a_run_uses_the_datas_model_and_the_methods_options(uniform_data):
-    import suite
-    from agents.eigenoptions import Eigenoptions
-    from agents.random_agent import RandomAgent
-    from agents.soft_q_agent import SoftQAgent
-    from agents.tabular import StateIndex
-    from eval.runner import exact_diffusion
-
-    layout = suite.make("fourrooms_grid").layout
-    index = StateIndex.from_dataset(uniform_data)
-    cells = [tuple(int(v) for v in obs) for obs in index.observations]
-    assert len(cells) == 260  # the walk saw every cell: its model is the grid's
-    position = {cell: i for i, cell in enumerate(cells)}
-    true_model = np.array([[position[layout.step(cell, a)] for a in range(4)] for cell in cells])
-    primitives = exact_diffusion(RandomAgent(uniform_data.obs_space, 4, seed=0), uniform_data)
-    assert primitives == pytest.approx(exact_diffusion_time(true_model))
-    eigen = Eigenoptions(uniform_data.obs_space, 4, seed=0)
-    eigen.pretrain(uniform_data)
-    with_options = exact_diffusion(eigen, uniform_data)
-    assert 0 < with_options and with_options != pytest.approx(primitives)
-    assert exact_diffusion(SoftQAgent(uniform_data.obs_space, 4, seed=0), uniform_data) is None
-
-
-def test_exact_diffusion_time_of_a_hand_solved_chain():
-    # states 0 - 1 - 2 on a path; a random walk over the moves available (two actions, -1 = not available)
-    model = np.array([[1, -1], [0, 2], [1, -1]])
-    # hitting times by hand: to 2 from 0 is 4 and from 1 is 3 (and symmetrically to 0); to 1 from 0 or 2 is 1
-    assert exact_diffusion_time(model) == pytest.approx((1 + 4 + 3 + 3 + 4 + 1) / 6)
-    # an option from 0 straight to 2 (through 1): from 0 the walk picks the move or the option, each half the time
-    with_option = [[[1, 2]], [], []]
-    # to 2: h0 = (1 + h1)/2 + 2/2, h1 = 1 + h0/2  ->  h0 = 8/3, h1 = 7/3; to 1 and to 0 the option is no faster
-    expected = (1 + 8 / 3 + 3 + 7 / 3 + 4 + 1) / 6
-    assert exact_diffusion_time(model, with_option) == pytest.approx(expected)
-
-
-# ---------------------------------------------------------------------------- the store
-
-KEY = RunKey("fourrooms_grid", "fair", "quick", "random", 0, "abc")
-RECORD = {"metrics": {"diffusion_time": [1]}, "episodes": [[]], "config": {}, "provenance": {}, "wall_seconds": 1.0}
-
-
-def test_store_round_trip_and_no_duplicates(tmp_path):
-    store = ResultsStore(tmp_path)
-    assert not store.has(KEY)
-    store.put(KEY, RECORD)
-    store.put(KEY, RECORD)
-    assert store.has(KEY) and len(store.runs()) == 1
-    assert store.runs()[0]["metrics"] == RECORD["metrics"]
-    assert store._db.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
-    store.close()
-
-
-def test_store_refuses_another_schema_version_and_leaves_it_untouched(tmp_path):
-    store = ResultsStore(tmp_path)
-    store.put(KEY, RECORD)
-    with store._db:
-        store._db.execute("UPDATE meta SET value = '99' WHERE key = 'schema_version'")
-    store._db.execute("PRAGMA wal_checkpoint(TRUNCATE)")
-    store.close()
-    before = (tmp_path / "results.sqlite").read_bytes()
-    with pytest.raises(StoreError, match="schema version 99"):
-        ResultsStore(tmp_path)
-    assert (tmp_path / "results.sqlite").read_bytes() == before
-
-
-def test_store_refuses_a_corrupt_file_and_leaves_it_untouched(tmp_path):
-    (tmp_path / "results.sqlite").write_bytes(b"not a database, just bytes" * 100)
-    with pytest.raises(StoreError, match="left untouched"):
-        ResultsStore(tmp_path)
-    assert (tmp_path / "results.sqlite").read_bytes() == b"not a database, just bytes" * 100
-
-
-def test_store_out_that_is_a_file_is_an_error(tmp_path):
-    path = tmp_path / "file"
-    path.write_text("x")
-    with pytest.raises(ValueError, match="is a file"):
-        ResultsStore(path)
-
-
-# ---------------------------------------------------------------------------- presets and protocols
 
 
 def test_protocols_fix_the_tasks_for_every_method_and_seed():
@@ -166,9 +47,6 @@ def test_quick_preset_scales_every_training_budget():
     assert eigen.laplacian.n_updates == 1500 and eigen.agent.feature_options.n_updates == 1000
 
 
-# ---------------------------------------------------------------------------- eval.run
-
-
 @pytest.mark.parametrize("argv, message", [
     (["--task", "nope"], "valid tasks: fourrooms_grid"),
     (["--task", "fourrooms_grid", "--methods", "random,bogus"], "valid methods: random"),
@@ -190,9 +68,6 @@ def test_out_that_is_a_file_is_a_clear_error(tmp_path, capsys):
     with pytest.raises(SystemExit):
         eval_run.parse_args(["--task", "fourrooms_grid", "--out", str(path)])
     assert "is a file" in capsys.readouterr().err
-
-
-# ---------------------------------------------------------------------------- --set overrides
 
 
 def test_an_override_sets_one_nested_field_and_keeps_the_rest():
@@ -238,7 +113,7 @@ def test_a_field_added_at_its_default_keeps_the_config_hashes_of_stored_runs(tmp
     still resume. A default changed on purpose changes a hash too: then update these, and say so.
 
     Changed on purpose on 2026-12-17: iterative DSAA (the arms' paper preset) hashes its seeding
-    (agents.dsaa.iteration_seeds); its hash was 8771d3a17895. Non-iterative runs' hashes did not move."""
+    (agents.dsaa.agent.iteration_seeds); its hash was 8771d3a17895. Non-iterative runs' hashes did not move."""
     from eval import overrides, runner
 
     before = {("fourrooms_grid", "paper"): "c9e6b0fdab3a", ("arm2d_hard", "paper"): "e3cf0b7740d3",
@@ -463,112 +338,6 @@ def test_a_killed_sweep_driver_leaves_no_worker_running():
     for pid in left:
         os.kill(pid, signal.SIGKILL)
     assert left == []
-
-
-def test_leaderboard_cli_rebuilds_from_the_store(tmp_path, capsys):
-    store = ResultsStore(tmp_path)
-    for seed, times in enumerate(([1, 3], [2, 21])):
-        store.put(RunKey("fourrooms_grid", "fair", "quick", "random", seed, "h"),
-                  {**RECORD, "metrics": {"diffusion_time": times, "solved": [t <= 20 for t in times]}})
-    store.close()
-    assert leaderboard.main(["--runs", str(tmp_path)]) == 0
-    text = (tmp_path / "leaderboard.md").read_text()
-    assert "| fourrooms_grid | fair | quick | random | diffusion_time | 4 | 6.75 |" in text
-    assert text.count("\n") >= 3 and "| 1 |" in text  # one unsolved task, counted
-    with pytest.raises(SystemExit):
-        leaderboard.main(["--runs", str(tmp_path / "empty")])
-    assert "no results store" in capsys.readouterr().err
-
-
-def _put_arm_run(store, method: str, seed: int, returns: list[float], overrides=()) -> None:
-    first = 2000 if any(returns) else None
-    store.put(RunKey("arm2d_hard", "fair", "quick", method, seed, "h"),
-              {**RECORD, "metrics": {"return": returns, "final_return": returns[-1], "steps_to_first_success": first},
-               "episodes": [[{"env_steps": 1000 * (i + 1), "episode_return": r, "success": r > 0,
-                              "options_run": 3 + i, "option_successes": i} for i, r in enumerate(returns)]],
-               "provenance": {"overrides": list(overrides),
-                              "pretrain": {"iterations": [{"iteration": 1, "balance": 0.25},
-                                                          {"iteration": 0, "balance": 0.5}]}}})
-
-
-def test_arm_leaderboard_reports_the_last_and_the_mean_episode_return(tmp_path):
-    store = ResultsStore(tmp_path)
-    for seed, returns in enumerate(([0.0, 300.0, 0.0], [0.0, 0.0, 0.0])):  # seed 0 succeeds once, not at the end
-        _put_arm_run(store, "dsaa", seed, returns)
-    store.close()
-    result = leaderboard.build(tmp_path)
-    with (tmp_path / "per_episode.csv").open() as handle:
-        episodes = list(csv.DictReader(handle))
-    assert [(e["seed"], e["episode"], e["episode_return"], e["success"], e["options_run"], e["option_successes"])
-            for e in episodes[:3]] == [("0", "1", "0.0", "False", "3", "0"), ("0", "2", "300.0", "True", "4", "1"),
-                                       ("0", "3", "0.0", "False", "5", "2")]
-    assert len(episodes) == 6 and list(episodes[0]) == ["task", "protocol", "preset", "method", "seed", "episode",
-                                                        "env_steps", "episode_return", "success", "options_run",
-                                                        "option_successes"]
-    with (tmp_path / "per_iteration.csv").open() as handle:
-        iterations = list(csv.DictReader(handle))
-    assert [(i["seed"], i["iteration"], i["balance"]) for i in iterations] == [
-        ("0", "0", "0.5"), ("0", "1", "0.25"), ("1", "0", "0.5"), ("1", "1", "0.25")]
-    rows = {row["metric"]: row for row in result["rows"]}
-    assert set(rows) == {"final_return", "mean_return"}
-    assert rows["final_return"]["mean"] == 0.0  # the last episode misses seed 0's success ...
-    assert rows["mean_return"]["mean"] == pytest.approx(50.0)  # ... the mean over episodes counts it: (100 + 0) / 2
-    assert rows["final_return"]["unsolved"] == rows["mean_return"]["unsolved"] == 1  # seed 1 never got a reward
-    assert "returns.png" in result["pictures"]
-
-
-def test_a_run_rewarded_in_an_episode_that_ends_above_the_line_is_not_unsolved(tmp_path):
-    store = ResultsStore(tmp_path)
-    store.put(RunKey("arm2d_hard", "fair", "quick", "dsaa", 0, "h"),  # the ball below the line, then back above
-              {**RECORD, "metrics": {"return": [0.0, 37.0], "final_return": 37.0, "steps_to_first_success": None},
-               "episodes": [[{"env_steps": 1000 * (i + 1), "episode_return": r, "success": False, "options_run": 0,
-                              "option_successes": 0} for i, r in enumerate([0.0, 37.0])]]})
-    _put_arm_run(store, "dsaa", 1, [0.0, 0.0])
-    store.close()
-    rows = {row["metric"]: row for row in leaderboard.build(tmp_path)["rows"]}
-    assert rows["final_return"]["unsolved"] == rows["mean_return"]["unsolved"] == 1  # seed 1 alone
-
-
-def test_arm_leaderboard_gives_the_probability_that_dsaa_earns_a_higher_mean_return(tmp_path):
-    store = ResultsStore(tmp_path)
-    for seed, returns in enumerate(([0.0, 300.0, 0.0], [0.0, 0.0, 0.0])):  # DSAA: one rewarded seed of two
-        _put_arm_run(store, "dsaa", seed, returns)
-    for seed in range(2):
-        _put_arm_run(store, "soft_q", seed, [0.0, 0.0, 0.0])  # soft Q: never rewarded
-    store.close()
-    result = leaderboard.build(tmp_path)
-    [row] = result["improvements"]
-    assert (row["metric"], row["baseline"]) == ("mean_return", "soft_q")
-    assert row["p_dsaa_better"] == pytest.approx(0.75)  # higher is better: (1 win + 1 tie * 0.5 per pair) / 2
-    markdown = (tmp_path / "leaderboard.md").read_text()
-    assert "| arm2d_hard | fair | quick | mean_return | soft_q | 0.75 |" in markdown
-    with (tmp_path / "improvements.csv").open() as handle:
-        assert list(csv.DictReader(handle)) == [{"task": "arm2d_hard", "protocol": "fair", "preset": "quick",
-                                                 "metric": "mean_return", "baseline": "soft_q",
-                                                 "p_dsaa_better": "0.75"}]
-
-
-def test_return_curve_interval_stays_inside_the_observed_returns_and_is_seeded():
-    returns = np.array([[0.0, 0.0, 5.0], [0.0, 4.0, 5.0], [0.0, 0.0, 5.0], [3.0, 0.0, 5.0]])
-    low, high = bootstrap_mean_interval(returns, seed=3)
-    assert np.all(low >= returns.min(axis=0)) and np.all(high <= returns.max(axis=0))  # normal CI: below 0
-    assert np.all(low <= returns.mean(axis=0)) and np.all(returns.mean(axis=0) <= high)
-    assert low[2] == high[2] == 5.0  # no spread, no band
-    assert low[0] == 0.0 and 0.0 < high[0] < 3.0  # one seed of four scored: the band reaches above 0, not to it
-    again = bootstrap_mean_interval(returns, seed=3)
-    assert np.array_equal(low, again[0]) and np.array_equal(high, again[1])
-    with pytest.raises(ValueError, match="no runs"):
-        bootstrap_mean_interval(np.zeros((0, 3)))
-
-
-def test_the_bootstrap_depends_on_its_seed_alone_and_leaves_numpy_global_state_alone():
-    scores = np.arange(20, dtype=float).reshape(5, 4)
-    np.random.seed(123)
-    before = np.random.get_state()[1].copy()
-    first = summarize(scores, seed=1)
-    assert np.array_equal(np.random.get_state()[1], before)
-    np.random.seed(999)  # another global state: the same interval
-    assert summarize(scores, seed=1) == first
 
 
 @pytest.mark.slow

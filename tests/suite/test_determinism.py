@@ -32,7 +32,8 @@ def test_different_seed_different_trajectory(task):
 
 def test_same_trajectory_in_a_second_process(task):
     code = textwrap.dedent(f"""
-        import sys; sys.path.insert(0, {str(__import__('pathlib').Path(__file__).parent)!r})
+        import sys; sys.path[:0] = {[str(p) for p in (__import__('pathlib').Path(__file__).parent,
+                                                          __import__('pathlib').Path(__file__).parents[1])]!r}
         from test_determinism import _digest
         print(_digest({task!r}))
     """)

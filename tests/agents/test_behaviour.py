@@ -8,12 +8,12 @@ import pytest
 import torch
 
 import suite
-from agents import abstraction as abstraction_module
-from agents.abstraction import (AbstractionConfig, abstraction_metrics, load_checkpoint, save_checkpoint,
+from agents.dsaa import abstraction as abstraction_module
+from agents.dsaa.abstraction import (AbstractionConfig, abstraction_metrics, load_checkpoint, save_checkpoint,
                                 train_abstraction)
-from agents.dsaa import DSAAConfig, DSAAGoalAgent
-from agents.explore import TransitionDataset, collect
-from agents.smdp import run_option
+from agents.dsaa.agent import DSAAConfig, DSAAGoalAgent
+from agents.common.explore import TransitionDataset, collect
+from agents.common.smdp import run_option
 
 SMALL = dict(n_updates=1500, batch_size=512)  # the paper's FourRooms model at a fraction of its budget
 
@@ -89,8 +89,8 @@ def test_pixel_input_learns_a_sensible_abstraction():
 
 
 def test_a_centred_cnn_subtracts_the_data_mean_image_and_keeps_it_in_its_checkpoint(tmp_path, capsys):
-    from agents.abstraction import AbstractionModel, main
-    from agents.networks import CNNEncoder
+    from agents.dsaa.abstraction import AbstractionModel, main
+    from agents.common.networks import CNNEncoder
 
     data = collect("fourrooms", "uniform", n_steps=200, seed=0, obs_type="pixels")
     config = AbstractionConfig.for_task("fourrooms", "pixels", n_updates=2, batch_size=16, centre_pixels=True)
@@ -124,7 +124,7 @@ def pretrained(uniform_data):
     """DSAA pretrained once for the module; solving changes an agent, so tests take copies (from_pretrained)."""
     config = DSAAConfig.for_task("fourrooms_grid")
     config = replace(config, abstraction=replace(config.abstraction, **SMALL))
-    agent = DSAAGoalAgent(uniform_data.obs_space, 4, config, seed=0)
+    agent = DSAAGoalAgent(uniform_data.obs_space, 4, seed=0, config=config)
     agent.pretrain(uniform_data)
     return agent
 
@@ -279,7 +279,7 @@ def test_abstraction_cli_on_an_arm(tmp_path):
 
 @pytest.mark.slow
 def test_reward_maximization_learns_to_reach_the_reward(pretrained):
-    from agents.dsaa import DSAARewardAgent
+    from agents.dsaa.agent import DSAARewardAgent
 
     agent = DSAARewardAgent.from_pretrained(pretrained)  # the agent that its own pretraining would build
     env = suite.make("fourrooms_grid")
@@ -301,7 +301,7 @@ def test_reward_maximization_learns_to_reach_the_reward(pretrained):
 
 
 def test_iterative_dsaa_explores_with_its_options():
-    from agents.dsaa import iterative_dsaa
+    from agents.dsaa.agent import iterative_dsaa
 
     config = DSAAConfig.for_task("arm2d_easy")
     config = replace(config, abstraction=replace(config.abstraction, n_updates=100),
@@ -327,34 +327,34 @@ def _tiny_arm_setup():
 
 
 def test_reward_agent_checkpoint_keeps_its_smdp_values_and_visit_counts(tmp_path):
-    from agents.dsaa import DSAARewardAgent
+    from agents.dsaa.agent import DSAARewardAgent
 
     data, n_actions, config = _tiny_arm_setup()
-    agent = DSAARewardAgent(data.obs_space, n_actions, config, seed=0)
+    agent = DSAARewardAgent(data.obs_space, n_actions, seed=0, config=config)
     agent.pretrain(data)
     agent.q[0, 1] = 2.5  # as if learned online
     agent.save(tmp_path)
-    restored = DSAARewardAgent(data.obs_space, n_actions, config, seed=0)
+    restored = DSAARewardAgent(data.obs_space, n_actions, seed=0, config=config)
     restored.load(tmp_path)
     np.testing.assert_array_equal(restored.q, agent.q)
     np.testing.assert_array_equal(restored.visits, agent.visits)  # the data's abstract states, counted
     assert restored.visits.sum() == len(data) and restored.options.config.rewarded
     (tmp_path / "smdp.json").unlink()  # a goal agent's checkpoint has none
     with pytest.raises(ValueError, match="has no reward agent's smdp.json"):
-        DSAARewardAgent(data.obs_space, n_actions, config, seed=0).load(tmp_path)
+        DSAARewardAgent(data.obs_space, n_actions, seed=0, config=config).load(tmp_path)
     agent.save(tmp_path)
     wider = replace(config, abstraction=replace(config.abstraction, n_states=config.abstraction.n_states + 1))
     with pytest.raises(ValueError, match="SMDP values of shape"):
-        DSAARewardAgent(data.obs_space, n_actions, wider, seed=0).load(tmp_path)
+        DSAARewardAgent(data.obs_space, n_actions, seed=0, config=wider).load(tmp_path)
 
 
 def test_an_agent_from_another_kinds_pretraining_is_the_agent_its_own_pretraining_builds(tmp_path):
-    from agents.dsaa import DSAA, DSAARewardAgent
+    from agents.dsaa.agent import DSAA, DSAARewardAgent
 
     data, n_actions, config = _tiny_arm_setup()
-    goal = DSAAGoalAgent(data.obs_space, n_actions, config, seed=3)
+    goal = DSAAGoalAgent(data.obs_space, n_actions, seed=3, config=config)
     goal.pretrain(data)
-    pretrained = DSAARewardAgent(data.obs_space, n_actions, config, seed=3)
+    pretrained = DSAARewardAgent(data.obs_space, n_actions, seed=3, config=config)
     pretrained.pretrain(data)
     copied = DSAARewardAgent.from_pretrained(goal)
     np.testing.assert_array_equal(copied.visits, pretrained.visits)
@@ -370,9 +370,9 @@ def test_an_agent_from_another_kinds_pretraining_is_the_agent_its_own_pretrainin
     assert not back.options.config.rewarded and back.graph.to_json() == copied.graph.to_json()
 
     with pytest.raises(ValueError, match="this DSAAGoalAgent was never pretrained"):
-        DSAA.from_pretrained(DSAAGoalAgent(data.obs_space, n_actions, config, seed=0))
+        DSAA.from_pretrained(DSAAGoalAgent(data.obs_space, n_actions, seed=0, config=config))
     goal.save(tmp_path)
-    loaded = DSAAGoalAgent(data.obs_space, n_actions, config, seed=0)
+    loaded = DSAAGoalAgent(data.obs_space, n_actions, seed=0, config=config)
     loaded.load(tmp_path)
     with pytest.raises(ValueError, match="has no dataset"):
         DSAARewardAgent.from_pretrained(loaded)
@@ -382,13 +382,13 @@ def test_an_agent_from_another_kinds_pretraining_is_the_agent_its_own_pretrainin
 def test_agent_checkpoint_round_trip(agent, tmp_path, grid_cells):
     _, obs, _ = grid_cells
     agent.save(tmp_path)
-    restored = DSAAGoalAgent(agent.obs_space, 4, agent.config, seed=0)
+    restored = DSAAGoalAgent(agent.obs_space, 4, seed=0, config=agent.config)
     restored.load(tmp_path)
     np.testing.assert_array_equal(restored.abstraction.assign(obs), agent.abstraction.assign(obs))
     states = torch.as_tensor(agent.abstraction.assign(obs))
     torch.testing.assert_close(restored.options.net(torch.as_tensor(obs), states),
                                agent.options.net(torch.as_tensor(obs), states))
     assert restored.graph.edges(self_loops=True) == agent.graph.edges(self_loops=True)
-    wrong = DSAAGoalAgent(agent.obs_space, 6, agent.config, seed=0)  # six actions: a different option head
+    wrong = DSAAGoalAgent(agent.obs_space, 6, seed=0, config=agent.config)  # six actions: a different option head
     with pytest.raises(ValueError, match="does not match this agent"):
         wrong.load(tmp_path)

@@ -2,7 +2,7 @@
 
 Input: the observation x and the one-hot of its abstract state s = phi(x); a shared trunk
 (64-128-256-512, LeakyReLU: the paper's appendix A.3.2) and one head of |A| Q-values per target
-abstract state s'. Trained off-policy by soft Q-learning (agents.soft_q) on replayed transitions:
+abstract state s'. Trained off-policy by soft Q-learning (agents.common.soft_q_learner) on replayed transitions:
 every transition trains every head at once (one forward and one backward for all options):
 
     reward_s'(x, a, x')   = success_reward * [phi(x') = s']   (+ the task reward when `rewarded`)
@@ -21,10 +21,10 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from agents.config_checks import check_ranges
-from agents.networks import CNNEncoder, Normalize, is_image_space, mlp, seeded
-from agents.replay import ReplayBuffer
-from agents.soft_q import SoftQConfig, sample_action, soft_value, td_target
+from agents.common.config_checks import check_ranges
+from agents.common.networks import CNNEncoder, Normalize, is_image_space, mlp, seeded
+from agents.common.replay import ReplayBuffer
+from agents.common.soft_q_learner import SoftQConfig, sample_action, soft_value, td_target
 
 
 @dataclass(frozen=True)

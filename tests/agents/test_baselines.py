@@ -11,15 +11,16 @@ from gymnasium import spaces
 
 import suite
 from agents.base import EpisodeRecord, run_episodes
-from agents.contrastive import Contrastive, ContrastiveConfig, contrastive_loss
-from agents.dsaa import DSAAConfig
-from agents.eigenoptions import Eigenoptions, graph_drawing_loss, laplacian_eigenvectors, state_graph, with_both_signs
-from agents.explore import collect
-from agents.option_agent import NeuralOptionAgent, OptionAgentConfig
+from agents.baselines.contrastive import Contrastive, ContrastiveConfig, contrastive_loss
+from agents.dsaa.agent import DSAAConfig
+from agents.baselines.eigenoptions import (Eigenoptions, graph_drawing_loss, laplacian_eigenvectors, state_graph,
+                                          with_both_signs)
+from agents.common.explore import collect
+from agents.baselines.option_methods import NeuralOptionAgent, OptionAgentConfig
 from agents.registry import METHODS, default_config, make_method
-from agents.soft_q import SoftQConfig, SoftQLearner
-from agents.successor_options import SuccessorOptions, successor_representation_td
-from agents.tabular import option_by_value_iteration, potential_reward, transition_model
+from agents.common.soft_q_learner import SoftQConfig, SoftQLearner
+from agents.baselines.successor_options import SuccessorOptions, successor_representation_td
+from agents.baselines.tabular import option_by_value_iteration, potential_reward, transition_model
 
 GOAL_TASK = {"start": (2, 2), "goal": (4, 4)}  # an easy goal: the same room, 4 steps away
 
@@ -308,7 +309,7 @@ def test_learned_options_on_the_point_mass_run_and_stop(name):
 
 
 def test_option_paths_follow_the_policy_until_termination():
-    from agents.tabular import option_paths
+    from agents.baselines.tabular import option_paths
 
     model = np.array([[0, 1], [0, 2], [1, 3], [2, 4], [3, 4]])
     potential = np.array([0.0, 1.0, 2.0, 3.0, 2.5])

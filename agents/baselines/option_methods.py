@@ -5,7 +5,7 @@ the graph Laplacian; successor-representation similarities to subgoals). Option 
 f_k(x') - f_k(x) and terminates where no action improves it. `PotentialOptionsMethod` builds the options
 and runs the agent; a subclass only says how to compute the potentials:
 
-- tabular (`fourrooms_grid`: at most `agents.tabular.MAX_TABULAR_STATES` distinct observations in the
+- tabular (`fourrooms_grid`: at most `agents.baselines.tabular.MAX_TABULAR_STATES` distinct observations in the
   data): potentials are arrays over the states seen in the data, options come from value iteration on
   the empirical model with a terminate action, and the agent is tabular Q-learning over primitives plus
   options with intra-option updates (Sutton, Precup and Singh 1999): every primitive step updates the
@@ -26,13 +26,12 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from agents.base import EpisodeRecord, Method, run_episodes
-from agents.config_checks import check_ranges
-from agents.dsaa import DSAAConfig
-from agents.feature_options import FeatureOptionConfig, FeatureOptions
-from agents.smdp import run_option
-from agents.soft_q import SoftQConfig, SoftQLearner
-from agents.tabular import StateIndex, TabularOption, fits_tabular, option_by_value_iteration, potential_reward, \
-    transition_model
+from agents.common.config_checks import check_ranges
+from agents.baselines.learned_options import FeatureOptionConfig, FeatureOptions
+from agents.common.smdp import run_option
+from agents.common.soft_q_learner import SoftQConfig, SoftQLearner, goal_learner_config
+from agents.baselines.tabular import StateIndex, TabularOption, fits_tabular, option_by_value_iteration, option_paths, \
+    potential_reward, transition_model
 
 REPRESENTATIONS = ("auto", "tabular", "neural")
 
@@ -45,9 +44,9 @@ class OptionAgentConfig:
     option_gamma: float = 0.99  # value iteration of the option policies (this project)
     max_option_steps: int = 100  # an option's step cap: the same as DSAA's options (authors' config)
     representation: str = "auto"  # auto: tabular when the data has few distinct observations
-    # the neural agent over primitives + options: DSAA's goal learner (agents.dsaa), so both learn alike,
+    # the neural agent over primitives + options: DSAA's goal learner (agents.dsaa.agent), so both learn alike,
     # with this agent's discount of 0.99 (the tabular agent's) in place of the goal learner's 0.95
-    learner: SoftQConfig = field(default_factory=lambda: replace(DSAAConfig().goal_learner, gamma=0.99))
+    learner: SoftQConfig = field(default_factory=lambda: replace(goal_learner_config(), gamma=0.99))
     feature_options: FeatureOptionConfig = field(default_factory=FeatureOptionConfig)
 
     def __post_init__(self):
@@ -208,6 +207,12 @@ class PotentialOptionsMethod(Method):
                                          self.config.feature_options, seed=self.seed + 1)
         losses = self.option_set.fit(dataset)
         return {"representation": "neural", "options": n_options, "option_loss": losses[-1]}
+
+    def tabular_walk(self, dataset):
+        """The empirical model and the options' paths, where the options are tables (after pretrain)."""
+        if not isinstance(self.option_set, TabularOptionSet):
+            return None
+        return self.model, option_paths(self.model, self.option_set.options, self.config.max_option_steps)
 
     def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int) -> list[EpisodeRecord]:
         if self.option_set is None:

@@ -1,0 +1,1 @@
+"""The methods DSAA is compared with, one module each, and the pieces the option baselines share."""

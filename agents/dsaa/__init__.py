@@ -1,0 +1,8 @@
+"""DSAA: the abstraction, its graph and options, and the agents that plan with them.
+
+    from agents.dsaa import DSAAConfig, DSAAGoalAgent, DSAARewardAgent, iterative_dsaa
+"""
+
+from agents.dsaa.agent import DSAA, DSAAConfig, DSAAGoalAgent, DSAARewardAgent, iterative_dsaa
+
+__all__ = ["DSAA", "DSAAConfig", "DSAAGoalAgent", "DSAARewardAgent", "iterative_dsaa"]
