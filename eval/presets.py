@@ -7,6 +7,7 @@ test of the pipeline, not a result: `eval.run` says so in its output and the lea
 
 from __future__ import annotations
 
+import functools
 from dataclasses import asdict, dataclass, replace
 
 import numpy as np
@@ -78,22 +79,29 @@ def scaled_config(name: str, task: str, scale: float):
 
 
 def goal_tasks(task: str, protocol: str, n_tasks: int) -> list[tuple[tuple[int, int], tuple[int, int]]]:
-    """(start, goal) cells, the same for every method and seed.
+    """(start, goal) cells, the same for every method and seed (computed once per arguments: the authors'
+    protocol walks 200k steps to draw its goals).
 
     paper: start (2, 2), goals drawn from the cells of a 200k-step reward-free walk (seed 0, as the
     authors: a goal is the cell of a uniformly drawn step of the walk, never the start).
     fair: start and goal drawn uniformly from all free cells (distinct), from a fixed generator.
     """
+    return list(_goal_tasks(task, protocol, n_tasks))
+
+
+@functools.lru_cache(maxsize=None)
+def _goal_tasks(task: str, protocol: str, n_tasks: int) -> tuple[tuple[tuple[int, int], tuple[int, int]], ...]:
+    """goal_tasks, as a tuple (cached, so immutable)."""
     env_layout = suite.make(task).unwrapped.layout
     rng = np.random.default_rng(20_231_214)  # fixed: every method and seed sees the same tasks
     if protocol == "paper":
         walk = collect("fourrooms_grid", "uniform", n_steps=200_000, seed=0).next_cells
         walk = walk[np.any(walk != (2, 2), axis=1)]
         picks = walk[rng.integers(len(walk), size=n_tasks)]
-        return [((2, 2), (int(r), int(c))) for r, c in picks]
+        return tuple(((2, 2), (int(r), int(c))) for r, c in picks)
     cells = env_layout.free_cells
     pairs = []
     for _ in range(n_tasks):
         start, goal = rng.choice(len(cells), size=2, replace=False)
-        pairs.append((cells[int(start)], cells[int(goal)]))
-    return pairs
+        pairs.append((tuple(cells[int(start)]), tuple(cells[int(goal)])))
+    return tuple(pairs)

@@ -249,7 +249,13 @@ EXTRA_PICTURES = {"arms_entropy_weight": ("arm10_n8_beta2_poses.png",
 SWEEP_COLUMNS = ("adjusted_rand_index", "room_purity", "balance", "dataset_balance", "edges")
 
 
-COLLAPSE_BALANCE = 0.2  # a run whose abstract states' balance over the cells (or poses) is below this collapsed
+COLLAPSE_BALANCE = 0.2  # a run whose abstract states' balance is below this collapsed to about one state
+
+
+def _balance(metrics: dict) -> float:
+    """The balance a collapse is judged on: over the maze's cells, or on the arms (no rooms, and the pose
+    picture is only a slice of joints 1 and 2) over the transitions the abstraction was trained on."""
+    return metrics["balance"] if "adjusted_rand_index" in metrics else metrics["dataset_balance"]
 
 
 def _sweep_table(name: str, groups: dict[str, tuple[int, ...]]) -> tuple[list[str], dict[str, dict]]:
@@ -264,7 +270,7 @@ def _sweep_table(name: str, groups: dict[str, tuple[int, ...]]) -> tuple[list[st
                 continue
             metrics = [runs[(config, s)] for s in seeds]
             row = rows[config] = {**summarize(config, metrics),
-                                  "collapsed": sum(m["balance"] < COLLAPSE_BALANCE for m in metrics)}
+                                  "collapsed": sum(_balance(m) < COLLAPSE_BALANCE for m in metrics)}
             cells = [f"{round(row[field + '_mean'], 2) + 0.0:.2f} ± {row[field + '_std']:.2f}"
                      if field + "_mean" in row else "-" for field in SWEEP_COLUMNS]
             recovered = f"{row['rooms_recovered']}/{row['n_seeds']}" if "rooms_recovered" in row else "-"
@@ -307,10 +313,10 @@ def figure5_section() -> Section:
              "DSAA's MLP abstraction of four datasets: (a) uniform random walk, N=4; (b) an expert to one room, N=8; "
              "(c) options' data, N=16; (d) uniform data with a noise bit, N=16. The adjusted Rand index against "
              "the rooms (doors left out); a run recovers the rooms at ARI 1; room purity is 1 for any refinement "
-             f"of the rooms; a run whose balance (of the abstract states over the cells) is below {COLLAPSE_BALANCE} "
-             "has collapsed to about one abstract state. With the authors' beta 10, then with beta 2. Whether an "
-             "uncollapsed (b) or (c) groups the expert's goal room or the options' first room, as the paper's "
-             "picture does, the montage shows.", ""]
+             "of the rooms; a run whose balance (of the abstract states over the cells; on the arms, over the "
+             f"training data) is below {COLLAPSE_BALANCE} has collapsed to about one abstract state. With the "
+             "authors' beta 10, then with beta 2. Whether an uncollapsed (b) or (c) groups the expert's goal room "
+             "or the options' first room, as the paper's picture does, the montage shows.", ""]
     summary = []
     all_rows = _sweep_block("figure5", lines, "figure5_beta2", "Figure 5 with beta 2")
     for group in ("figure5", "figure5_beta2"):
@@ -350,8 +356,8 @@ def ablations_section() -> Section:
         elif group == "arms_entropy_weight":
             collapsed = [c for c in rows if _collapsed(rows, c)]
             here = "data balance " + ", ".join(f"{c} {rows[c]['dataset_balance_mean']:.2f}" for c in rows)
-            summary.append(("ablations (arms)", "the arms' abstractions with the paper's beta 25", here,
-                            "collapse: " + (", ".join(collapsed) or "none")))
+            summary.append(("ablations (arms)", "(appendix) the arms' N=8 abstractions, with the paper's beta 25",
+                            here, "most seeds collapse in " + (", ".join(collapsed) or "none")))
     lines += [f"Seeds {_span(experiment.groups['ablations'])}. The paper's claim that softmax and the D-VAE fail "
               "does not hold on this grid, whose rooms are compact in (row, col); the marginal entropy's advantage "
               "over the per-sample one does.", "", _provenance("ablations"), ""]
@@ -553,7 +559,7 @@ def _collapsed_runs(configs: dict[str, tuple[str, ...]]) -> tuple[int, int]:
         for (config, _), metrics in runs.items():
             if config in names:
                 total += 1
-                collapsed += metrics["balance"] < COLLAPSE_BALANCE
+                collapsed += _balance(metrics) < COLLAPSE_BALANCE
     return collapsed, total
 
 

@@ -104,3 +104,20 @@ def test_an_archive_pools_with_a_store_under_its_arm_names(tmp_path, capsys):
             leaderboard.main([*argv, "--out", str(tmp_path / "bad")])
         assert message in capsys.readouterr().err
     assert not (tmp_path / "bad").exists()
+
+
+def test_a_pool_of_some_seeds_refuses_a_seed_that_a_method_lacks(tmp_path, capsys):
+    """`--seeds` scores every method on the same seeds: an ablation run on fewer seeds is compared on those."""
+    _store(tmp_path / "full", [("dsaa", s, [0.0, float(s)], ()) for s in range(3)])
+    _store(tmp_path / "walk", [("dsaa", s, [0.0, 1.0], ("dsaa.walk.epsilon=1",)) for s in range(2)])
+    walk = archive.write(tmp_path / "walk.jsonl.gz", "ablation", [archive.run_record(r, "dsaa_walk_only")
+                                                                   for r in ResultsStore(tmp_path / "walk").runs()])
+    with pytest.raises(SystemExit):
+        leaderboard.main(["--runs", str(tmp_path / "full"), "--archives", str(walk), "--seeds", "0", "1", "2",
+                          "--out", str(tmp_path / "pool")])
+    assert "dsaa_walk_only of arm2d_hard has no run of seed 2 in the pool (it has seeds 0, 1)" in \
+        capsys.readouterr().err
+    assert leaderboard.main(["--runs", str(tmp_path / "full"), "--archives", str(walk), "--seeds", "0", "1",
+                             "--out", str(tmp_path / "pool")]) == 0
+    assert sorted({(r["method"], r["seed"]) for r in pooled_runs([tmp_path / "full"], [walk], seeds=[0, 1])}) == [
+        ("dsaa", 0), ("dsaa", 1), ("dsaa_walk_only", 0), ("dsaa_walk_only", 1)]
