@@ -16,6 +16,7 @@ the main runs): its runs are that experiment's, matched by config hash.
 Abstraction experiments run `eval.abstraction_sweep` groups and archive every run's metrics; Figure 1 is
 an exact computation (`eval.sr_distance`) whose numbers are archived as a table. The legacy archive
 holds the arm runs made before iterative DSAA's seeding was fixed; `git checkout e335eaa` repeats them.
+`authors_figure7e` is the authors' own saved data of their Figure 7e, for comparison.
 """
 
 from __future__ import annotations
@@ -77,6 +78,13 @@ class LegacyArchive(Experiment):
     kind = "legacy"
 
 
+@dataclass(frozen=True)
+class ReferenceData(Experiment):
+    """Another project's published data, converted into an archive once (never run here)."""
+    source: str
+    kind = "reference data"
+
+
 FIVE = tuple(range(5))
 GOAL_METHODS = {m: Arm(m) for m in ("random", "eigenoptions", "successor_options", "contrastive", "dsaa")}
 ARM_METHODS = {m: Arm(m) for m in ("random", "soft_q", "dsaa")}
@@ -120,6 +128,8 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
                            "arm10": (0,)},
                           probes=(("--task", "fourrooms_grid", "--seeds", "5"),
                                   ("--task", "fourrooms", "--steps", "50000", "--seeds", "5"))),
+    ReferenceData("authors_figure7e", "Figure 7e: DSAA converges on every seed of both Arm2D tasks, soft Q more "
+                  "slowly", "amnonattali/dsaa saved_data/*.pickle"),
     LegacyArchive("legacy_offset_seeding", "The arm runs made before iterative DSAA's seeding fix (2026-12-17), "
                   "and the checks of them", "e335eaa"),
 )}
@@ -189,6 +199,8 @@ def run(name: str, seeds=None, workers: int = 1, backend: str = "local", out: Pa
     if isinstance(experiment, LegacyArchive):
         raise ValueError(f"{name} is a legacy archive: today's code makes other runs; `git checkout "
                          f"{experiment.commit}` and its docs/reproduce.sh repeat them")
+    if isinstance(experiment, ReferenceData):
+        raise ValueError(f"{name} is reference data from {experiment.source}, not a run of this project")
     if isinstance(experiment, ExactExperiment):
         return _run_exact(experiment, Path(out))
     if isinstance(experiment, AbstractionExperiment):
@@ -268,7 +280,7 @@ def collect(name: str, out: Path = RUNS) -> list[dict]:
         if not path.exists():
             raise ValueError(f"{path} is missing: run `python -m eval.experiments run {name}` first")
         return [{"kind": "table", "name": "sr_distance", "rows": json.loads(path.read_text())}]
-    raise ValueError(f"{name} is a legacy archive: nothing under {folder} is added to it")
+    raise ValueError(f"{name} is a {experiment.kind}: nothing under {folder} is added to it")
 
 
 def _collect_runs(experiment: RunExperiment, folder: Path) -> list[dict]:
@@ -370,6 +382,8 @@ def describe(experiment) -> str:
             what += f", {len(experiment.probes)} pixel probes"
     elif isinstance(experiment, LegacyArchive):
         what = f"not rerun; `git checkout {experiment.commit}` repeats it"
+    elif isinstance(experiment, ReferenceData):
+        what = f"from {experiment.source}"
     else:
         what = "exact computation"
     return f"{experiment.name:24} {experiment.kind:18} {what}"

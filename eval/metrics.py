@@ -13,6 +13,11 @@
 - Machado's exact diffusion time (`exact_diffusion_time`): the expected number of steps between two
   states under a random walk that picks uniformly among the primitive actions and the options
   available, averaged over all ordered pairs of distinct states; solved in closed form.
+- The authors' Arm2D protocol (Figure 7e): a run stops once its last `window` episodes succeed more
+  often than `threshold` (`episodes_to_threshold`, censored at the cap like the diffusion time), and the
+  figure's curve is the success rate over seeds per episode index with a stopped seed counted as a
+  success from then on (`success_curves`, which also gives the unpadded rate over the seeds still
+  running).
 """
 
 from __future__ import annotations
@@ -35,6 +40,44 @@ def diffusion_time(successes, cap: int) -> tuple[int, bool]:
         if success:
             return index, True
     return cap + 1, False
+
+
+def episodes_to_threshold(successes, window: int = 10, threshold: float = 0.7) -> tuple[int, bool]:
+    """(episodes run when the stopping rule first held, reached?): the rule of the authors' Arm2D loops,
+    more than `window` episodes and a success rate over the last `window` strictly above `threshold`
+    (DSAA 0.7, their soft Q 0.75). A run that never met it is censored: (its episodes + 1, False)."""
+    if window < 1 or not 0 <= threshold < 1:
+        raise ValueError(f"window must be a positive integer and threshold in [0, 1), got {window!r} and "
+                         f"{threshold!r}")
+    successes = [bool(s) for s in successes]
+    for count in range(window + 1, len(successes) + 1):
+        if np.mean(successes[count - window:count]) > threshold:
+            return count, True
+    return len(successes) + 1, False
+
+
+def success_curves(runs, length: int, stopped=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(padded, unpadded, running) per episode index 1..length over runs of per-episode successes.
+
+    padded: the success rate over all runs, a run that `stopped` (default: every run, as the authors'
+    runs each ended at their stopping rule or their cap) counted as a success after its last episode, a
+    run that did not counted as a failure there; unpadded: the rate over the runs still running at that
+    index (NaN where none is); running: how many runs are.
+    """
+    if length < 1 or not runs:
+        raise ValueError(f"success_curves needs runs and a positive length, got {len(runs)} runs, {length!r}")
+    stopped = [True] * len(runs) if stopped is None else list(stopped)
+    padded = np.zeros((len(runs), length))
+    alive = np.zeros((len(runs), length), dtype=bool)
+    for row, (episodes, done) in enumerate(zip(runs, stopped)):
+        episodes = np.asarray(episodes[:length], dtype=float)
+        padded[row, :len(episodes)] = episodes
+        padded[row, len(episodes):] = 1.0 if done else 0.0
+        alive[row, :len(episodes)] = True
+    running = alive.sum(axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        unpadded = np.where(running > 0, (padded * alive).sum(axis=0) / np.maximum(running, 1), np.nan)
+    return padded.mean(axis=0), unpadded, running
 
 
 @dataclass(frozen=True)

@@ -165,7 +165,7 @@ def _leaderboard_table(rows: list[dict], improvements: list[dict], metric: str, 
 
 @functools.lru_cache(maxsize=None)
 def table1_section() -> Section:
-    lines = ["## 1. Table 1: diffusion time on FourRooms", "",
+    lines = ["## Table 1: diffusion time on FourRooms", "",
              "Diffusion time: the 1-based index of the first of at most 100 online episodes (200 steps each) that "
              "reaches the goal, while the method learns from the sparse goal reward; lower is better, a goal never "
              "reached scores 101 and counts as unsolved. Every method gets the same 200k-step reward-free walk. "
@@ -220,7 +220,7 @@ def table1_section() -> Section:
 
 def figure1_section() -> Section:
     rows = table("figure1", "sr_distance")
-    lines = ["## 2. Figure 1: the successor representation as a distance", "", _command("figure1"), "",
+    lines = ["## Figure 1: the successor representation as a distance", "", _command("figure1"), "",
              f"Exact SRs on the two-room grid (gamma {rows['gamma']}), from three reference cells, without and with "
              "the wall-hugging option. Other room / own room: the mean SR distance to the cells of the other room "
              "over that to the cells of the reference's own room.", "",
@@ -309,7 +309,7 @@ def _collapsed(rows: dict, config: str) -> bool:
 
 def figure5_section() -> Section:
     experiment = experiments.get("figure5")
-    lines = ["## 3. Figure 5: the effect of the exploration data", "", _command("figure5"), "",
+    lines = ["## Figure 5: the effect of the exploration data", "", _command("figure5"), "",
              "DSAA's MLP abstraction of four datasets: (a) uniform random walk, N=4; (b) an expert to one room, N=8; "
              "(c) options' data, N=16; (d) uniform data with a noise bit, N=16. The adjusted Rand index against "
              "the rooms (doors left out); a run recovers the rooms at ARI 1; room purity is 1 for any refinement "
@@ -339,7 +339,7 @@ def figure5_section() -> Section:
 
 def ablations_section() -> Section:
     experiment = experiments.get("ablations")
-    lines = ["## 4. Appendix ablations", "", _command("ablations"), "",
+    lines = ["## Appendix ablations", "", _command("ablations"), "",
              "On uniform data: N = 4, 8, 16; the softmax relaxation instead of Gumbel; a reconstruction decoder "
              "(the D-VAE); the per-sample entropy instead of the marginal one; then N = 4, 8, 16 with beta 2; then "
              "the arms' N=8 abstraction of uniform data with the paper's beta 25 and with 2.", ""]
@@ -402,7 +402,7 @@ def _returns_figure(runs: list[dict], name: str) -> str:
 
 
 def arms_section() -> Section:
-    lines = ["## 5. Arm2D and Arm10: DSAA against soft Q-learning", "",
+    lines = ["## Arm2D and Arm10: DSAA against soft Q-learning", "",
              "The paper's budgets: 10 seeds; DSAA explores for 10 iterations of 100k reward-free steps (its options "
              "drive iterations 2 to 10), then every method has 20 online episodes of 5000 steps with the reward, 1 "
              "per step with the ball below the line (`arm2d_easy` y < 11, `arm2d_hard` y < 9, the paper's text). "
@@ -446,7 +446,7 @@ def _options(runs: list[dict]) -> tuple[int, int]:
 
 
 def smdp_section() -> Section:
-    lines = ["## 6. Ablation: DSAA's SMDP choice against its lazy walk alone", "",
+    lines = ["## Ablation: DSAA's SMDP choice against its lazy walk alone", "",
              "Online, DSAA picks the abstract action greedily from its SMDP values, or with probability epsilon "
              "from its lazy walk (stay, the least visited or a random neighbour). With epsilon 1 (`dsaa_walk_only`) "
              "every choice is the walk's. Run on the seeds where the main runs reached the reward: on the others "
@@ -485,7 +485,7 @@ PROBE_COLUMNS = (("init_feature_similarity", "fresh CNN: cell similarity"), ("pr
 
 def scalability_section() -> Section:
     experiment = experiments.get("scalability")
-    lines = ["## 7. Scalability (appendix A.5): pixels and the 10-joint arm", "", _command("scalability"), "",
+    lines = ["## Scalability (appendix A.5): pixels and the 10-joint arm", "", _command("scalability"), "",
              "DSAA's CNN encoder on pixels: the 19x19 grid images at a reduced budget (2k updates of 256) and the "
              "paper's (5k of 1024), with beta 2 and the paper's 10; the point mass's and Arm2D's 64x64 renders at "
              "the reduced budget (50k steps) and the paper's; the same reduced runs with the data's mean image "
@@ -517,9 +517,95 @@ def scalability_section() -> Section:
     return Section(lines, summary)
 
 
+AUTHORS_THRESHOLDS = {"dsaa": 0.7, "soft_q_authors": 0.75}  # their DSAA's success_threshold; baseline.py's 0.75
+AUTHORS_CAP = 999  # their soft Q ran at most 1,000 epochs and skipped the first
+
+
+def authors_runs() -> dict[tuple[str, str], list[list[bool]]]:
+    """(method, task) -> each seed's per-episode successes, as the authors' loops saw them, less the first
+    entry of DSAA's lists, which is no episode (the archive's note says why)."""
+    _, records = _records("authors_figure7e")
+    runs = {}
+    for record in records:
+        method, task = record["name"].split("/")
+        runs[(method, task)] = [row[1:] if method == "dsaa" else row for row in record["rows"]]
+    return runs
+
+
+def _authors_figure(runs, path: Path) -> None:
+    from agents.common.plots import headless_pyplot
+    from eval.metrics import success_curves
+
+    plt = headless_pyplot()
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.4), sharey=True)
+    length = 1000
+    for ax, task in zip(axes, ("easy", "hard")):
+        for (method, style) in (("dsaa", "tab:blue"), ("soft_q_authors", "tab:orange")):
+            seeds = runs[(method, task)]
+            stopped = [len(s) < AUTHORS_CAP for s in seeds]
+            padded, unpadded, running = success_curves(seeds, length, stopped)
+            x = np.arange(1, length + 1)
+            name = "DSAA" if method == "dsaa" else "soft Q"
+            ax.plot(x, padded, color=style, label=f"{name}, padded (a stopped seed counts 1)")
+            shown = np.where(running >= 3, unpadded, np.nan)  # fewer seeds than 3 still running: too few to rate
+            ax.plot(x, shown, color=style, ls=":", lw=0.8, alpha=0.7, label=f"{name}, the 3+ seeds still running")
+        ax.set_xscale("log")
+        ax.set_title(f"{task} (their line y < {13 if task == 'easy' else 11})", fontsize=9)
+        ax.set_xlabel("episode")
+    axes[0].set_ylabel("success rate over 9 seeds")
+    axes[1].legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def figure7e_section() -> Section:
+    from eval.metrics import episodes_to_threshold
+
+    runs = authors_runs()
+    lines = ["## Figure 7e as the authors ran it: their saved runs", "",
+             "The authors' code ran Arm2D otherwise than this project's protocol (the Arm2D section above): their "
+             "lines are y < 13 (easy) and 11 (hard), an episode succeeds when it earns any reward, DSAA learns from "
+             "the reward in every iteration, their soft Q makes one update per 5000-step episode, and each run stops "
+             "once its last 10 episodes succeed more often than a threshold (DSAA 0.7, soft Q 0.75; soft Q at "
+             f"most {AUTHORS_CAP} episodes). Their saved successes (seeds 1-9, "
+             "[`docs/archives/authors_figure7e.jsonl.gz`](archives/authors_figure7e.jsonl.gz)) give the episodes "
+             "each run took to its threshold; `eval.metrics.episodes_to_threshold` finds every run's stop at the "
+             "length the authors saved, which checks the rule. This project's runs under that protocol are "
+             "not made yet.", "",
+             "| method | task | seeds stopped at the threshold | episodes to the threshold, per seed | median |",
+             "|---|---|---|---|---|"]
+    medians = {}
+    for method in ("dsaa", "soft_q_authors"):
+        for task in ("easy", "hard"):
+            seeds = runs[(method, task)]
+            threshold = AUTHORS_THRESHOLDS[method]
+            stops = [episodes_to_threshold(s, 10, threshold) for s in seeds]
+            reached = [count for count, ok in stops if ok]
+            cells = ", ".join(str(count) if ok else f">{len(s)}" for (count, ok), s in zip(stops, seeds))
+            medians[(method, task)] = float(np.median([count for count, _ in stops]))
+            name = "DSAA" if method == "dsaa" else "soft Q (theirs)"
+            lines.append(f"| {name} | {task} | {len(reached)} of {len(seeds)} | {cells} | "
+                         f"{medians[(method, task)]:.0f} |")
+    path = FIGURES / "authors_figure7e.png"
+    _authors_figure(runs, path)
+    faster = all(medians[("dsaa", t)] < medians[("soft_q_authors", t)] for t in ("easy", "hard"))
+    lines += ["", "![the authors' Figure 7e data, padded and unpadded](img/results/authors_figure7e.png)", "",
+              "The padded curve is the figure's: per episode index, the success rate over the 9 seeds, a seed that "
+              "stopped at its threshold counted as a success from then on (a seed at the cap as a failure). The "
+              "dotted curve is the rate over the seeds still running, which the padding hides. Verdict on their "
+              "own data: DSAA " + ("needs fewer" if faster else "does not need fewer") + " episodes than their "
+              "soft Q on both tasks (medians above), with 9 seeds and no interval in the paper.", ""]
+    summary = [("authors_figure7e", experiments.get("authors_figure7e").claim,
+                "their saved runs: median episodes to the threshold " + ", ".join(
+                    f"{'DSAA' if m == 'dsaa' else 'soft Q'} {t} {v:.0f}" for (m, t), v in medians.items()),
+                "their data supports it" if faster else "their data does not support it")]
+    return Section(lines, summary)
+
+
 def legacy_section() -> Section:
     """The fixed seeding against the runs made before it, per task and DSAA setting."""
-    lines = ["## 8. The runs made before the seeding fix", "",
+    lines = ["## The runs made before the seeding fix", "",
              "Until 2026-12-17 iterative DSAA seeded iteration k of seed s with s + k, so neighbouring seeds shared "
              "random streams ([history](history.md)). Those runs are archived in "
              "[`docs/archives/legacy_offset_seeding.jsonl.gz`](archives/legacy_offset_seeding.jsonl.gz); "
@@ -568,7 +654,7 @@ def discussion_section() -> Section:
     arm_runs = [r for name in ("arm2d_easy", "arm2d_hard", "arm10_easy") for r in experiment_runs(name)]
     kept = _kept(arm_runs)
     fair = experiment_runs("table1_grid_fair")
-    lines = ["## 9. Discussion", "",
+    lines = ["## Discussion", "",
              f"**The main finding.** With more than 4 abstract states and the paper's entropy weights (beta 10 on "
              f"FourRooms, 25 on the arms), the abstraction collapses on {paper[0]} of {paper[1]} runs (Figure 5 "
              f"(b)-(d), the ablations' N = 8 and 16, the arms' N = 8); with beta 2 on {small[0]} of {small[1]}. "
@@ -580,8 +666,8 @@ def discussion_section() -> Section:
                  f"{ARM_NAMES[m]} {len(seeds_rewarded(g))} of {len(g)}" for m, g in by_method(arm_runs).items()) +
              f". Of those {len(arm_runs)} runs, {kept} kept the reward over their last 5 episodes: a found reward "
              "is not kept, and the SMDP values, which should route the agent back to it, make no measurable "
-             "difference (section 6). Random actions, which the paper does not run, are the floor every method "
-             "must clear.", "",
+             "difference (the SMDP-choice section). Random actions, which the paper does not run, are the floor "
+             "every method must clear.", "",
              f"**The fair protocol.** The authors' Table 1 has one start, one pretraining seed and no interval; "
              f"with 30 start-goal pairs from all cells and 5 seeds, P(DSAA better than contrastive) is "
              f"{p_better(fair, 'dsaa', 'contrastive'):.2f} on the grid, and on the point mass contrastive is ahead. "
@@ -596,7 +682,7 @@ def discussion_section() -> Section:
 
 def sections() -> list[Section]:
     return [table1_section(), figure1_section(), figure5_section(), ablations_section(), arms_section(),
-            smdp_section(), scalability_section(), legacy_section(), discussion_section()]
+            figure7e_section(), smdp_section(), scalability_section(), legacy_section(), discussion_section()]
 
 
 def render_report(parts: list[Section]) -> str:
@@ -613,6 +699,8 @@ def render_report(parts: list[Section]) -> str:
     for part in parts:
         head += [f"| `{name}` | {claim} | {here} | {verdict} |" for name, claim, here, verdict in part.summary]
     body = [line for part in parts for line in part.lines]
+    headings = iter(range(1, len(body) + 1))  # the sections are numbered in the order they are rendered
+    body = [f"## {next(headings)}. {line[3:]}" if line.startswith("## ") else line for line in body]
     return "\n".join(head + [""] + body).rstrip() + "\n"
 
 
@@ -666,7 +754,7 @@ def rendered(figures: Path) -> dict[Path, bytes]:
         report = render_report(sections())
         readme = render_readme(README.read_text())
         out = {REPORT: report.encode(), README: readme.encode()}
-        for path in sorted(FIGURES.glob("*_returns.png")):
+        for path in sorted([*FIGURES.glob("*_returns.png"), FIGURES / "authors_figure7e.png"]):
             out[saved / path.name] = path.read_bytes()
         return out
     finally:

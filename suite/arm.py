@@ -11,8 +11,9 @@ from suite._base import MujocoTaskEnv, check_choice, check_options
 
 DIFFICULTIES = ("easy", "hard")
 # Success when the ball's centre is below this height. source: paper, appendix
-# A.3 (easy y < 11, hard y < 9); the authors' config files say 13 and 11.
+# A.3 (easy y < 11, hard y < 9); the authors' config files say 13 and 11 (`line=`).
 TASK_LINES = {"easy": 11.0, "hard": 9.0}
+AUTHORS_CODE_LINES = {"easy": 13.0, "hard": 11.0}  # experiments/{easy,hard}_task/config.json, ball_goal_height
 MOVE_OUTCOMES = ("ok", "joint_limit", "self_contact")  # the values of info["move"]
 _OBS_ANGLE_MARGIN = 1.0  # degrees: MuJoCo joint limits are soft, a servo may overshoot a limit by a hair
 _OBS_BALL_BOUND = 40.0  # the ball moves only when pushed, so it stays within reach (30) + radius (2)
@@ -27,6 +28,7 @@ class _ArmEnv(MujocoTaskEnv):
     def __init__(
         self,
         difficulty: str = "easy",
+        line: float | None = None,
         obs_type: str = "proprio",
         max_episode_steps: int = 5000,
         terminate_on_success: bool = True,
@@ -36,7 +38,11 @@ class _ArmEnv(MujocoTaskEnv):
         render_mode: str | None = None,
     ):
         self.difficulty = check_choice("difficulty", difficulty, DIFFICULTIES)
-        self.task_line = TASK_LINES[difficulty]
+        if line is not None and not (isinstance(line, (int, float)) and not isinstance(line, bool)
+                                     and np.isfinite(line)):
+            raise ValueError(f"line must be a finite number (the height the ball must go below) or None, got "
+                             f"{line!r}")
+        self.task_line = TASK_LINES[difficulty] if line is None else float(line)
         model = mujoco.MjModel.from_xml_path(str(mjcf_path(self.MJCF)))
         self.n_joints = model.nu
         self.action_space = spaces.Discrete(2 * self.n_joints)
@@ -196,6 +202,7 @@ _ARM_DOC = """
     | Parameter | Type | Default | Description |
     |-----------|------|---------|-------------|
     | `difficulty` | str | `"easy"` | `"easy"` (y < 11) or `"hard"` (y < 9); fixed by the task name in `suite.make` |
+    | `line` | float or None | `None` | the height the ball goes below; None: the difficulty's (authors' code: 13, 11) |
     | `obs_type` | str | `"proprio"` | `"proprio"`, `"pixels"` or `"both"` |
     | `max_episode_steps` | int | `5000` | time limit (Arm2D: the paper's 5000) |
     | `terminate_on_success` | bool | `True` | end the episode on success |

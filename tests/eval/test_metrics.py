@@ -95,3 +95,28 @@ def test_the_bootstrap_depends_on_its_seed_alone_and_leaves_numpy_global_state_a
     assert np.array_equal(np.random.get_state()[1], before)
     np.random.seed(999)  # another global state: the same interval
     assert summarize(scores, seed=1) == first
+
+
+def test_episodes_to_threshold_is_the_authors_stopping_rule_and_censors_a_run_that_never_meets_it():
+    from eval.metrics import episodes_to_threshold
+
+    run = [False] * 10 + [True] * 8  # 8 of the last 10 first at episode 18: 0.8 > 0.7
+    assert episodes_to_threshold(run) == (18, True)
+    assert episodes_to_threshold(run, threshold=0.75) == (18, True)
+    assert episodes_to_threshold(run[:-1]) == (18, False)  # 7 of 10 is not above 0.7: censored at 17 + 1
+    assert episodes_to_threshold([True] * 10) == (11, False)  # the rule needs more than `window` episodes
+    assert episodes_to_threshold([True] * 11) == (11, True)
+    for window, threshold in ((0, 0.7), (10, 1.0), (10, -0.1)):
+        with pytest.raises(ValueError, match="window must be a positive integer"):
+            episodes_to_threshold(run, window, threshold)
+
+
+def test_success_curves_pad_a_stopped_run_with_successes_and_say_how_many_run():
+    from eval.metrics import success_curves
+
+    padded, unpadded, running = success_curves([[False, True], [False, False, False, True]], 5, stopped=[True, False])
+    np.testing.assert_allclose(padded, [0.0, 0.5, 0.5, 1.0, 0.5])  # run 1 counts 1 after it stopped; run 2 0 after
+    np.testing.assert_allclose(unpadded[:4], [0.0, 0.5, 0.0, 1.0])
+    assert np.isnan(unpadded[4]) and list(running) == [2, 2, 1, 1, 0]
+    with pytest.raises(ValueError, match="needs runs and a positive length"):
+        success_curves([], 5)

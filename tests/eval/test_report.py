@@ -51,3 +51,20 @@ def test_every_file_a_document_links_is_committed(doc):
     targets = [t for t in re.findall(r"\]\(([^)#\s]+)", path.read_text()) if not t.startswith(("http:", "https:"))]
     assert targets
     assert [t for t in targets if not (path.parent / t).exists()] == []
+
+
+def test_the_stopping_rule_finds_every_saved_run_of_the_authors_at_its_saved_length():
+    """The authors' loops stopped at their rule (or at soft Q's cap of 999 episodes): applied to the lists
+    they saved, as their code saw them, the rule first holds at each list's own length."""
+    from eval.metrics import episodes_to_threshold
+
+    _, records = report._records("authors_figure7e")
+    assert len(records) == 4
+    for record in records:
+        method = record["name"].split("/")[0]
+        for successes in record["rows"]:
+            count, reached = episodes_to_threshold(successes, 10, report.AUTHORS_THRESHOLDS[method])
+            assert (count, reached) == ((len(successes), True) if len(successes) < report.AUTHORS_CAP else
+                                        (len(successes) + 1, False)), record["name"]
+            if method == "dsaa":
+                assert successes[0] is False  # their first entry, appended before any episode ran

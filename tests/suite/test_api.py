@@ -263,6 +263,23 @@ def test_documented_success_lines():
     assert suite.make("arm2d_easy").task_line == 11.0 and suite.make("arm2d_hard").task_line == 9.0
 
 
+def test_the_line_is_an_argument_and_decides_success():
+    """`line=13` is the authors' easy line: the ball at its start (y = 13) is not below it, and a ball pushed
+    to y = 12 is below 13 but not below the paper's 11."""
+    from suite.arm import AUTHORS_CODE_LINES
+
+    authors, paper = suite.make("arm2d_easy", line=AUTHORS_CODE_LINES["easy"]), suite.make("arm2d_easy")
+    assert authors.task_line == 13.0 and gymnasium.make("dsaa/Arm2D-Easy-v0", line=12.5).unwrapped.task_line == 12.5
+    for env in (authors, paper):
+        env.reset(seed=0)
+        assert not env._is_success()
+        env.data.qpos[env._ball_qadr + 1] = -1.0  # the ball's y is 13 + qpos: 12
+    assert authors._is_success() and not paper._is_success()
+    for bad in ("13", float("nan"), True):
+        with pytest.raises(ValueError, match="line must be a finite number"):
+            suite.make("arm2d_hard", line=bad)
+
+
 @pytest.mark.parametrize("task_name", MUJOCO_TASKS)
 def test_every_mjcf_element_is_named(task_name):
     import mujoco
