@@ -12,3 +12,7 @@ building blocks they share.
   Q-learning), `replay`, `smdp` (running an option), `explore` (the reward-free datasets), `plots`,
   `config_checks`.
 """
+
+# MuJoCo fixes its GL backend when it is first imported, and `suite` chooses one (suite._gl) when it is
+# imported first: agents import mujoco through the suite, so `import agents` before `suite` renders too.
+import suite  # noqa: E402,F401

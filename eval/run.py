@@ -144,6 +144,10 @@ def main(argv=None) -> int:
     def on_result(spec, record):
         store.put(keys[id(spec)], record)
         finished.append(spec)
+        failed = record["provenance"].get("artifacts", {}).get("error")
+        if failed:
+            tqdm.write(f"warning: {spec['method']} seed {spec['seed']} is stored, but its video or picture failed: "
+                       f"{failed}", file=sys.stderr)
         bar.update()
         done = f"{spec['method']} seed {spec['seed']} ({record['wall_seconds']:.0f} s)"
         bar.set_postfix_str(done)

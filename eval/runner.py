@@ -187,7 +187,12 @@ def _execute(spec: dict, progress) -> dict:
         metrics = {"return": returns, "final_return": returns[-1], "steps_to_first_success": first}
         if progress:
             progress()
-    artifacts = _artifacts(spec, method, last_env) if spec["video"] else {}
+    artifacts = {}
+    if spec["video"]:
+        try:
+            artifacts = _artifacts(spec, method, last_env)
+        except Exception as error:  # a failed video or picture never loses the finished run: it says why
+            artifacts = {"error": f"{type(error).__name__}: {error}"}
     return {"metrics": metrics, "episodes": episodes, "config": spec["config"],
             "provenance": {**provenance(task), "artifacts": artifacts, "overrides": spec.get("overrides", []),
                            "pretrain": {k: v for k, v in summary.items() if _jsonable(v)}},

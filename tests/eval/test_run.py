@@ -202,6 +202,25 @@ def test_first_seed_runs_the_seeds_from_k_and_the_pool_of_both_stores_equals_one
         assert (tmp_path / "pool" / name).read_text() == (tmp_path / "whole" / name).read_text()
 
 
+def test_a_failed_video_never_loses_the_finished_run(tmp_path, tiny_budget, monkeypatch, capsys):
+    """Rendering that fails (no GL, say) while the last episode is filmed: the run is stored all the same,
+    its record says what failed, and eval.run warns."""
+    from suite.arm import _ArmEnv
+
+    def broken(self):
+        raise RuntimeError("no GL context here")
+
+    monkeypatch.setattr(_ArmEnv, "render", broken)
+    out = tmp_path / "runs"
+    assert eval_run.main(["--task", "arm2d_hard", "--methods", "random", "--seeds", "1", "--workers", "1",
+                          "--out", str(out)]) == 0
+    [run] = ResultsStore(out).runs()
+    assert run["provenance"]["artifacts"]["error"] == ("RuntimeError: rendering episode 2 failed: RuntimeError: "
+                                                       "no GL context here")
+    assert len(run["metrics"]["return"]) == TINY.n_episodes  # every episode ran, the filmed one included
+    assert "random seed 0 is stored, but its video or picture failed: RuntimeError" in capsys.readouterr().err
+
+
 @pytest.mark.slow
 def test_quick_run_writes_every_file_and_a_rerun_skips_finished_runs(tmp_path, tiny_budget, capsys):
     out = tmp_path / "runs"

@@ -128,3 +128,19 @@ def test_without_gl_pixels_raise_a_helpful_error_and_proprio_still_works():
     assert "MUJOCO_GL='egl'" in message  # what was tried
     assert "libegl1" in message and "libosmesa6" in message  # what to install
     assert "MUJOCO_GL=osmesa" in message  # the fallback
+
+
+@pytest.mark.parametrize("first", ["agents.base", "agents.common.explore", "eval.metrics"])
+def test_importing_agents_or_eval_before_suite_still_renders(first):
+    """The GL backend is chosen when `suite` is imported, and MuJoCo fixes it at its own first import: a script
+    that imports the agents (which import mujoco) first used to fail at its first frame."""
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM")}
+    code = textwrap.dedent(f"""
+        import {first}
+        import suite
+        env = suite.make("arm2d_hard", render_mode="rgb_array")
+        env.reset(seed=0)
+        print(env.render().shape)
+    """)
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
+    assert "(480, 480, 3)" in result.stdout, result.stderr
