@@ -257,7 +257,7 @@ class DSAARewardAgent(DSAA):
 
     def __init__(self, obs_space, n_actions: int, seed: int, config: DSAAConfig | None = None):
         super().__init__(obs_space, n_actions, seed, config)
-        n = config.abstraction.n_states
+        n = self.config.abstraction.n_states
         self.q = np.zeros((n, n))  # Q[s, t]: abstract action "go to t" (t == s: explore inside s)
         self.visits = np.zeros(n, dtype=np.int64)
 

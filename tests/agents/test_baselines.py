@@ -266,6 +266,20 @@ def test_unknown_method_lists_the_valid_ones():
         OptionAgentConfig(representation="table")
 
 
+def test_every_method_is_built_in_one_constructor_order_with_its_config_optional():
+    """Class(obs_space, n_actions, seed, config): the registry's table builds every method so, and a method
+    built without a config takes its defaults (DSAA's reward agent included)."""
+    from agents.registry import METHODS, _TABLE
+
+    space = spaces.Box(-1, 1, (2,))
+    for name in METHODS:
+        for task in ("fourrooms_grid", "arm2d_hard"):
+            method_class = _TABLE[name].method_class(task)
+            method = method_class(space, 4, 7)
+            assert (method.n_actions, method.seed) == (4, 7), (name, task)
+            assert make_method(name, task, space, 4, seed=7).name == name
+
+
 def test_solving_before_pretraining_is_an_error(uniform_data):
     for name in ("eigenoptions", "contrastive", "dsaa"):
         method = make_method(name, "fourrooms_grid", uniform_data.obs_space, 4, seed=0)
