@@ -22,7 +22,6 @@ from eval.presets import PRESETS, PROTOCOLS, budget, default_methods, is_goal_ta
 from eval.runner import make_specs
 from eval.store import ResultsStore, RunKey, StoreError
 
-DEVICES = ("cpu", "cuda")
 
 
 def _int_at_least(minimum: int, kind: str):
@@ -62,18 +61,26 @@ def parse_args(argv=None) -> argparse.Namespace:
     parser.add_argument("--first-seed", type=_non_negative_int, default=0, metavar="K",
                         help="the first seed (default 0): adds seeds to a sweep in another sitting or on another "
                              "machine, whose store the leaderboard can pool (eval.leaderboard --runs A B)")
-    parser.add_argument("--preset", default="quick", type=_choice(PRESETS, "preset"))
-    parser.add_argument("--protocol", default="fair", type=_choice(PROTOCOLS, "protocol"))
+    parser.add_argument("--preset", default="quick", type=_choice(PRESETS, "preset"),
+                        metavar="{" + ",".join(PRESETS) + "}",
+                        help="quick (default): small budgets, a check of the pipeline and not a result; paper: the "
+                             "paper's budgets (eval/presets.py)")
+    parser.add_argument("--protocol", default="fair", type=_choice(PROTOCOLS, "protocol"),
+                        metavar="{" + ",".join(PROTOCOLS) + "}",
+                        help="fair (default): start-goal pairs from every cell and the preset's seeds; paper: the "
+                             "authors' FourRooms protocol (start (2, 2), goals from the reward-free walk, 1 seed)")
     parser.add_argument("--out", default="runs", help="results folder (created; default runs/)")
-    parser.add_argument("--workers", type=_positive_int, default=os.cpu_count() or 1)
-    parser.add_argument("--backend", default="local", type=_choice(sweep.BACKENDS, "backend"))
+    parser.add_argument("--workers", type=_positive_int, default=os.cpu_count() or 1,
+                        help=f"runs side by side, one thread each (default: the core count, {os.cpu_count() or 1})")
+    parser.add_argument("--backend", default="local", type=_choice(sweep.BACKENDS, "backend"),
+                        metavar="{" + ",".join(sweep.BACKENDS) + "}",
+                        help="local (default): a process pool; ray: one Ray task per run (pip install -e \".[ray]\")")
     parser.add_argument("--ray-address", default=None, help="a Ray cluster to join (default: a local Ray)")
     parser.add_argument("--video", action=argparse.BooleanOptionalAction, default=True,
                         help="film the first seed's last episode per method (default: on)")
-    parser.add_argument("--device", default="cpu", type=_choice(DEVICES, "device"))
     parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="METHOD.FIELD=VALUE",
-                        help="change one setting of a method's config, e.g. dsaa.abstraction.beta=2 (repeatable; "
-                             "see eval/overrides.py)")
+                        help="change one setting of a method's config, e.g. dsaa.abstraction.beta=2 or "
+                             "dsaa.walk.epsilon=1 (repeatable); a bad name lists the valid fields")
     args = parser.parse_args(argv)
     try:
         args.methods = tuple(check_method(m.strip()) for m in args.methods.split(",")) if args.methods else \
@@ -86,8 +93,6 @@ def parse_args(argv=None) -> argparse.Namespace:
                                 args.protocol, args.preset, plan, args.out, args.video, args.overrides)
     except ValueError as error:
         parser.error(str(error))
-    if args.device == "cuda":
-        parser.error("--device cuda: the agents run on the CPU only in this release (their networks are small)")
     if os.path.exists(args.out) and not os.path.isdir(args.out):
         parser.error(f"--out {args.out} is a file; it must be a directory")
     return args

@@ -391,3 +391,15 @@ def test_iterative_exploration_budget_runs_dsaa_through_its_iterations(tmp_path)
     assert [it["policy"] for it in iterations] == ["uniform", "dsaa_options"]
     assert len(record["metrics"]["return"]) == TINY.n_episodes
     assert asdict(budget)["exploration_iterations"] == 2 and spec["budget"] == asdict(budget)
+
+
+def test_help_explains_every_flag_and_lists_the_choices(capsys):
+    with pytest.raises(SystemExit):
+        eval_run.parse_args(["--help"])
+    text = " ".join(capsys.readouterr().out.split())  # argparse wraps the lines
+    for choices in ("--preset {quick,paper}", "--protocol {fair,paper}", "--backend {local,ray}"):
+        assert choices in text, choices
+    assert "not a result" in text and "one Ray task per run" in text and "--device" not in text
+    with pytest.raises(SystemExit):  # the agents run on the CPU: the flag that was always refused is gone
+        eval_run.parse_args(["--task", "arm2d_hard", "--device", "cuda"])
+    assert "unrecognized arguments: --device cuda" in capsys.readouterr().err
