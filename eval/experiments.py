@@ -28,7 +28,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-ARCHIVES = ROOT / "docs" / "archives"
+# the committed archives: in the source tree (an editable install), else where a wheel puts them (pyproject)
+ARCHIVES = next((path for path in (ROOT / "docs" / "archives", Path(sys.prefix) / "share" / "dsaa-bench" / "archives")
+                 if path.is_dir()), ROOT / "docs" / "archives")
 RUNS = Path("runs") / "experiments"
 ALL_SEEDS = tuple(range(10))  # the paper's 10 seeds (Arm2D, Figure 7)
 
@@ -54,6 +56,7 @@ class RunExperiment(Experiment):
     preset: str
     arms: dict[str, Arm]
     seeds: tuple[int, ...] = ALL_SEEDS
+    reference: bool = True  # its runs are a task's reference runs (`eval.leaderboard --reference`)
     kind = "eval.run"
 
 
@@ -114,14 +117,14 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     # stay 0 and the walk alone repeats the run (tests/eval/test_experiments.py checks the seeds are those)
     RunExperiment("smdp_choice_arm2d_easy", "DSAA's SMDP values choose the abstract actions", "arm2d_easy", "fair",
                   "paper", {"dsaa": Arm("dsaa", shared_from=("arm2d_easy", "dsaa")),
-                            "dsaa_walk_only": Arm("dsaa", WALK_ONLY)}, (0, 1, 2, 3, 6, 7, 8)),
+                            "dsaa_walk_only": Arm("dsaa", WALK_ONLY)}, (0, 1, 2, 3, 6, 7, 8), reference=False),
     RunExperiment("smdp_choice_arm2d_hard", "DSAA's SMDP values choose the abstract actions", "arm2d_hard", "fair",
                   "paper", {"dsaa": Arm("dsaa", shared_from=("arm2d_hard", "dsaa")),
-                            "dsaa_walk_only": Arm("dsaa", WALK_ONLY)}, (0, 1, 3, 6, 8)),
+                            "dsaa_walk_only": Arm("dsaa", WALK_ONLY)}, (0, 1, 3, 6, 8), reference=False),
     RunExperiment("smdp_choice_arm10_easy", "DSAA's SMDP values choose the abstract actions (beta 2)", "arm10_easy",
                   "fair", "paper", {"dsaa": Arm("dsaa", BETA2, shared_from=("arm10_easy", "dsaa_beta2")),
                                     "dsaa_walk_only": Arm("dsaa", BETA2 + WALK_ONLY)},
-                  (0, 1, 2, 3, 4, 6, 7, 8, 9)),
+                  (0, 1, 2, 3, 4, 6, 7, 8, 9), reference=False),
     AbstractionExperiment("scalability", "Appendix A.5: abstractions from pixels, and the 10-joint arm's",
                           {"pixels_grid": FIVE, "pixels_grid_paper": FIVE, "pixels_mujoco": FIVE,
                            "pixels_centred": FIVE, "pixels_mujoco_paper": FIVE, "pixels_arm2d_paper": (0,),
@@ -133,6 +136,19 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     LegacyArchive("legacy_offset_seeding", "The arm runs made before iterative DSAA's seeding fix (2026-12-17), "
                   "and the checks of them", "e335eaa"),
 )}
+
+
+def reference_runs(keys) -> list[dict]:
+    """The archived reference runs of the (task, protocol, preset) keys: every arm of the experiments that
+    are a task's reference (not the ablations, whose baseline arm is another experiment's), by arm name."""
+    from eval import archive
+
+    runs = []
+    for experiment in EXPERIMENTS.values():
+        if isinstance(experiment, RunExperiment) and experiment.reference and \
+                (experiment.task, experiment.protocol, experiment.preset) in set(keys):
+            runs += archive.runs_of(archive_path(experiment.name))
+    return runs
 
 
 def get(name: str):

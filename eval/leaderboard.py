@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import csv
 import html
+import sys
 from collections import defaultdict
 from pathlib import Path
 
@@ -159,9 +160,26 @@ def hashes_line(hashes: dict) -> str:
         for (task, protocol, preset, method), digest in sorted(hashes.items())) + "."
 
 
-def write_markdown(rows, improvement_rows, path: Path, overrides=(), hashes=None, focus: str = FOCUS) -> None:
+def seed_count_warnings(runs: list[dict]) -> list[str]:
+    """One sentence per (task, protocol, preset) whose methods were run on different numbers of seeds: a
+    comparison of 1 seed against 10 says little, and the leaderboard says so."""
+    seeds = defaultdict(set)
+    for run in runs:
+        seeds[(run["task"], run["protocol"], run["preset"], run["method"])].add(run["seed"])
+    groups = defaultdict(dict)
+    for (task, protocol, preset, method), found in seeds.items():
+        groups[(task, protocol, preset)][method] = len(found)
+    return [f"on {task} ({protocol} protocol, {preset} preset) the methods ran on different numbers of seeds ("
+            + ", ".join(f"{method} {count}" for method, count in sorted(counts.items(), key=lambda kv: _method_rank(
+                kv[0]))) + "): compare them with care, or on common seeds (--seeds)"
+            for (task, protocol, preset), counts in sorted(groups.items()) if len(set(counts.values())) > 1]
+
+
+def write_markdown(rows, improvement_rows, path: Path, overrides=(), hashes=None, focus: str = FOCUS,
+                   warnings=()) -> None:
     lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     lines += ["| " + " | ".join(_fmt(row[c]) for c in COLUMNS) + " |" for row in rows]
+    lines += [f"\n**Warning:** {warning}." for warning in warnings]
     if overrides:
         lines += ["", overrides_line(overrides)]
     if hashes:
@@ -352,7 +370,8 @@ def export(runs: list[dict], out_dir, focus: str = FOCUS) -> dict:
     runs_dir.mkdir(parents=True, exist_ok=True)
     rows = table_rows(runs) if runs else []
     improvement_rows = improvements(runs, focus) if runs else []
-    write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md", overrides_in(runs), hashes_in(runs), focus)
+    write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md", overrides_in(runs), hashes_in(runs), focus,
+                   seed_count_warnings(runs))
     write_csv(rows, runs_dir / "leaderboard.csv")
     if improvement_rows:
         write_rows(improvement_rows, runs_dir / "improvements.csv")
@@ -384,6 +403,9 @@ def main(argv=None) -> int:
     parser.add_argument("--seeds", nargs="+", type=int, default=None, metavar="SEED",
                         help="only these seeds' runs, each of which every method must have (to compare the "
                              "methods on the same seeds)")
+    parser.add_argument("--reference", action="store_true",
+                        help="pool the committed reference runs (docs/archives) of the pool's tasks, protocols and "
+                             "presets: DSAA and the task's baselines at the paper preset, every seed")
     parser.add_argument("--focus", default=None, metavar="METHOD",
                         help=f"the method whose P(better) against each other method is tabled (default {FOCUS})")
     parser.add_argument("--out", default=None,
@@ -399,7 +421,19 @@ def main(argv=None) -> int:
                          f"would go into {stores[0]}, over the whole store's export")
         args.out = stores[0]
     try:
-        runs = pooled_runs(stores, args.archives, args.seeds)
+        runs = pooled_runs(stores, args.archives)
+        if args.reference:
+            from eval.experiments import reference_runs
+
+            keys = {(run["task"], run["protocol"], run["preset"]) for run in runs}
+            found = reference_runs(keys)
+            if not found:
+                parser.error("--reference: no reference runs of " + ", ".join(f"{t} ({p} protocol, {s} preset)"
+                                                                             for t, p, s in sorted(keys)) +
+                             "; the reference runs are at the paper preset (eval.run --preset paper)")
+            runs = pooled_runs(stores, args.archives, extra=found)
+        if args.seeds is not None:
+            runs = pooled_runs(stores, args.archives, args.seeds, extra=found if args.reference else ())
     except ValueError as error:
         parser.error(str(error))
     methods = sorted({run["method"] for run in runs})
@@ -407,6 +441,8 @@ def main(argv=None) -> int:
         parser.error(f"--focus {args.focus!r}: the pool has no runs of it; it holds {', '.join(methods)}")
     result = export(runs, args.out, args.focus or FOCUS)
     print((Path(args.out) / "leaderboard.md").read_text(), end="")
+    for warning in seed_count_warnings(runs):
+        print(f"warning: {warning}", file=sys.stderr)
     print(f"wrote {args.out}/leaderboard.md, leaderboard.csv, leaderboard.html, "
           f"{', '.join(result['pictures']) or 'no plots'}")
     return 0

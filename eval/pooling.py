@@ -75,8 +75,10 @@ def _of_seeds(runs: list[dict], seeds) -> list[dict]:
     return [run for run in runs if run["seed"] in wanted]
 
 
-def pooled_runs(stores=(), archives=(), seeds=None) -> list[dict]:
+def pooled_runs(stores=(), archives=(), seeds=None, extra=()) -> list[dict]:
+    """The union of the stores', the archives' and `extra` runs (one sweep, see above), of `seeds` only."""
     runs = [run for source in stores for run in load_store(source)]
     runs += [run for source in archives for run in archive.runs_of(source)]
+    runs += list(extra)
     check_one_sweep(runs)
     return runs if seeds is None else _of_seeds(runs, seeds)

@@ -55,7 +55,8 @@ def parse_args(argv=None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(prog="python -m eval.run", description=__doc__.split("\n\n")[0])
     parser.add_argument("--task", required=True, type=_choice(suite.TASKS, "task"),
                         help=f"one of: {', '.join(suite.TASKS)}")
-    parser.add_argument("--methods", help=f"comma-separated, from: {', '.join(METHODS)} (default: per task)")
+    parser.add_argument("--methods", help=f"comma-separated, from: {', '.join(METHODS)} (default: per task), or "
+                        "a method of your own as package.module:Class (agents/registry.py)")
     parser.add_argument("--seeds", type=_positive_int, help="how many seeds: K..K+N-1, K from --first-seed "
                         "(default: the preset's)")
     parser.add_argument("--first-seed", type=_non_negative_int, default=0, metavar="K",
@@ -137,7 +138,8 @@ def main(argv=None) -> int:
     todo = [s for s in specs if not store.has(keys[id(s)])]
     kind = "goals" if is_goal_task(args.task) else "episodes"
     print(f"{args.task}: {len(specs)} runs ({', '.join(args.methods)} x {n_seeds} seeds, {_seed_range(seeds)}), "
-          f"preset {args.preset}, protocol {args.protocol}; {len(specs) - len(todo)} already in {store.path}")
+          f"preset {args.preset}, protocol {args.protocol}; {len(specs) - len(todo)} already in {store.path} "
+          "(the same method, seed and config hash: skipped)")
     if args.preset == "quick":
         print("quick preset: small budgets and few seeds, a check of the pipeline and not a result; "
               "use --preset paper for the paper's budgets")

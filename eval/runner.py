@@ -25,7 +25,7 @@ import suite
 from agents.dsaa.abstraction import picture_abstraction
 from agents.base import Method
 from agents.dsaa.agent import SEEDINGS, iterative_dsaa
-from agents.registry import make_method
+from agents.registry import make_method, method_identity
 from eval.metrics import diffusion_time, exact_diffusion_time
 from eval.overrides import apply_all
 from eval.overrides import parse as parse_override
@@ -82,6 +82,9 @@ def make_specs(task: str, methods, seeds, protocol: str, preset: str, budget: Bu
         built = method_config(method, task, budget, changed)  # once per method: every run of it uses this one
         config = config_json(built)
         payload = {"budget": asdict(budget), "config": config, "tasks": tasks}
+        identity = method_identity(method, task)
+        if identity:  # a method of your own: its version or source too (built-in hashes stay as they were)
+            payload["method"] = identity
         if is_iterative(method, budget):
             # iterative DSAA's seeds changed on 2026-12-17 at an unchanged config (agents.dsaa.agent.iteration_seeds):
             # the hash names the seeding, so a store filled before never resumes as runs of this code
