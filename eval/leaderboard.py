@@ -160,6 +160,36 @@ def hashes_line(hashes: dict) -> str:
         for (task, protocol, preset, method), digest in sorted(hashes.items())) + "."
 
 
+QUICK_BANNER = ("quick preset: a check of the pipeline, not a result (small budgets and few seeds; "
+                "--preset paper runs the paper's budgets)")
+COLLAPSED_BALANCE = 0.2  # as the report's rule (eval.report.COLLAPSE_BALANCE)
+
+
+def banners(runs: list[dict]) -> list[str]:
+    """What a reader must know before reading the table: a quick preset's runs are no result."""
+    return [QUICK_BANNER] if any(run["preset"] == "quick" for run in runs) else []
+
+
+def abstraction_warnings(runs: list[dict]) -> list[str]:
+    """One sentence per method whose final abstraction collapsed on some seeds (balance of the abstract
+    states over the data below 0.2, or a graph without an edge): its options and plans had nothing to use."""
+    collapsed = defaultdict(list)
+    for run in runs:
+        pretrain = run["provenance"].get("pretrain", {})
+        iterations = pretrain.get("iterations")
+        final = max(iterations, key=lambda r: r.get("iteration", 0)) if iterations else pretrain  # iterative: the last
+        edges = final.get("edges")
+        edges = len(edges) if isinstance(edges, list) else edges
+        if edges is None and final.get("balance") is None:
+            continue  # a method without an abstraction
+        if edges == 0 or (final.get("balance") is not None and final["balance"] < COLLAPSED_BALANCE):
+            collapsed[(run["task"], run["protocol"], run["preset"], run["method"])].append(run["seed"])
+    return [f"{method} on {task} ({protocol} protocol, {preset} preset): the final abstraction collapsed on seed"
+            f"{'s' if len(seeds) > 1 else ''} {', '.join(map(str, sorted(seeds)))} (balance below "
+            f"{COLLAPSED_BALANCE} or no graph edge): its abstract graph had little or nothing to plan over"
+            for (task, protocol, preset, method), seeds in sorted(collapsed.items())]
+
+
 def seed_count_warnings(runs: list[dict]) -> list[str]:
     """One sentence per (task, protocol, preset) whose methods were run on different numbers of seeds: a
     comparison of 1 seed against 10 says little, and the leaderboard says so."""
@@ -176,9 +206,10 @@ def seed_count_warnings(runs: list[dict]) -> list[str]:
 
 
 def write_markdown(rows, improvement_rows, path: Path, overrides=(), hashes=None, focus: str = FOCUS,
-                   warnings=()) -> None:
+                   warnings=(), banners=()) -> None:
     lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     lines += ["| " + " | ".join(_fmt(row[c]) for c in COLUMNS) + " |" for row in rows]
+    lines = [f"**{banner}**\n" for banner in banners] + lines
     lines += [f"\n**Warning:** {warning}." for warning in warnings]
     if overrides:
         lines += ["", overrides_line(overrides)]
@@ -341,12 +372,14 @@ def plot_per_goal(rows: list[dict], path: Path) -> bool:
 
 
 def write_html(rows, improvement_rows, pictures: list[str], abstractions: list[str], path: Path,
-               focus: str = FOCUS) -> None:
+               focus: str = FOCUS, notes=()) -> None:
     head = "".join(f"<th>{c}</th>" for c in COLUMNS)
     body = "".join("<tr>" + "".join(f"<td>{html.escape(_fmt(r[c]))}</td>" for c in COLUMNS) + "</tr>" for r in rows)
     parts = ["<!doctype html><meta charset='utf-8'><title>dsaa-bench leaderboard</title>",
              "<style>body{font-family:sans-serif}td,th{padding:2px 8px;border-bottom:1px solid #ddd}</style>",
-             "<h1>dsaa-bench leaderboard</h1>", f"<table><tr>{head}</tr>{body}</table>"]
+             "<h1>dsaa-bench leaderboard</h1>"]
+    parts += [f"<p style='background:#fff3cd;padding:6px'><b>{html.escape(note)}</b></p>" for note in notes]
+    parts.append(f"<table><tr>{head}</tr>{body}</table>")
     if improvement_rows:
         caption = html.escape(improvement_caption(focus))
         parts.append(f"<h2>P({focus} better)</h2><p>{caption}</p><table><tr><th>task</th>"
@@ -370,8 +403,9 @@ def export(runs: list[dict], out_dir, focus: str = FOCUS) -> dict:
     runs_dir.mkdir(parents=True, exist_ok=True)
     rows = table_rows(runs) if runs else []
     improvement_rows = improvements(runs, focus) if runs else []
+    notes = seed_count_warnings(runs) + abstraction_warnings(runs)
     write_markdown(rows, improvement_rows, runs_dir / "leaderboard.md", overrides_in(runs), hashes_in(runs), focus,
-                   seed_count_warnings(runs))
+                   notes, banners(runs))
     write_csv(rows, runs_dir / "leaderboard.csv")
     if improvement_rows:
         write_rows(improvement_rows, runs_dir / "improvements.csv")
@@ -387,7 +421,8 @@ def export(runs: list[dict], out_dir, focus: str = FOCUS) -> dict:
                                                                                  "diffusion_per_goal.png")),
                                         ("returns.png", plot_returns(runs, runs_dir / "returns.png"))) if made]
     abstractions = sorted(str(p.relative_to(runs_dir)) for p in runs_dir.glob("abstractions/*/abstraction.png"))
-    write_html(rows, improvement_rows, pictures, abstractions, runs_dir / "leaderboard.html", focus)
+    write_html(rows, improvement_rows, pictures, abstractions, runs_dir / "leaderboard.html", focus,
+               banners(runs) + notes)
     return {"rows": rows, "improvements": improvement_rows, "pictures": pictures, "abstractions": abstractions}
 
 
@@ -441,7 +476,7 @@ def main(argv=None) -> int:
         parser.error(f"--focus {args.focus!r}: the pool has no runs of it; it holds {', '.join(methods)}")
     result = export(runs, args.out, args.focus or FOCUS)
     print((Path(args.out) / "leaderboard.md").read_text(), end="")
-    for warning in seed_count_warnings(runs):
+    for warning in seed_count_warnings(runs) + abstraction_warnings(runs):
         print(f"warning: {warning}", file=sys.stderr)
     print(f"wrote {args.out}/leaderboard.md, leaderboard.csv, leaderboard.html, "
           f"{', '.join(result['pictures']) or 'no plots'}")

@@ -31,8 +31,10 @@ def parse_args(argv=None) -> argparse.Namespace:
         parser.error(f"unknown task {args.task!r}; valid tasks: {', '.join(suite.TASKS)}")
     if args.policy not in POLICIES:
         parser.error(f"unknown policy {args.policy!r}; valid policies: {', '.join(POLICIES)}")
-    if args.steps < 1:
-        parser.error(f"--steps must be positive, got {args.steps}")
+    for flag, value, least in (("--steps", args.steps, 1), ("--seed", args.seed, 0), ("--size", args.size, 16),
+                               ("--fps", args.fps, 1)):
+        if value < least:
+            parser.error(f"{flag} must be an integer >= {least}, got {value}")
     if args.video is not None and not args.video.endswith(".mp4"):
         parser.error(f"--video must name an .mp4 file, got {args.video!r}")
     return args

@@ -392,14 +392,20 @@ def main(argv=None) -> int:
                         help="dataset size in env steps (default 200000 on FourRooms, 100000 on arms)")
     parser.add_argument("--updates", type=int, default=None, help="abstraction updates (default: the paper's)")
     parser.add_argument("--batch-size", type=int, default=None, help="default: the paper's")
-    parser.add_argument("--obs-type", default="proprio", choices=["proprio", "pixels"])
-    parser.add_argument("--entropy", default="marginal", choices=ENTROPY_MODES)
-    parser.add_argument("--relaxation", default="gumbel", choices=RELAXATIONS)
-    parser.add_argument("--decoder", default="sr", choices=DECODERS)
+    parser.add_argument("--obs-type", default="proprio", choices=["proprio", "pixels"],
+                        help="proprio (default: the MLP encoder) or pixels (the CNN)")
+    parser.add_argument("--entropy", default="marginal", choices=ENTROPY_MODES,
+                        help="marginal (default: the entropy of the batch's mean assignment, as the authors' code) "
+                             "or per_sample (the appendix's ablation)")
+    parser.add_argument("--relaxation", default="gumbel", choices=RELAXATIONS,
+                        help="gumbel (default: Gumbel-softmax) or softmax (the appendix's ablation)")
+    parser.add_argument("--decoder", default="sr", choices=DECODERS,
+                        help="sr (default: the successor representation psi) or reconstruction (the D-VAE "
+                             "ablation)")
     parser.add_argument("--beta", type=float, default=None, help="entropy weight (default: the paper's)")
     parser.add_argument("--centre-pixels", action="store_true",
                         help="pixels: the CNN subtracts the data's mean image from its inputs (not the paper's)")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=int, default=0, help="seed of the data and the training (default 0)")
     parser.add_argument("--out", default="runs/abstraction", help="output folder")
     args = parser.parse_args(argv)
     if args.task not in suite.TASKS:
@@ -408,6 +414,10 @@ def main(argv=None) -> int:
         parser.error(f"--centre-pixels needs --obs-type pixels, got --obs-type {args.obs_type}")
     if not args.dataset.endswith(".npz") and args.dataset not in DATASETS:
         parser.error(f"unknown dataset {args.dataset!r}; valid: {', '.join(DATASETS)} or a .npz file")
+    for flag, value, least in (("--seed", args.seed, 0), ("--steps", args.steps, 1), ("--updates", args.updates, 1),
+                               ("--batch-size", args.batch_size, 1)):
+        if value is not None and value < least:
+            parser.error(f"{flag} must be an integer >= {least}, got {value}")
 
     overrides = {k: v for k, v in {"n_states": args.n_states, "n_updates": args.updates, "batch_size": args.batch_size,
                                    "beta": args.beta}.items() if v is not None}

@@ -119,7 +119,8 @@ class DSAA(Method):
         option_losses = self.options.train()
         self._pretrained(states)
         return {"abstraction_seconds": result.seconds, "abstraction_history": result.history,
-                "option_loss": option_losses[-1], "edges": self.graph.edges(), "states": states}
+                "option_loss": option_losses[-1], "edges": self.graph.edges(), "states": states,
+                "balance": balance(states, n), "states_used": int(len(np.unique(states)))}
 
     def _pretrained(self, states: np.ndarray) -> None:
         """What a kind of agent adds once pretraining is done; `states` are the data's abstract states."""

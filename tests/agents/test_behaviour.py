@@ -267,6 +267,10 @@ def test_abstraction_cli_writes_its_outputs(tmp_path, capsys):
     assert "wrote" in capsys.readouterr().out
     with pytest.raises(SystemExit):
         abstraction_module.main(["--task", "fourrooms_grid", "--dataset", "greedy"])
+    for flag, value in (("--seed", "-1"), ("--steps", "0"), ("--updates", "0")):
+        with pytest.raises(SystemExit):  # named, before any data is collected
+            abstraction_module.main(["--task", "fourrooms_grid", flag, value])
+        assert f"{flag} must be an integer >=" in capsys.readouterr().err
 
 
 def test_abstraction_cli_on_an_arm(tmp_path):

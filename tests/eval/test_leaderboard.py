@@ -91,3 +91,23 @@ def test_arm_leaderboard_gives_the_probability_that_dsaa_earns_a_higher_mean_ret
         assert list(csv.DictReader(handle)) == [{"task": "arm2d_hard", "protocol": "fair", "preset": "quick",
                                                  "metric": "mean_return", "baseline": "soft_q",
                                                  "p_dsaa_better": "0.75"}]
+
+
+def test_the_leaderboard_says_a_quick_preset_is_no_result_and_flags_a_collapsed_abstraction(tmp_path):
+    store = ResultsStore(tmp_path)
+    _put_arm_run(store, "soft_q", 0, [0.0, 0.0])
+    for seed, (edges, balance) in enumerate((([], 0.0), ([[0, 1], [1, 0]], 0.9), ([[0, 1]], 0.05))):
+        store.put(RunKey("arm2d_hard", "fair", "quick", "dsaa", seed, "h"),
+                  {**RECORD, "metrics": {"return": [0.0, 0.0], "final_return": 0.0, "steps_to_first_success": None},
+                   "episodes": [[{"env_steps": 1000 * (i + 1), "episode_return": 0.0, "success": False,
+                                  "options_run": 0, "option_successes": 0} for i in range(2)]],
+                   "provenance": {"overrides": [], "pretrain": {"edges": edges, "balance": balance}}})
+    store.close()
+    leaderboard.build(tmp_path)
+    markdown = (tmp_path / "leaderboard.md").read_text()
+    assert markdown.startswith("**quick preset: a check of the pipeline, not a result")
+    assert ("dsaa on arm2d_hard (fair protocol, quick preset): the final abstraction collapsed on seeds 0, 2 "
+            "(balance below 0.2 or no graph edge)") in markdown
+    assert "soft_q on arm2d_hard" not in markdown.split("collapsed")[0].split("Warning")[-1]  # no abstraction
+    page = (tmp_path / "leaderboard.html").read_text()
+    assert "quick preset: a check of the pipeline, not a result" in page and "collapsed on seeds 0, 2" in page

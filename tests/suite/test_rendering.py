@@ -98,6 +98,11 @@ def test_demo_rejects_bad_arguments(capsys):
     with pytest.raises(SystemExit):
         demo.main(["--policy", "greedy"])
     assert "valid policies: random, scripted" in capsys.readouterr().err
+    for flag, value, message in (("--seed", "-1", "--seed must be an integer >= 0, got -1"),  # was a traceback
+                                 ("--fps", "0", "--fps must be an integer >= 1, got 0")):
+        with pytest.raises(SystemExit):
+            demo.main([flag, value])
+        assert message in capsys.readouterr().err
 
 
 def _run_without_gl(code: str) -> subprocess.CompletedProcess:
