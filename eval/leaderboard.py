@@ -272,13 +272,17 @@ def plot_returns(runs, path: Path) -> bool:
         return False
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(7, 4))
-    for (task, preset, method), seeds in sorted(curves.items()):
+    markers = "osD^vP*X"
+    for index, ((task, preset, method), seeds) in enumerate(sorted(curves.items())):
         length = min(len(steps) for steps, _ in seeds)
-        steps = np.array(seeds[0][0][:length])
+        steps = np.array(seeds[0][0][:length], dtype=np.float64)
         returns = np.array([r[:length] for _, r in seeds], dtype=np.float64)
         low, high = bootstrap_mean_interval(returns)
-        ax.plot(steps, returns.mean(axis=0), marker="o", label=f"{method} ({task}, {preset}, {len(returns)} seeds)")
-        ax.fill_between(steps, low, high, alpha=0.2)
+        # curves that coincide (all zeros, say) would hide each other: each method is shifted a little in steps
+        shift = (index - (len(curves) - 1) / 2) * 0.01 * (steps[-1] if len(steps) else 0.0)
+        ax.plot(steps + shift, returns.mean(axis=0), marker=markers[index % len(markers)], alpha=0.85,
+                label=f"{method} ({task}, {preset}, {len(returns)} seeds)")
+        ax.fill_between(steps + shift, low, high, alpha=0.2)
     ax.set_xlabel("online environment steps")
     ax.set_ylabel("episode return (steps with the ball below the line)")
     ax.set_title("mean over seeds, 95% bootstrap CI", fontsize=8)
@@ -387,9 +391,34 @@ def write_html(rows, improvement_rows, pictures: list[str], abstractions: list[s
                          f"<tr><td>{r['task']}</td><td>{r['protocol']}</td><td>{r['preset']}</td><td>{r['metric']}</td>"
                          f"<td>{r['baseline']}</td><td>{r['p_dsaa_better']:.2f}</td></tr>" for r in improvement_rows)
                      + "</table>")
-    parts += [f"<h2>{html.escape(p)}</h2><img src='{html.escape(p)}'>" for p in pictures]
-    parts += [f"<h3>{html.escape(a)}</h3><img src='{html.escape(a)}' width='400'>" for a in abstractions]
+    for picture in pictures:
+        parts.append(f"<figure><img src='{html.escape(picture)}'><figcaption>{html.escape(PICTURE_CAPTIONS[picture])}"
+                     "</figcaption></figure>")
+    for picture in abstractions:
+        folder = Path(picture).parent
+        extra = [(name, text) for name, text in (("graph.png", "its abstract graph"), ("poses.png", "poses per state"))
+                 if (path.parent / folder / name).exists()]
+        links = ", ".join(f"<a href='{html.escape(str(folder / name))}'>{text}</a>" for name, text in extra)
+        parts.append(f"<figure><img src='{html.escape(picture)}' width='400'><figcaption>The abstraction of "
+                     f"{html.escape(folder.name)} (first seed): each cell or pose coloured by its abstract state"
+                     + (f"; {links}" if links else "") + ".</figcaption></figure>")
+    videos = sorted(path.parent.glob("videos/*.mp4"))
+    if videos:
+        parts.append("<h2>Videos</h2><p>Each method's last online episode, first seed:</p><ul>" + "".join(
+            f"<li><a href='{html.escape(str(v.relative_to(path.parent)))}'>{html.escape(v.stem)}</a></li>"
+            for v in videos) + "</ul>")
     path.write_text("\n".join(parts) + "\n")
+
+
+PICTURE_CAPTIONS = {
+    "diffusion_time.png": "Diffusion time per method: interquartile mean over runs and goals, with its 95% "
+                          "stratified-bootstrap interval (lower is better).",
+    "diffusion_per_goal.png": "Every goal's diffusion time (log scale); a bar marks the mean, a red cross a goal "
+                              "never reached.",
+    "returns.png": "Episode return against online environment steps: the mean over seeds and its 95% bootstrap "
+                   "interval, one marker per episode; methods are offset a little in steps so that overlapping "
+                   "curves stay visible.",
+}
 
 
 def build(runs_dir) -> dict:

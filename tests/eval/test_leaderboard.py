@@ -103,6 +103,12 @@ def test_the_leaderboard_says_a_quick_preset_is_no_result_and_flags_a_collapsed_
                                   "options_run": 0, "option_successes": 0} for i in range(2)]],
                    "provenance": {"overrides": [], "pretrain": {"edges": edges, "balance": balance}}})
     store.close()
+    (tmp_path / "videos").mkdir()
+    (tmp_path / "videos" / "arm2d_hard_fair_quick_dsaa.mp4").write_bytes(b"")
+    folder = tmp_path / "abstractions" / "arm2d_hard_fair_quick_dsaa"
+    folder.mkdir(parents=True)
+    for name in ("abstraction.png", "graph.png"):
+        (folder / name).write_bytes(b"")
     leaderboard.build(tmp_path)
     markdown = (tmp_path / "leaderboard.md").read_text()
     assert markdown.startswith("**quick preset: a check of the pipeline, not a result")
@@ -111,3 +117,7 @@ def test_the_leaderboard_says_a_quick_preset_is_no_result_and_flags_a_collapsed_
     assert "soft_q on arm2d_hard" not in markdown.split("collapsed")[0].split("Warning")[-1]  # no abstraction
     page = (tmp_path / "leaderboard.html").read_text()
     assert "quick preset: a check of the pipeline, not a result" in page and "collapsed on seeds 0, 2" in page
+    assert "<figcaption>Episode return against online environment steps" in page  # every picture says what it is
+    assert "<a href='abstractions/arm2d_hard_fair_quick_dsaa/graph.png'>its abstract graph</a>" in page
+    assert "poses per state" not in page  # a picture that was not drawn is not linked
+    assert "<a href='videos/arm2d_hard_fair_quick_dsaa.mp4'>arm2d_hard_fair_quick_dsaa</a>" in page
