@@ -5,10 +5,15 @@ A method sees a task in two phases:
 1. `pretrain(dataset)`: reward-free. The dataset is a `TransitionDataset` (`agents.common.explore`); its length
    is the method's budget in environment steps. `explore(task, n_steps, seed)` collects the default one
    (the uniform random walk of the paper's Table 1), so that every method can get the same data.
-2. `solve(env, n_episodes, reset_options, seed)`: online, on one task (one start and goal, or one reward).
-   The method learns from the task reward episode after episode and returns one `EpisodeRecord` per
-   episode; every episode runs, so records serve diffusion time and return curves alike. Each call
-   starts a fresh task learner and keeps what pretraining learned.
+2. `solve(env, n_episodes, reset_options, seed, stop=None)`: online, on one task (one start and goal, or
+   one reward). The method learns from the task reward episode after episode and returns one
+   `EpisodeRecord` per episode; every episode runs, so records serve diffusion time and return curves
+   alike, unless `stop(records)` (a protocol's stopping rule, e.g. the authors' Arm2D rule in
+   `eval.metrics.threshold_met`) holds after an episode. Each call starts a fresh task learner and keeps
+   what pretraining learned.
+
+Where a protocol gives no reward-free data (the arms: every method learns from the reward from its first
+step, `eval.presets`), `pretrain` is not called and `solve` is the method's whole run.
 
 `agents.registry.make_method(name, ...)` builds a method by name.
 """
@@ -24,7 +29,9 @@ from agents.common.explore import TransitionDataset, collect
 
 @dataclass
 class EpisodeRecord:
-    success: bool  # info["success"] at the episode's last step
+    # the episode earned task reward at some step (the authors' `episode_reward > 0`; on the goal tasks reward
+    # comes only at the goal, which ends the episode): `run_episodes` sets it from the return
+    success: bool
     episode_return: float  # undiscounted sum of task rewards
     length: int  # environment steps in this episode
     options_run: int = 0  # temporally extended actions started (0 for flat methods)
@@ -51,8 +58,9 @@ class Method(abc.ABC):
         """Learns from reward-free transitions; returns a summary (JSON-friendly values)."""
 
     @abc.abstractmethod
-    def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int) -> list[EpisodeRecord]:
-        """Runs `n_episodes` episodes of one task (the same reset options), learning from its reward."""
+    def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int, stop=None) -> list[EpisodeRecord]:
+        """Runs `n_episodes` episodes of one task (the same reset options), learning from its reward, and
+        fewer where `stop(records so far)` holds after an episode (`run_episodes` does both)."""
 
     def tabular_walk(self, dataset: TransitionDataset):
         """Optional: (the data's empirical transition model [cells, actions, cells], each option's paths or
@@ -62,10 +70,14 @@ class Method(abc.ABC):
 
 
 def run_episodes(env, n_episodes: int, reset_options: dict | None, seed: int,
-                 episode: Callable[[object, dict], EpisodeRecord]) -> list[EpisodeRecord]:
-    """Resets `env` (seeded once, at the first episode) and runs `episode(obs, info)` `n_episodes` times.
+                 episode: Callable[[object, dict], EpisodeRecord],
+                 stop: Callable[[list[EpisodeRecord]], bool] | None = None) -> list[EpisodeRecord]:
+    """Resets `env` (seeded once, at the first episode) and runs `episode(obs, info)` `n_episodes` times,
+    or until `stop(records)` holds after an episode.
 
-    `episode` plays one episode to its end and returns its record; this fills in the running env_steps.
+    `episode` plays one episode to its end and returns its record; this fills in the running env_steps
+    and the success: an episode that earned reward succeeded, also where the ball was back above the
+    line at its last step (info["success"] there is the state of that step only).
     """
     records: list[EpisodeRecord] = []
     steps = 0
@@ -74,5 +86,8 @@ def run_episodes(env, n_episodes: int, reset_options: dict | None, seed: int,
         record = episode(obs, info)
         steps += record.length
         record.env_steps = steps
+        record.success = bool(record.success or record.episode_return > 0)
         records.append(record)
+        if stop is not None and stop(records):
+            break
     return records

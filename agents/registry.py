@@ -33,10 +33,11 @@ import suite
 from agents.base import Method
 from agents.baselines.contrastive import Contrastive, ContrastiveConfig
 from agents.baselines.eigenoptions import Eigenoptions, EigenoptionsConfig
-from agents.baselines.flat_soft_q import SoftQAgent, SoftQAgentConfig
+from agents.baselines.flat_soft_q import AuthorsSoftQAgent, SoftQAgent, SoftQAgentConfig, authors_config
 from agents.baselines.random import RandomAgent
 from agents.baselines.successor_options import SuccessorOptions, SuccessorOptionsConfig
-from agents.dsaa.agent import DSAAConfig, DSAAGoalAgent, DSAARewardAgent
+from agents.dsaa.agent import DSAAConfig, DSAAGoalAgent
+from agents.dsaa.reward_agent import DSAARewardAgent
 
 
 @dataclass(frozen=True)
@@ -58,6 +59,8 @@ _TABLE: dict[str, MethodEntry] = {  # in the order tables list them
     "contrastive": MethodEntry(lambda task: Contrastive,
                                lambda task: replace(ContrastiveConfig(), agent=SoftQAgentConfig.for_task(task))),
     "soft_q": MethodEntry(lambda task: SoftQAgent, SoftQAgentConfig.for_task),
+    # the authors' Figure 7e baseline: one update per episode (agents.baselines.flat_soft_q.authors_config)
+    "soft_q_authors": MethodEntry(lambda task: AuthorsSoftQAgent, authors_config),
     # goal reaching plans to the goal's abstract state; reward maximization learns SMDP values over the graph
     "dsaa": MethodEntry(lambda task: DSAAGoalAgent if suite.is_goal_task(task) else DSAARewardAgent,
                         DSAAConfig.for_task),

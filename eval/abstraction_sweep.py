@@ -87,6 +87,9 @@ CONFIGS: dict[str, tuple[str, tuple[str, ...]]] = {
     "arm2d_n8": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "8")),
     "arm2d_n8_beta2": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
     "arm10_n8_beta2": ("arm10_easy", ("--dataset", "uniform", "--n-states", "8", "--beta", "2")),
+    # beta 25 with phi on the raw observation, as the authors' code feeds it (added 2026-12-19)
+    "arm2d_n8_raw": ("arm2d_hard", ("--dataset", "uniform", "--n-states", "8", "--raw-inputs")),
+    "arm10_n8_raw": ("arm10_easy", ("--dataset", "uniform", "--n-states", "8", "--raw-inputs")),
     # The reduced-budget pixel runs again with the CNN's input minus the data's mean image (this project's
     # option, not the paper's): eval/probe_pixels.py found that the uncentred CNN cannot tell the point
     # mass's positions apart in the renders, even when trained on the room labels
@@ -120,6 +123,7 @@ GROUPS = {
     "pixels_arm2d_paper": ("pixels_arm2d_n16_paper",),
     "figure5_beta2": ("uniform_n4_beta2", "expert_n8_beta2", "options_n16_beta2", "noisy_n16_beta2"),
     "arms_entropy_weight": ("arm2d_n8", "arm2d_n8_beta2", "arm10_n8", "arm10_n8_beta2"),
+    "arms_raw_inputs": ("arm2d_n8_raw", "arm10_n8_raw"),
 }
 SUMMARY_FIELDS = ("adjusted_rand_index", "room_purity", "balance", "dataset_balance", "noise_invariance", "edges",
                   "train_seconds")

@@ -68,16 +68,23 @@ def main(argv=None) -> int:
 
     import agents.dsaa.abstraction as abstraction
     import agents.dsaa.agent as dsaa
-    from eval.presets import budget
-    from eval.runner import method_config, one_thread
+    from eval import presets
+    from agents.dsaa.abstraction import AbstractionConfig
+    from agents.dsaa.agent import DSAAConfig
+    from eval.overrides import apply_all
+    from eval.overrides import parse as parse_override
+    from eval.runner import one_thread
     from suite.arm import TASK_LINES
 
-    plan = budget(args.task, "paper", "fair")
+    plan = presets.PRETRAINED_ARMS  # the archived runs' protocol (reward-free iterations), not today's arm budget
     iterations = plan.exploration_iterations if args.iterations is None else args.iterations
     if not 1 <= iterations <= plan.exploration_iterations:
         parser.error(f"--iterations must be in 1..{plan.exploration_iterations} (the preset's), got {iterations}")
     try:
-        config = method_config("dsaa", args.task, plan, args.overrides)
+        # the arms' DSAA config of that protocol: the abstraction's defaults, every other setting the
+        # dataclasses' (today's arm defaults, agents.dsaa.agent.DSAAConfig.for_task, are the online loop's)
+        legacy = presets.scaled(DSAAConfig(abstraction=AbstractionConfig.for_task(args.task)), plan.training_scale)
+        config = apply_all(legacy, [parse_override(text, ("dsaa",)) for text in args.overrides], "dsaa")
     except ValueError as error:  # names the bad --set and what is valid
         parser.error(str(error))
     line = TASK_LINES[args.task.split("_")[1]]

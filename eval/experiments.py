@@ -22,6 +22,7 @@ holds the arm runs made before iterative DSAA's seeding was fixed; `git checkout
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import sys
 from dataclasses import dataclass
@@ -57,7 +58,14 @@ class RunExperiment(Experiment):
     arms: dict[str, Arm]
     seeds: tuple[int, ...] = ALL_SEEDS
     reference: bool = True  # its runs are a task's reference runs (`eval.leaderboard --reference`)
+    # the commit whose code made the archived runs, where today's defaults make other runs (`run` refuses and
+    # names the checkout that repeats them); None: today's code makes them
+    made_by: str | None = None
     kind = "eval.run"
+
+    @property
+    def runnable(self) -> bool:
+        return self.made_by is None
 
 
 @dataclass(frozen=True)
@@ -91,6 +99,9 @@ class ReferenceData(Experiment):
 FIVE = tuple(range(5))
 GOAL_METHODS = {m: Arm(m) for m in ("random", "eigenoptions", "successor_options", "contrastive", "dsaa")}
 ARM_METHODS = {m: Arm(m) for m in ("random", "soft_q", "dsaa")}
+FIGURE7E_METHODS = {m: Arm(m) for m in ("random", "soft_q_authors", "dsaa")}  # the paper's comparison, and the floor
+#: the arm runs before 2026-12-19 (reward-free pretraining, then 20 online episodes): this commit made them
+PRETRAINED_PROTOCOL = "11bd2b3"
 BETA2 = ("dsaa.abstraction.beta=2",)  # the entropy weight 2 instead of the paper's 25 (section 4 of the report)
 WALK_ONLY = ("dsaa.walk.epsilon=1",)  # every online abstract action the lazy walk's, never the SMDP values'
 
@@ -107,24 +118,38 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
                           {"figure5": FIVE, "figure5_beta2": FIVE}),
     AbstractionExperiment("ablations", "Appendix: softmax and the D-VAE fail; the marginal entropy beats the "
                           "per-sample one", {"ablations": FIVE, "entropy_weight": FIVE, "arms_entropy_weight": FIVE}),
+    # Figure 7e as the authors ran it: their lines, their stopping rule, their soft Q beside DSAA
+    RunExperiment("figure7e_easy", "Figure 7e: DSAA converges on every seed, soft Q more slowly", "arm2d_easy_code",
+                  "paper", "paper", FIGURE7E_METHODS),
+    RunExperiment("figure7e_hard", "Figure 7e: DSAA converges on every seed, soft Q more slowly", "arm2d_hard_code",
+                  "paper", "paper", FIGURE7E_METHODS),
+    # the fair reward protocol: the same 200 online episodes for every method, every method learning from the
+    # reward from its first step, no early stop
+    *(RunExperiment(f"reward_{task}", "Figure 7e: DSAA beats soft Q on the arms", task, "fair", "paper", ARM_METHODS)
+      for task in ("arm2d_easy", "arm2d_hard", "arm2d_easy_code", "arm2d_hard_code", "arm10_easy")),
+    AbstractionExperiment("arms_raw_inputs", "Appendix A.3: the arms' N=8 abstraction with beta 25 (the authors' "
+                          "inputs: raw degrees and coordinates)", {"arms_raw_inputs": FIVE}),
+    # The arm runs of the protocol before 2026-12-19: reward-free exploration iterations, then 20 online episodes
     RunExperiment("arm2d_easy", "Figure 7e: DSAA beats soft Q on Arm2D, stably over 10 seeds", "arm2d_easy",
-                  "fair", "paper", ARM_METHODS),
+                  "fair", "paper", ARM_METHODS, reference=False, made_by=PRETRAINED_PROTOCOL),
     RunExperiment("arm2d_hard", "Figure 7e: DSAA beats soft Q on Arm2D, stably over 10 seeds", "arm2d_hard",
-                  "fair", "paper", ARM_METHODS),
+                  "fair", "paper", ARM_METHODS, reference=False, made_by=PRETRAINED_PROTOCOL),
     RunExperiment("arm10_easy", "(returns on the 10-joint arm are not in the paper)", "arm10_easy", "fair", "paper",
-                  {**ARM_METHODS, "dsaa_beta2": Arm("dsaa", BETA2)}),
+                  {**ARM_METHODS, "dsaa_beta2": Arm("dsaa", BETA2)}, reference=False, made_by=PRETRAINED_PROTOCOL),
     # The SMDP-choice ablations run on the seeds where the main runs reached the reward: elsewhere the values
     # stay 0 and the walk alone repeats the run (tests/eval/test_experiments.py checks the seeds are those)
     RunExperiment("smdp_choice_arm2d_easy", "DSAA's SMDP values choose the abstract actions", "arm2d_easy", "fair",
                   "paper", {"dsaa": Arm("dsaa", shared_from=("arm2d_easy", "dsaa")),
-                            "dsaa_walk_only": Arm("dsaa", WALK_ONLY)}, (0, 1, 2, 3, 6, 7, 8), reference=False),
+                            "dsaa_walk_only": Arm("dsaa", WALK_ONLY)}, (0, 1, 2, 3, 6, 7, 8), reference=False,
+                  made_by=PRETRAINED_PROTOCOL),
     RunExperiment("smdp_choice_arm2d_hard", "DSAA's SMDP values choose the abstract actions", "arm2d_hard", "fair",
                   "paper", {"dsaa": Arm("dsaa", shared_from=("arm2d_hard", "dsaa")),
-                            "dsaa_walk_only": Arm("dsaa", WALK_ONLY)}, (0, 1, 3, 6, 8), reference=False),
+                            "dsaa_walk_only": Arm("dsaa", WALK_ONLY)}, (0, 1, 3, 6, 8), reference=False,
+                  made_by=PRETRAINED_PROTOCOL),
     RunExperiment("smdp_choice_arm10_easy", "DSAA's SMDP values choose the abstract actions (beta 2)", "arm10_easy",
                   "fair", "paper", {"dsaa": Arm("dsaa", BETA2, shared_from=("arm10_easy", "dsaa_beta2")),
                                     "dsaa_walk_only": Arm("dsaa", BETA2 + WALK_ONLY)},
-                  (0, 1, 2, 3, 4, 6, 7, 8, 9), reference=False),
+                  (0, 1, 2, 3, 4, 6, 7, 8, 9), reference=False, made_by=PRETRAINED_PROTOCOL),
     AbstractionExperiment("scalability", "Appendix A.5: abstractions from pixels, and the 10-joint arm's",
                           {"pixels_grid": FIVE, "pixels_grid_paper": FIVE, "pixels_mujoco": FIVE,
                            "pixels_centred": FIVE, "pixels_mujoco_paper": FIVE, "pixels_arm2d_paper": (0,),
@@ -217,6 +242,10 @@ def run(name: str, seeds=None, workers: int = 1, backend: str = "local", out: Pa
                          f"{experiment.commit}` and its docs/reproduce.sh repeat them")
     if isinstance(experiment, ReferenceData):
         raise ValueError(f"{name} is reference data from {experiment.source}, not a run of this project")
+    if isinstance(experiment, RunExperiment) and not experiment.runnable:
+        raise ValueError(f"{name}'s runs were made by commit {experiment.made_by}, whose defaults today's code has "
+                         f"changed: `git checkout {experiment.made_by}` and `python -m eval.experiments run {name}` "
+                         "there repeat them")
     if isinstance(experiment, ExactExperiment):
         return _run_exact(experiment, Path(out))
     if isinstance(experiment, AbstractionExperiment):
@@ -287,7 +316,7 @@ def collect(name: str, out: Path = RUNS) -> list[dict]:
     """The records of an experiment's finished runs under `out` (what `archive` adds to the archive)."""
     experiment = get(name)
     folder = Path(out) / name
-    if isinstance(experiment, RunExperiment):
+    if isinstance(experiment, RunExperiment) and experiment.runnable:
         return _collect_runs(experiment, folder)
     if isinstance(experiment, AbstractionExperiment):
         return _collect_abstractions(experiment, folder)
@@ -329,8 +358,6 @@ def _collect_abstractions(experiment: AbstractionExperiment, folder: Path) -> li
                     records.append({"kind": "abstraction", "config": config, "seed": seed,
                                     "metrics": json.loads(path.read_text())})
     for table in sorted((folder / "probe_pixels").glob("*.csv")):
-        import csv
-
         with table.open(newline="") as handle:
             records.append({"kind": "table", "name": f"probe_pixels/{table.stem}",
                             "rows": [dict(row) for row in csv.DictReader(handle)]})
@@ -392,6 +419,8 @@ def describe(experiment) -> str:
                          for label, arm in experiment.arms.items())
         what = (f"{experiment.task}, {experiment.protocol} protocol, {experiment.preset} preset, seeds "
                 f"{_span(experiment.seeds)}: {arms}")
+        if not experiment.runnable:
+            what += f" (made by {experiment.made_by}; not rerun by today's code)"
     elif isinstance(experiment, AbstractionExperiment):
         what = "groups " + ", ".join(f"{g} (seeds {_span(s)})" for g, s in experiment.groups.items())
         if experiment.probes:

@@ -84,6 +84,13 @@ def _all_scores(runs: list[dict]):
         yield "exact_diffusion_time", np.array(exact, dtype=np.float64)[:, None], 0
     if "return" in runs[0]["metrics"]:
         yield "mean_return", _mean_returns(runs), _never_rewarded(runs)
+    if all("episodes_to_threshold" in run["metrics"] for run in runs):  # runs made since 2026-12-19
+        # the authors' measure: episodes until the last 10 succeeded more than the threshold (censored at
+        # the episodes run + 1; `unsolved` counts the runs that never met it), then the final success rate
+        yield ("episodes_to_threshold", np.array([[run["metrics"]["episodes_to_threshold"]] for run in runs], float),
+               int(sum(not run["metrics"]["threshold_met"] for run in runs)))
+        yield ("final_success_rate", np.array([[run["metrics"]["final_success_rate"]] for run in runs], float),
+               _never_rewarded(runs))
 
 
 def table_rows(runs: list[dict]) -> list[dict]:
@@ -113,6 +120,11 @@ def _compared_scores(runs: list[dict]) -> tuple[str, np.ndarray, bool] | None:
     metrics = runs[0]["metrics"]
     if "diffusion_time" in metrics:
         return "diffusion_time", _scores(runs)[1], True
+    if runs[0]["protocol"] == "paper" and all("episodes_to_threshold" in run["metrics"] for run in runs):
+        # the paper protocol stops a run at the authors' rule: the runs differ in length, so they are
+        # compared on the episodes they needed (censored), as the figure's curves compare them
+        return ("episodes_to_threshold", np.array([[run["metrics"]["episodes_to_threshold"]] for run in runs], float),
+                True)
     if "return" in metrics:
         return "mean_return", _mean_returns(runs), False
     return None
@@ -495,9 +507,9 @@ def main(argv=None) -> int:
                 parser.error("--reference: no reference runs of " + ", ".join(f"{t} ({p} protocol, {s} preset)"
                                                                              for t, p, s in sorted(keys)) +
                              "; the reference runs are at the paper preset (eval.run --preset paper)")
-            runs = pooled_runs(stores, args.archives, extra=found)
+            runs = pooled_runs(extra=runs + found)  # the union checked as one sweep; nothing is read again
         if args.seeds is not None:
-            runs = pooled_runs(stores, args.archives, args.seeds, extra=found if args.reference else ())
+            runs = pooled_runs(extra=runs, seeds=args.seeds)
     except ValueError as error:
         parser.error(str(error))
     methods = sorted({run["method"] for run in runs})

@@ -56,6 +56,12 @@ def episodes_to_threshold(successes, window: int = 10, threshold: float = 0.7) -
     return len(successes) + 1, False
 
 
+def threshold_met(successes, window: int = 10, threshold: float = 0.7) -> bool:
+    """Whether the authors' stopping rule holds after the last of `successes` (see episodes_to_threshold):
+    more than `window` episodes, and a success rate over the last `window` strictly above `threshold`."""
+    return len(successes) > window and float(np.mean([bool(s) for s in successes[-window:]])) > threshold
+
+
 def success_curves(runs, length: int, stopped=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(padded, unpadded, running) per episode index 1..length over runs of per-episode successes.
 

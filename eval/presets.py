@@ -8,7 +8,7 @@ test of the pipeline, not a result: `eval.run` says so in its output and the lea
 from __future__ import annotations
 
 import functools
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
@@ -31,17 +31,28 @@ class Budget:
     # iterative DSAA (the paper's Arm2D): after the uniform data, each iteration's options explore for the
     # next `reward_free_steps`; 1 = no iteration. Other methods get the uniform data of the first iteration.
     exploration_iterations: int = 1
+    # the authors' stopping rule (eval.metrics.threshold_met): a run ends once more than 10 episodes ran and
+    # the success rate of the last 10 is above this; n_episodes is then the cap. None: every episode runs.
+    # (Added after results were stored: a budget without it hashes as before, eval.runner.config_json.)
+    stop_threshold: float | None = field(default=None, metadata={"omit_at_default": True})
+
+    @property
+    def online_steps(self) -> int:
+        """The most environment steps a run takes online (its episodes at their time limit)."""
+        return self.n_episodes * self.episode_steps
 
 
 def is_goal_task(task: str) -> bool:
     return suite.is_goal_task(task)
 
 
-def default_methods(task: str) -> tuple[str, ...]:
+def default_methods(task: str, protocol: str = "fair") -> tuple[str, ...]:
     if is_goal_task(task):
         return ("random", "eigenoptions", "successor_options", "contrastive", "dsaa")
-    # the paper compares DSAA with soft Q only; random actions are the floor both must beat, and on the arms
-    # at the paper's budgets soft Q does no better than them (docs/results.md, sections 5 and 6)
+    # the paper compares DSAA with soft Q only; random actions are the floor both must beat. The paper
+    # protocol adds soft Q as the authors ran it (one update per episode) beside this project's
+    if protocol == "paper":
+        return ("random", "soft_q_authors", "soft_q", "dsaa")
     return ("random", "soft_q", "dsaa")
 
 
@@ -52,16 +63,38 @@ def budget(task: str, preset: str, protocol: str) -> Budget:
             # authors used one pretraining seed, the fair protocol uses 5
             return Budget(200_000, 1 if protocol == "paper" else 5, 30, 100, 200)
         return Budget(50_000 if task == "fourrooms_grid" else 20_000, 2, 4, 20, 200, training_scale=0.3)
+    # the arms: no reward-free data; every method learns from the reward from its first step, for the same
+    # number of 5000-step episodes (the paper's Arm2D episode). DSAA's own iterations (100k steps each, its
+    # first of uniform random actions) run inside those episodes, as in the authors' loop.
     if preset == "paper":
-        # 10 seeds, 10 iterations of 100k exploration steps, 5000-step episodes (the paper's Arm2D); 20
-        # online episodes (100k steps)
-        return Budget(100_000, 10, 1, 20, 5000, exploration_iterations=10)
-    return Budget(30_000, 2, 1, 3, 2000, training_scale=0.15)
+        # 200 episodes (1M steps): the authors' DSAA ran 10 iterations of 20 episodes at most. The paper
+        # protocol stops a run by the authors' rule (success rate of the last 10 episodes above 0.7), so
+        # 200 is its cap; the fair protocol runs every episode, no early stop.
+        return Budget(0, 10, 1, 200, 5000, stop_threshold=AUTHORS_STOP if protocol == "paper" else None)
+    # quick: 2 seeds of 20 episodes on a 15% training schedule, DSAA retraining every 5 episodes
+    # (QUICK_ITERATION_STEPS); a pipeline check, not a result (eval.run says so)
+    return Budget(0, 2, 1, QUICK_EPISODES, 5000, training_scale=0.15,
+                  stop_threshold=AUTHORS_STOP if protocol == "paper" else None)
+
+
+#: the authors' stopping threshold for DSAA (their config's success_threshold; their soft Q used 0.75)
+AUTHORS_STOP = 0.7
+QUICK_EPISODES = 20
+QUICK_ITERATION_STEPS = 25_000
+
+#: the arms' budget before 2026-12-19: 10 iterations of 100k reward-free exploration steps, then 20
+#: online episodes; the legacy arm archives were made with it (eval/check_iterations.py retrains them)
+PRETRAINED_ARMS = Budget(100_000, 10, 1, 20, 5000, exploration_iterations=10)
 
 
 def scaled_config(name: str, task: str, scale: float):
-    """The method's default config with every training-update count multiplied by `scale`."""
-    config = default_config(name, task)
+    """The method's default config with every training-update count multiplied by `scale` (and DSAA's
+    online iterations shortened to QUICK_ITERATION_STEPS, so that a quick run retrains more than once)."""
+    return scaled(default_config(name, task), scale)
+
+
+def scaled(config, scale: float):
+    """`config` (a config dataclass or None) with its training-update counts scaled (see scaled_config)."""
     if config is None or scale == 1.0:
         return config
 
@@ -71,6 +104,10 @@ def scaled_config(name: str, task: str, scale: float):
             field_value = getattr(obj, key)
             if key in ("n_updates", "sf_updates") and isinstance(value, int):
                 changes[key] = max(50, int(value * scale))
+            elif key == "iteration_steps" and value:
+                changes[key] = min(value, QUICK_ITERATION_STEPS)
+            elif key == "updates_per_step":  # flat soft Q's online updates (DSAA's options keep their rate)
+                changes[key] = value * scale
             elif hasattr(field_value, "__dataclass_fields__"):
                 changes[key] = shrink(field_value)
         return replace(obj, **changes)

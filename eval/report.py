@@ -30,7 +30,8 @@ PICTURES = ROOT / "docs" / "img" / "results"  # committed pictures: montages wri
 FIGURES = PICTURES  # where the rendered figures go (a scratch folder while --check compares)
 README_BEGIN, README_END = "<!-- results table: rendered by `python -m eval.experiments render` -->", \
     "<!-- end of the rendered results table -->"
-ARM_NAMES = {"random": "random actions", "soft_q": "soft Q", "dsaa": "DSAA", "dsaa_beta2": "DSAA, beta 2",
+ARM_NAMES = {"random": "random actions", "soft_q": "soft Q", "soft_q_authors": "soft Q (the authors' schedule)",
+             "dsaa": "DSAA", "dsaa_beta2": "DSAA, beta 2",
              "dsaa_walk_only": "DSAA, walk alone", "eigenoptions": "eigenoptions",
              "successor_options": "successor options", "contrastive": "contrastive"}
 
@@ -122,8 +123,16 @@ class Section:
 
 
 def _command(name: str) -> str:
+    experiment = experiments.get(name)
+    if isinstance(experiment, experiments.RunExperiment) and not experiment.runnable:
+        return (f"```bash\ngit checkout {experiment.made_by} && python -m eval.experiments run {name} --workers 2\n```"
+                "\n\n(made by that commit: today's arm protocol is another, see the next sections)")
     return (f"```bash\npython -m eval.experiments run {name} --workers 2 && python -m eval.experiments archive "
             f"{name}\n```")
+
+
+def archived(name: str) -> bool:
+    return experiments.archive_path(name).exists()
 
 
 def _provenance(name: str, runs=None) -> str:
@@ -402,7 +411,12 @@ def _returns_figure(runs: list[dict], name: str) -> str:
 
 
 def arms_section() -> Section:
-    lines = ["## Arm2D and Arm10: DSAA against soft Q-learning", "",
+    lines = ["## Arm2D and Arm10 before 2026-12-19: reward-free exploration, then 20 episodes", "",
+             "The arms' protocol until 2026-12-19 (runs of commit "
+             f"{experiments.PRETRAINED_PROTOCOL}, whose DSAA kept defects found since: the options' replay held no "
+             "task reward from pretraining, a rewarded step gave the options 1 against 200 for a target, the "
+             "self-loop was random, nothing planned back to the reward, and phi's scaled inputs let beta 25 "
+             "collapse the abstraction; the next section's protocol replaces it). "
              "The paper's budgets: 10 seeds; DSAA explores for 10 iterations of 100k reward-free steps (its options "
              "drive iterations 2 to 10), then every method has 20 online episodes of 5000 steps with the reward, 1 "
              "per step with the ball below the line (`arm2d_easy` y < 11, `arm2d_hard` y < 9, the paper's text). "
@@ -532,13 +546,23 @@ def authors_runs() -> dict[tuple[str, str], list[list[bool]]]:
     return runs
 
 
-def _authors_figure(runs, path: Path) -> None:
+OUR_STYLES = {"dsaa": "tab:green", "soft_q_authors": "tab:red", "random": "tab:gray"}
+
+
+def _authors_figure(runs, path: Path, ours=None) -> None:
+    """The authors' padded and unpadded curves per task; `ours`: {(method, task): (successes per seed,
+    stopped per seed)} of this project's runs under their protocol, drawn on the same axes (dashed)."""
     from agents.common.plots import headless_pyplot
     from eval.metrics import success_curves
 
     plt = headless_pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.4), sharey=True)
     length = 1000
+    for (method, task), (seeds, stopped) in sorted((ours or {}).items()):
+        ax = axes[0 if task == "easy" else 1]
+        padded, _, _ = success_curves(seeds, length, stopped)
+        ax.plot(np.arange(1, length + 1), padded, color=OUR_STYLES.get(method, "k"), ls="--", lw=1.2,
+                label=f"{ARM_NAMES[method]}, this project, padded ({len(seeds)} seeds)")
     for ax, task in zip(axes, ("easy", "hard")):
         for (method, style) in (("dsaa", "tab:blue"), ("soft_q_authors", "tab:orange")):
             seeds = runs[(method, task)]
@@ -571,8 +595,8 @@ def figure7e_section() -> Section:
              f"most {AUTHORS_CAP} episodes). Their saved successes (seeds 1-9, "
              "[`docs/archives/authors_figure7e.jsonl.gz`](archives/authors_figure7e.jsonl.gz)) give the episodes "
              "each run took to its threshold; `eval.metrics.episodes_to_threshold` finds every run's stop at the "
-             "length the authors saved, which checks the rule. This project's runs under that protocol are "
-             "not made yet.", "",
+             "length the authors saved, which checks the rule. This project's runs under that protocol are the "
+             "next section's, drawn dashed in the figure below.", "",
              "| method | task | seeds stopped at the threshold | episodes to the threshold, per seed | median |",
              "|---|---|---|---|---|"]
     medians = {}
@@ -588,7 +612,14 @@ def figure7e_section() -> Section:
             lines.append(f"| {name} | {task} | {len(reached)} of {len(seeds)} | {cells} | "
                          f"{medians[(method, task)]:.0f} |")
     path = FIGURES / "authors_figure7e.png"
-    _authors_figure(runs, path)
+    ours = {}
+    for task in ("easy", "hard"):
+        if archived(f"figure7e_{task}"):
+            for method, group in by_method(experiment_runs(f"figure7e_{task}")).items():
+                group = sorted(group, key=lambda r: r["seed"])
+                ours[(method, task)] = ([r["metrics"]["success"] for r in group],
+                                        [bool(r["metrics"]["stopped"]) for r in group])
+    _authors_figure(runs, path, ours)
     faster = all(medians[("dsaa", t)] < medians[("soft_q_authors", t)] for t in ("easy", "hard"))
     lines += ["", "![the authors' Figure 7e data, padded and unpadded](img/results/authors_figure7e.png)", "",
               "The padded curve is the figure's: per episode index, the success rate over the 9 seeds, a seed that "
@@ -601,6 +632,130 @@ def figure7e_section() -> Section:
                     f"{'DSAA' if m == 'dsaa' else 'soft Q'} {t} {v:.0f}" for (m, t), v in medians.items()),
                 "their data supports it" if faster else "their data does not support it")]
     return Section(lines, summary)
+
+
+def _episodes_cell(run: dict) -> str:
+    metrics = run["metrics"]
+    return str(metrics["episodes_to_threshold"]) if metrics["threshold_met"] else f">{len(metrics['success'])}"
+
+
+def _figure7e_table(runs: list[dict]) -> tuple[list[str], dict]:
+    """Per method: seeds at the threshold, episodes to it per seed (censored), median and IQM [95% CI], and
+    P(DSAA needs fewer episodes), from the leaderboard's rows."""
+    rows = {r["method"]: r for r in leaderboard.table_rows(runs) if r["metric"] == "episodes_to_threshold"}
+    better = {r["baseline"]: r["p_dsaa_better"] for r in leaderboard.improvements(runs, "dsaa")}
+    lines = ["| method | seeds at the threshold | episodes to the threshold, per seed | median | IQM [95% CI] | "
+             "P(DSAA needs fewer) |", "|---|---|---|---|---|---|"]
+    stats = {}
+    for method, group in sorted(by_method(runs).items(), key=lambda item: leaderboard._method_rank(item[0])):
+        group = sorted(group, key=lambda r: r["seed"])
+        met = sum(r["metrics"]["threshold_met"] for r in group)
+        median = float(np.median([r["metrics"]["episodes_to_threshold"] for r in group]))
+        stats[method] = {"met": met, "n": len(group), "median": median, "row": rows[method]}
+        chance = "-" if method == "dsaa" or method not in better else f"{better[method]:.2f}"
+        lines.append(f"| {ARM_NAMES[method]} | {met} of {len(group)} | {', '.join(map(_episodes_cell, group))} | "
+                     f"{median:.0f} | {interval(rows[method])} | {chance} |")
+    return lines, stats
+
+
+def _figure7e_verdict(stats: dict, authors: list[int]) -> str:
+    """The issue's target, as a rule: DSAA at the threshold on at least 9 of 10 seeds within the authors'
+    range of episodes, and their soft Q needing more episodes than DSAA with the CIs apart."""
+    dsaa = stats["dsaa"]
+    parts = [f"DSAA reached the threshold on {dsaa['met']} of {dsaa['n']} seeds (target 9 of 10)",
+             f"its median {dsaa['median']:.0f} episodes is " +
+             ("within" if min(authors) <= dsaa["median"] <= max(authors) else "outside") +
+             f" the authors' {min(authors)}-{max(authors)}"]
+    if "soft_q_authors" in stats:
+        theirs = stats["soft_q_authors"]["row"]
+        apart = theirs["ci_low"] > dsaa["row"]["ci_high"]
+        parts.append("soft Q (the authors' schedule) needs more episodes, CIs apart" if apart else
+                     "soft Q (the authors' schedule) does not need more episodes with the CIs apart")
+    reproduced = dsaa["met"] * 10 >= 9 * dsaa["n"] and min(authors) <= dsaa["median"] <= max(authors)
+    return ("**reproduced**: " if reproduced else "**not reproduced**: ") + "; ".join(parts)
+
+
+def _success_table(runs: list[dict]) -> list[str]:
+    rows = {(r["method"], r["metric"]): r for r in leaderboard.table_rows(runs)}
+    lines = ["| method | seeds rewarded | final success rate (last 10 episodes), IQM [95% CI] | episodes to the "
+             "threshold, IQM [95% CI] | threshold met |", "|---|---|---|---|---|"]
+    for method, group in sorted(by_method(runs).items(), key=lambda item: leaderboard._method_rank(item[0])):
+        met = sum(r["metrics"]["threshold_met"] for r in group)
+        lines.append(f"| {ARM_NAMES[method]} | {len(seeds_rewarded(group))} of {len(group)} | "
+                     f"{interval(rows[(method, 'final_success_rate')])} | "
+                     f"{interval(rows[(method, 'episodes_to_threshold')])} | {met} of {len(group)} |")
+    return lines
+
+
+def online_arms_section() -> Section:
+    """Figure 7e under the authors' protocol, the fair reward protocol, and the arms' abstraction inputs."""
+    from suite.arm import AUTHORS_CODE_LINES
+
+    lines = ["## The arms learning from the reward: Figure 7e's protocol and a fair one", "",
+             "Since 2026-12-19 every method on the arms learns from the task reward from its first step, with no "
+             "reward-free data: DSAA runs the authors' loop (`agents/dsaa/reward_agent.py`: iterations of 100k "
+             "steps, the first of uniform random actions, the abstraction, graph and options retrained between "
+             "them on the latest 100k transitions with their reward; the options see 2 x 200 per rewarded step; "
+             "the self-loop is the option network's own head; while an episode has earned nothing it plans to the "
+             "abstract action that collected the most reward; phi sees the raw observation). An episode succeeds "
+             "when it earns any reward. The paper protocol (`--protocol paper`) stops a run once more than 10 "
+             "episodes ran and the last 10 succeeded more than 70% of the time, at most 200 episodes (a run at the "
+             "cap is censored: shown as >200), and compares DSAA with soft Q as the authors ran it (one update per "
+             "5000-step episode, `soft_q_authors`); the fair protocol gives every method the same 200 episodes "
+             "(1M steps), no early stop, and this project's soft Q (one update per step).", ""]
+    summary = []
+    authors = authors_runs()
+    for task in ("easy", "hard"):
+        name = f"figure7e_{task}"
+        experiment = experiments.get(name)
+        lines += [f"### `{experiment.task}` (y < {AUTHORS_CODE_LINES[task]:g}), the paper protocol", "",
+                  _command(name), ""]
+        if not archived(name):
+            lines += ["Not run yet: no archive.", ""]
+            summary.append((name, experiment.claim, "not run yet", "-"))
+            continue
+        runs = experiment_runs(name)
+        table, stats = _figure7e_table(runs)
+        counts = [c for c, ok in (episodes_from(s) for s in authors[("dsaa", task)]) if ok]
+        verdict = _figure7e_verdict(stats, counts)
+        seeds = sorted({r["seed"] for r in runs})
+        lines += [*table, "", f"Seeds {_span(seeds)}. Verdict: {verdict}.", "", _provenance(name, runs), ""]
+        summary.append((name, experiment.claim, f"DSAA at the threshold on {stats['dsaa']['met']} of "
+                        f"{stats['dsaa']['n']} seeds, median {stats['dsaa']['median']:.0f} episodes", verdict))
+    lines += ["The figure of the previous section draws these runs' padded curves (dashed) on the authors' axes.",
+              ""]
+    for name in [n for n in experiments.EXPERIMENTS if n.startswith("reward_")]:
+        experiment = experiments.get(name)
+        lines += [f"### `{experiment.task}`, the fair protocol", "", _command(name), ""]
+        if not archived(name):
+            lines += ["Not run yet: no archive.", ""]
+            continue
+        runs = experiment_runs(name)
+        lines += [*_success_table(runs), "", _returns_figure(runs, name), "", _provenance(name, runs), ""]
+        here = "; ".join(f"{ARM_NAMES[m]} rewarded on {len(seeds_rewarded(g))} of {len(g)} seeds"
+                         for m, g in by_method(runs).items())
+        summary.append((name, experiment.claim, here, _arm_verdict(runs, "dsaa", "soft_q")))
+    name = "arms_raw_inputs"
+    lines += ["### The arms' abstraction on the authors' inputs", "", _command(name), "",
+              "The arms' N = 8 abstraction of 100k uniform steps with the paper's beta 25, phi on the raw observation "
+              "(degrees and coordinates, as the authors' code feeds it) instead of one scaled to [-1, 1] (the "
+              "ablations section's `arm2d_n8` and `arm10_n8`).", ""]
+    if archived(name):
+        rows = _sweep_block(name, lines)
+        collapsed = [c for c in rows if _collapsed(rows, c)]
+        here = "data balance " + ", ".join(f"{c} {rows[c]['dataset_balance_mean']:.2f}" for c in rows)
+        verdict = "most seeds collapse in " + ", ".join(collapsed) if collapsed else "no configuration collapses"
+        lines += [f"Verdict: {verdict}.", "", _provenance(name), ""]
+        summary.append((name, experiments.get(name).claim, here, verdict))
+    else:
+        lines += ["Not run yet: no archive.", ""]
+    return Section(lines, summary)
+
+
+def episodes_from(successes) -> tuple[int, bool]:
+    from eval.metrics import episodes_to_threshold
+
+    return episodes_to_threshold(successes, 10, AUTHORS_THRESHOLDS["dsaa"])
 
 
 def legacy_section() -> Section:
@@ -681,8 +836,9 @@ def discussion_section() -> Section:
 
 
 def sections() -> list[Section]:
-    return [table1_section(), figure1_section(), figure5_section(), ablations_section(), arms_section(),
-            figure7e_section(), smdp_section(), scalability_section(), legacy_section(), discussion_section()]
+    return [table1_section(), figure1_section(), figure5_section(), ablations_section(), figure7e_section(),
+            online_arms_section(), arms_section(), smdp_section(), scalability_section(), legacy_section(),
+            discussion_section()]
 
 
 def render_report(parts: list[Section]) -> str:

@@ -85,7 +85,7 @@ def parse_args(argv=None) -> argparse.Namespace:
     args = parser.parse_args(argv)
     try:
         args.methods = tuple(check_method(m.strip()) for m in args.methods.split(",")) if args.methods else \
-            default_methods(args.task)
+            default_methods(args.task, args.protocol)
         args.overrides = [overrides.parse(text, args.methods) for text in args.overrides]
         plan = budget(args.task, args.preset, args.protocol)
         n_seeds = args.seeds or plan.n_seeds

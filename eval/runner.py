@@ -2,13 +2,15 @@
 
 `execute(spec)` is a plain function of a picklable spec (JSON-friendly but for the method's config
 dataclass, built once by `make_specs`), so that a process pool and Ray run the same code and return the
-same record; only the driver writes the store. Per run: the seed's reward-free
-data (the same for every method), `pretrain`, then `solve` on every task of the protocol.
+same record; only the driver writes the store. Per run: the seed's reward-free data (the same for every
+method), `pretrain`, then `solve` on every task of the protocol; where the budget has no reward-free
+data (the arms), `solve` alone, until the protocol's stopping rule or the episode cap.
 """
 
 from __future__ import annotations
 
 import hashlib
+import inspect
 import json
 import platform
 import subprocess
@@ -26,11 +28,16 @@ from agents.dsaa.abstraction import picture_abstraction
 from agents.base import Method
 from agents.dsaa.agent import SEEDINGS, iterative_dsaa
 from agents.registry import make_method, method_identity
-from eval.metrics import diffusion_time, exact_diffusion_time
+from eval.metrics import diffusion_time, episodes_to_threshold, exact_diffusion_time, threshold_met
 from eval.overrides import apply_all
 from eval.overrides import parse as parse_override
-from eval.presets import Budget, goal_tasks, is_goal_task, scaled_config
+from eval.presets import AUTHORS_STOP, Budget, goal_tasks, is_goal_task, scaled_config
 from eval.video import LastEpisodeRecorder
+
+#: a reward task's video: the first this many steps of the run's last episode (10 s at 30 fps)
+VIDEO_STEPS = 300
+#: the last episodes a reward task's final success rate is taken over (the stopping rule's window)
+FINAL_WINDOW = 10
 
 PACKAGES = ("dsaa-bench", "mujoco", "torch", "dm-control", "gymnasium", "numpy")
 
@@ -81,7 +88,7 @@ def make_specs(task: str, methods, seeds, protocol: str, preset: str, budget: Bu
         changed = [str(o) for o in overrides if o.method == method]
         built = method_config(method, task, budget, changed)  # once per method: every run of it uses this one
         config = config_json(built)
-        payload = {"budget": asdict(budget), "config": config, "tasks": tasks}
+        payload = {"budget": config_json(budget), "config": config, "tasks": tasks}
         identity = method_identity(method, task)
         if identity:  # a method of your own: its version or source too (built-in hashes stay as they were)
             payload["method"] = identity
@@ -155,20 +162,25 @@ def _execute(spec: dict, progress) -> dict:
     # line (the paper's Arm2D reward), so its return measures how soon and how stably the ball got there
     env_kwargs = {"max_episode_steps": budget.episode_steps, "terminate_on_success": is_goal_task(task)}
     env = suite.make(task, **env_kwargs)
+    data, summary = None, {}
     if is_iterative(spec["method"], budget):
         # iterative DSAA: the same uniform data first (collect is seeded), then its options explore
-        data = None
         method, history = iterative_dsaa(task, budget.exploration_iterations, budget.reward_free_steps, config,
                                          seed=spec["seed"])
         summary = {"iterations": history}
-    else:
+    elif budget.reward_free_steps:
         data = Method.explore(task, budget.reward_free_steps, seed=spec["seed"])
         method = make_method(spec["method"], task, data.obs_space, int(env.action_space.n), spec["seed"], config)
         summary = method.pretrain(data)
+    else:  # no reward-free data (the arms): the method learns from the reward from its first step
+        method = make_method(spec["method"], task, env.observation_space, int(env.action_space.n), spec["seed"],
+                             config)
     episodes, metrics = [], {}
     last_env = env
-    if spec["video"]:  # the first seed films its last episode: the final policy
+    if spec["video"] and is_goal_task(task):  # the first seed films its last episode: the final policy
         last_env = LastEpisodeRecorder(suite.make(task, **env_kwargs, render_mode="rgb_array"), budget.n_episodes - 1)
+    elif spec["video"]:  # a stopping rule may end the run early: film each episode's start, keep the last
+        last_env = LastEpisodeRecorder(suite.make(task, **env_kwargs, render_mode="rgb_array"), None, VIDEO_STEPS)
     if is_goal_task(task):
         times, solved = [], []
         for index, (start_cell, goal) in enumerate(spec["tasks"]):
@@ -183,11 +195,9 @@ def _execute(spec: dict, progress) -> dict:
                 progress()
         metrics = {"diffusion_time": times, "solved": solved, "exact_diffusion_time": exact_diffusion(method, data)}
     else:
-        records = method.solve(last_env, budget.n_episodes, None, seed=spec["seed"])
+        records = solve_reward_task(method, spec["method"], last_env, budget, spec["seed"])
         episodes.append([vars(r) for r in records])
-        returns = [r.episode_return for r in records]
-        first = next((r.env_steps for r in records if r.success), None)
-        metrics = {"return": returns, "final_return": returns[-1], "steps_to_first_success": first}
+        metrics = reward_metrics(records, budget)
         if progress:
             progress()
     artifacts = {}
@@ -196,10 +206,41 @@ def _execute(spec: dict, progress) -> dict:
             artifacts = _artifacts(spec, method, last_env)
         except Exception as error:  # a failed video or picture never loses the finished run: it says why
             artifacts = {"error": f"{type(error).__name__}: {error}"}
+    online = getattr(method, "history", None)  # DSAA's online iterations (agents.dsaa.reward_agent)
+    if online:
+        summary = {**summary, "online_iterations": online}
     return {"metrics": metrics, "episodes": episodes, "config": spec["config"],
             "provenance": {**provenance(task), "artifacts": artifacts, "overrides": spec.get("overrides", []),
                            "pretrain": {k: v for k, v in summary.items() if _jsonable(v)}},
             "wall_seconds": time.perf_counter() - start}
+
+
+def solve_reward_task(method, name: str, env, budget: Budget, seed: int) -> list:
+    """The run's episodes on a reward task: `n_episodes`, or fewer where the protocol's stopping rule holds
+    (a method of your own then needs `solve(..., stop=None)`, the `agents.base.Method` protocol)."""
+    if budget.stop_threshold is None:
+        return method.solve(env, budget.n_episodes, None, seed=seed)
+    if "stop" not in inspect.signature(method.solve).parameters:
+        raise ValueError(f"method {name!r}: its solve() takes no `stop`, which the paper protocol's stopping rule "
+                         "needs (agents.base.Method.solve); run it with --protocol fair")
+    threshold = budget.stop_threshold
+    return method.solve(env, budget.n_episodes, None, seed=seed,
+                        stop=lambda records: threshold_met([r.success for r in records], threshold=threshold))
+
+
+def reward_metrics(records, budget: Budget) -> dict:
+    """A reward task's metrics: returns, per-episode successes (any reward: the authors' criterion), the
+    episodes to the authors' threshold (censored: (episodes run + 1, False) when never met), and the
+    success rate of the last FINAL_WINDOW episodes run."""
+    returns = [r.episode_return for r in records]
+    successes = [bool(r.success) for r in records]
+    first = next((r.env_steps for r in records if r.success), None)
+    threshold = budget.stop_threshold if budget.stop_threshold is not None else AUTHORS_STOP
+    episodes, met = episodes_to_threshold(successes, threshold=threshold)
+    return {"return": returns, "final_return": returns[-1], "steps_to_first_success": first, "success": successes,
+            "episodes_to_threshold": episodes, "threshold_met": met,
+            "final_success_rate": float(sum(successes[-FINAL_WINDOW:]) / len(successes[-FINAL_WINDOW:])),
+            "online_steps": int(records[-1].env_steps), "stopped": bool(budget.stop_threshold is not None and met)}
 
 
 def exact_diffusion(method, dataset) -> float | None:

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import gymnasium
 
-from suite.arm import Arm2DEnv, Arm10Env
+from suite.arm import AUTHORS_CODE_LINES, Arm2DEnv, Arm10Env
 from suite.fourrooms import FourRoomsEnv
 from suite.fourrooms_grid import FourRoomsGridEnv
 
@@ -30,6 +30,11 @@ _SPECS: dict[str, TaskSpec] = {
     "fourrooms": TaskSpec(FourRoomsEnv, "dsaa/FourRooms-v0", "maze", "goal"),
     "arm2d_easy": TaskSpec(Arm2DEnv, "dsaa/Arm2D-Easy-v0", "arm", "reward", {"difficulty": "easy"}),
     "arm2d_hard": TaskSpec(Arm2DEnv, "dsaa/Arm2D-Hard-v0", "arm", "reward", {"difficulty": "hard"}),
+    # the lines of the authors' configs, which made the paper's Figure 7e (suite.arm.AUTHORS_CODE_LINES)
+    "arm2d_easy_code": TaskSpec(Arm2DEnv, "dsaa/Arm2D-EasyCode-v0", "arm", "reward",
+                                {"difficulty": "easy", "line": AUTHORS_CODE_LINES["easy"]}),
+    "arm2d_hard_code": TaskSpec(Arm2DEnv, "dsaa/Arm2D-HardCode-v0", "arm", "reward",
+                                {"difficulty": "hard", "line": AUTHORS_CODE_LINES["hard"]}),
     "arm10_easy": TaskSpec(Arm10Env, "dsaa/Arm10-Easy-v0", "arm", "reward", {"difficulty": "easy"}),
     "arm10_hard": TaskSpec(Arm10Env, "dsaa/Arm10-Hard-v0", "arm", "reward", {"difficulty": "hard"}),
 }

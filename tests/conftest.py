@@ -7,8 +7,10 @@ import pytest
 
 import suite
 
-MUJOCO_TASKS = tuple(t for t in suite.TASKS if t != "fourrooms_grid")
-ARM_TASKS = tuple(t for t in suite.TASKS if t.startswith("arm"))
+# the *_code tasks are Arm2D with another line (tests/suite/test_api.py checks them): the API, physics and
+# rendering tests run once per env, not once per line
+MUJOCO_TASKS = tuple(t for t in suite.TASKS if t != "fourrooms_grid" and not t.endswith("_code"))
+ARM_TASKS = tuple(t for t in MUJOCO_TASKS if t.startswith("arm"))
 
 
 def rollout(env, actions, seed=0, options=None):

@@ -1,13 +1,21 @@
 """Flat soft Q-learning (Haarnoja et al. 2017) on the task reward: the paper's Arm2D baseline.
 
 One `agents.common.soft_q_learner.SoftQLearner` over primitive actions, with the appendix's network sizes, a target
-network and one update per environment step. It uses no reward-free data (pretraining is a no-op), so
-it sees only the online episodes; `shaped_reward` is the hook the contrastive method fills in.
+network and, as this project runs it (`soft_q`), one update per environment step. It uses no reward-free
+data (pretraining is a no-op), so it sees only the online episodes; `shaped_reward` is the hook the
+contrastive method fills in.
+
+`soft_q_authors` is the same agent as the authors' experiments/baseline.py ran it for Figure 7e
+(`authors_config`): one update per 5000-step episode, 30% forced random actions, the reward x 100, lr
+0.01 and entropy 0.01. Their soft value was a softmax-weighted Q minus a clipped log; this one is the
+canonical logsumexp (agents.common.soft_q_learner), so the learner is theirs in schedule, not bit for bit.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+
+import numpy as np
 
 import suite
 from agents.base import EpisodeRecord, Method, run_episodes
@@ -15,15 +23,23 @@ from agents.common.config_checks import check_ranges
 from agents.common.soft_q_learner import SoftQConfig, SoftQLearner, goal_learner_config
 
 
+OMIT = {"omit_at_default": True}  # added after results were stored: the hash of a default config is unchanged
+
+
 @dataclass(frozen=True)
 class SoftQAgentConfig:
     # the appendix's soft-Q trunk (64-128-256-512), gamma 0.95, alpha 0.1, batch 512, target copy every 20
-    # updates, lr 1e-3: the authors' Arm2D config (agents.common.soft_q_learner.SoftQConfig defaults)
+    # updates, lr 1e-3: the settings of the authors' DSAA options (their Arm2D config.json), which this
+    # project's soft Q shares; the authors' own soft Q baseline used others (`authors_config`)
     learner: SoftQConfig = field(default_factory=SoftQConfig)
-    updates_per_step: int = 1  # this project
+    updates_per_step: float = 1  # this project (a fraction: one update every 1/x steps; the quick preset's)
+    updates_per_episode: int = field(default=0, metadata=OMIT)  # updates after each episode (authors: 1)
+    random_action_prob: float = field(default=0.0, metadata=OMIT)  # forced uniform actions (authors: 0.3)
+    reward_scale: float = field(default=1.0, metadata=OMIT)  # the learner's reward is the task's x this (authors: 100)
 
     def __post_init__(self):
-        check_ranges(self, non_negative_count=("updates_per_step",))
+        check_ranges(self, non_negative=("updates_per_step",), non_negative_count=("updates_per_episode",),
+                     probability=("random_action_prob",), positive=("reward_scale",))
 
     @classmethod
     def for_task(cls, task: str) -> "SoftQAgentConfig":
@@ -32,6 +48,17 @@ class SoftQAgentConfig:
         if suite.is_goal_task(task):
             return cls(learner=goal_learner_config())
         return cls()
+
+
+def authors_config(task: str) -> SoftQAgentConfig:
+    """The authors' soft Q baseline, the same on every task (amnonattali/dsaa experiments/baseline.py):
+    batch 512, target copy every 20 updates, gamma 0.95, lr 0.01, entropy coefficient 0.01, a 1M-transition
+    replay, one update per episode once the replay holds more than a batch, 30% forced random actions, the
+    reward x 100."""
+    learner = SoftQConfig(gamma=0.95, alpha=0.01, lr=0.01, batch_size=512, target_every=20, buffer_size=1_000_000,
+                          learning_starts=513)
+    return SoftQAgentConfig(learner=learner, updates_per_step=0, updates_per_episode=1, random_action_prob=0.3,
+                            reward_scale=100.0)
 
 
 class SoftQAgent(Method):
@@ -51,18 +78,45 @@ class SoftQAgent(Method):
     def begin_task(self, info: dict) -> None:
         """Called at each reset with its info (the contrastive method reads the goal there)."""
 
-    def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int) -> list[EpisodeRecord]:
-        learner = SoftQLearner(self.obs_space, self.n_actions, self.config.learner, seed=seed)
+    def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int, stop=None) -> list[EpisodeRecord]:
+        config = self.config
+        learner = SoftQLearner(self.obs_space, self.n_actions, config.learner, seed=seed)
+        forced = np.random.default_rng([seed, 1])  # the forced random actions' own stream (drawn only if used)
+
+        def act(obs) -> int:
+            if config.random_action_prob > 0 and forced.random() < config.random_action_prob:
+                return int(forced.integers(self.n_actions))
+            return learner.act(obs)
+
+        credit = [0.0]  # fractional updates carried from step to step
+
+        def updates() -> int:
+            credit[0] += config.updates_per_step
+            whole = int(credit[0])
+            credit[0] -= whole
+            return whole
 
         def episode(obs, info) -> EpisodeRecord:
             self.begin_task(info)
             total, length, done = 0.0, 0, False
             while not done:
-                action = learner.act(obs)
+                action = act(obs)
                 next_obs, reward, terminated, truncated, info = env.step(action)
-                learner.observe(obs, action, self.shaped_reward(obs, float(reward), next_obs, terminated), next_obs,
-                                terminated, updates=self.config.updates_per_step)
+                shaped = self.shaped_reward(obs, float(reward), next_obs, terminated) * config.reward_scale
+                learner.observe(obs, action, shaped, next_obs, terminated, updates=updates())
                 obs, total, length, done = next_obs, total + float(reward), length + 1, terminated or truncated
+            if len(learner.buffer) >= config.learner.learning_starts:
+                for _ in range(config.updates_per_episode):
+                    learner.update()
             return EpisodeRecord(bool(info["success"]), total, length)
 
-        return run_episodes(env, n_episodes, reset_options, seed, episode)
+        return run_episodes(env, n_episodes, reset_options, seed, episode, stop)
+
+
+class AuthorsSoftQAgent(SoftQAgent):
+    """Soft Q as the authors ran it for Figure 7e: `SoftQAgent` on `authors_config` (its default)."""
+
+    name = "soft_q_authors"
+
+    def __init__(self, obs_space, n_actions: int, seed: int, config: SoftQAgentConfig | None = None):
+        super().__init__(obs_space, n_actions, seed, config or authors_config(""))

@@ -214,11 +214,11 @@ class PotentialOptionsMethod(Method):
             return None
         return self.model, option_paths(self.model, self.option_set.options, self.config.max_option_steps)
 
-    def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int) -> list[EpisodeRecord]:
+    def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int, stop=None) -> list[EpisodeRecord]:
         if self.option_set is None:
             raise RuntimeError("call pretrain(dataset) before solve")
         if isinstance(self.option_set, TabularOptionSet):
             agent = TabularOptionAgent(self.option_set, self.n_actions, self.config, seed)
         else:
             agent = NeuralOptionAgent(self.obs_space, self.option_set, self.n_actions, self.config, seed)
-        return run_episodes(env, n_episodes, reset_options, seed, lambda obs, info: agent.episode(env, obs, info))
+        return run_episodes(env, n_episodes, reset_options, seed, lambda obs, info: agent.episode(env, obs, info), stop)

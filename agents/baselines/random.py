@@ -23,7 +23,7 @@ class RandomAgent(Method):
                                  self.n_actions)
         return model, None
 
-    def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int) -> list[EpisodeRecord]:
+    def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int, stop=None) -> list[EpisodeRecord]:
         rng = np.random.default_rng(seed)
 
         def episode(obs, info) -> EpisodeRecord:
@@ -33,4 +33,4 @@ class RandomAgent(Method):
                 total, length, done = total + float(reward), length + 1, terminated or truncated
             return EpisodeRecord(bool(info["success"]), total, length)
 
-        return run_episodes(env, n_episodes, reset_options, seed, episode)
+        return run_episodes(env, n_episodes, reset_options, seed, episode, stop)

@@ -53,3 +53,10 @@ def check_sum_at_most_one(config, *names: str) -> None:
     if total > 1 + 1e-12:  # the tolerance: 0.7 + 0.3 and the like may round above 1
         parts = " + ".join(f"{name} ({getattr(config, name)!r})" for name in names)
         raise ValueError(f"{type(config).__name__}: {parts} must sum to at most 1, got {total!r}")
+
+
+def check_one_of(config, name: str, valid: tuple[str, ...]) -> None:
+    """Raise ValueError naming the field, its value and the valid ones unless the value is one of `valid`."""
+    value = getattr(config, name)
+    if value not in valid:
+        raise ValueError(f"{type(config).__name__}.{name} must be one of {', '.join(valid)}, got {value!r}")

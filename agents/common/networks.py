@@ -41,15 +41,17 @@ class Normalize(nn.Module):
 
 
 class MLPEncoder(nn.Module):
-    """Proprioceptive input: normalise, then an MLP (hidden sizes as given)."""
+    """Proprioceptive input: normalise (unless `normalized=False`: the raw values, as the DSAA authors'
+    code feeds them), then an MLP (hidden sizes as given)."""
 
-    def __init__(self, space: spaces.Box, hidden: tuple[int, ...], out_dim: int):
+    def __init__(self, space: spaces.Box, hidden: tuple[int, ...], out_dim: int, normalized: bool = True):
         super().__init__()
-        self.normalize = Normalize(space)
+        self.normalize = Normalize(space)  # kept either way: the D-VAE's reconstruction target reads it
+        self.normalized = normalized
         self.net = mlp([int(np.prod(space.shape)), *hidden, out_dim])
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        return self.net(self.normalize(x).flatten(1))
+        return self.net((self.normalize(x) if self.normalized else x.float()).flatten(1))
 
 
 class CNNEncoder(nn.Module):
@@ -110,16 +112,20 @@ def is_image_space(space: spaces.Space) -> bool:
     return isinstance(space, spaces.Box) and len(space.shape) == 3 and space.dtype == np.uint8
 
 
-def make_encoder(space: spaces.Space, hidden: tuple[int, ...], out_dim: int, centred: bool = False) -> nn.Module:
+def make_encoder(space: spaces.Space, hidden: tuple[int, ...], out_dim: int, centred: bool = False,
+                 normalized: bool = True) -> nn.Module:
     """The encoder for an observation space: CNN for uint8 images (H, W, C), MLP for flat Boxes.
 
-    `centred` (images only): the CNN subtracts a mean image from its inputs (see CNNEncoder)."""
+    `centred` (images only): the CNN subtracts a mean image from its inputs (see CNNEncoder).
+    `normalized=False` (flat Boxes only): the MLP sees the raw values (see MLPEncoder)."""
     if is_image_space(space):
+        if not normalized:
+            raise ValueError("normalized=False is for flat Box observations; images are always scaled to [0, 1]")
         return CNNEncoder(space, hidden, out_dim, centred)
     if centred:
         raise ValueError(f"centred encoders are for images (uint8 Box (H, W, C)); got observation space {space}")
     if isinstance(space, spaces.Box) and len(space.shape) == 1:
-        return MLPEncoder(space, hidden, out_dim)
+        return MLPEncoder(space, hidden, out_dim, normalized)
     raise ValueError(
         f"no encoder for observation space {space}; supported: Box of rank 1 (proprio) "
         "or uint8 Box (H, W, C) (pixels); for a Dict, pick one entry"

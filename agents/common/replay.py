@@ -42,6 +42,12 @@ class ReplayBuffer:
     def add(self, **fields) -> None:
         self.add_batch(**{name: np.asarray(value)[None] for name, value in fields.items()})
 
+    def contents(self) -> dict[str, np.ndarray]:
+        """Every stored transition, oldest first (copies)."""
+        order = (self._next + np.arange(self._size)) % self.capacity if self._size == self.capacity else \
+            np.arange(self._size)
+        return {name: value[order] for name, value in self._data.items()}
+
     def sample(self, batch_size: int, rng: np.random.Generator) -> dict[str, np.ndarray]:
         if self._size == 0:
             raise ValueError("cannot sample from an empty replay buffer")

@@ -45,8 +45,10 @@ def sample_action(q: torch.Tensor, alpha: float, generator: torch.Generator) -> 
 
 @dataclass(frozen=True)
 class SoftQConfig:
-    gamma: float = 0.95  # authors' config (options and Arm2D soft-Q)
-    alpha: float = 0.1  # entropy coefficient; authors' config
+    # the defaults are the authors' DSAA option settings (their Arm2D config.json); their soft Q baseline
+    # used gamma 0.95 and batch 512 too, but lr 0.01 and entropy 0.01 (agents.baselines.flat_soft_q.authors_config)
+    gamma: float = 0.95  # authors' config
+    alpha: float = 0.1  # entropy coefficient; authors' config (option_entropy_coef)
     lr: float = 1e-3  # authors' config
     batch_size: int = 512  # authors' config
     target_every: int = 20  # target network copy period in updates; authors' config

@@ -5,10 +5,12 @@ Input: the observation x and the one-hot of its abstract state s = phi(x); a sha
 abstract state s'. Trained off-policy by soft Q-learning (agents.common.soft_q_learner) on replayed transitions:
 every transition trains every head at once (one forward and one backward for all options):
 
-    reward_s'(x, a, x')   = success_reward * [phi(x') = s']   (+ the task reward when `rewarded`)
+    reward_s'(x, a, x')   = success_reward * [phi(x') = s']   (+ task_reward_scale * the task reward when `rewarded`)
     terminal(x, a, x')    = [phi(x') != phi(x)] or the episode terminated
 
-Head s' = s (the option from s to itself) has no target to reach and is left out of the loss.
+Head s' = s (the option from s to itself) has no target to reach: it is left out of the loss, unless
+`self_loop_penalty` is set, where it learns to stay in s (the authors' code: -5 on leaving, plus the task
+reward), so that a self-loop can be driven by the network instead of random actions.
 """
 
 from __future__ import annotations
@@ -38,9 +40,17 @@ class OptionConfig:
     n_updates: int = 2000  # option updates after each abstraction; authors' config (Arm2D)
     max_steps: int = 100  # steps an option may spend in its source abstract state; authors' config
     rewarded: bool = False  # add the task reward to every head (the rewarded setting)
+    # added after results were stored, so left out of a default config's hash (eval.runner.config_json):
+    # the task reward in every head is scaled by this; authors' code: 2 x success_reward (400) per rewarded step
+    task_reward_scale: float = field(default=1.0, metadata={"omit_at_default": True})
+    # None: the head s' = s is not trained; a number: it is, with this penalty on leaving s (authors' code: 5)
+    self_loop_penalty: float | None = field(default=None, metadata={"omit_at_default": True})
 
     def __post_init__(self):
-        check_ranges(self, non_negative=("success_reward",), non_negative_count=("n_updates",), count=("max_steps",))
+        check_ranges(self, non_negative=("success_reward", "task_reward_scale"), non_negative_count=("n_updates",),
+                     count=("max_steps",))
+        if self.self_loop_penalty is not None:
+            check_ranges(self, non_negative=("self_loop_penalty",))
 
 
 class OptionNetwork(nn.Module):
@@ -68,13 +78,17 @@ def option_loss(q_taken, next_value, state, next_state, task_reward, terminated,
     """
     n_states = q_taken.shape[1]
     heads = torch.arange(n_states)
+    own = heads[None, :] == state[:, None]  # the head of the option from s to itself
+    left = (next_state != state).float()[:, None]
     reward = config.success_reward * (next_state[:, None] == heads).float()
+    if config.self_loop_penalty is not None:  # the own head: staying is worth 0, leaving costs the penalty
+        reward = torch.where(own, -config.self_loop_penalty * left, reward)
     if config.rewarded:
-        reward = reward + task_reward[:, None]
+        reward = reward + config.task_reward_scale * task_reward[:, None]
     terminal = ((next_state != state) | terminated.bool())[:, None].expand(-1, n_states)
     with torch.no_grad():
         target = td_target(reward, next_value, config.soft_q.gamma, terminal)
-    mask = (heads[None, :] != state[:, None]).float()
+    mask = torch.ones_like(q_taken) if config.self_loop_penalty is not None else (~own).float()
     return torch.sum(mask * (q_taken - target) ** 2) / mask.sum().clamp(min=1.0)
 
 
@@ -113,6 +127,12 @@ class Options:
         if self.updates % self.config.soft_q.target_every == 0:
             self.target.load_state_dict(self.net.state_dict())
         return loss.item()
+
+    def replace_data(self, obs, actions, next_obs, states, next_states, rewards, terminated) -> None:
+        """Empties the replay and fills it with these transitions (relabelled by a new abstraction); the
+        networks are kept, as the authors' loop keeps them across abstraction updates."""
+        self.buffer = ReplayBuffer(self.config.soft_q.buffer_size)
+        self.add(obs, actions, next_obs, states, next_states, rewards, terminated)
 
     def train(self, n_updates: int | None = None) -> list[float]:
         return [self.update() for _ in range(self.config.n_updates if n_updates is None else n_updates)]

@@ -57,6 +57,10 @@ class AbstractionConfig:
     # pixels only, this project's option (not the paper's): the CNN subtracts the training data's mean image.
     # Added after results were stored: left out of eval.run's config hash while False (eval.runner.config_json)
     centre_pixels: bool = field(default=False, metadata={"omit_at_default": True})
+    # proprio only: False feeds phi the raw observation (degrees and the ball's coordinates on the arms), as
+    # the authors' code does; True (this project's default) maps it to [-1, 1] first. On the arms the
+    # choice decides whether beta 25 collapses the abstraction (docs/results.md); left out of the hash at True
+    normalize_inputs: bool = field(default=True, metadata={"omit_at_default": True})
 
     def __post_init__(self):
         for name, valid in (("entropy", ENTROPY_MODES), ("relaxation", RELAXATIONS), ("decoder", DECODERS)):
@@ -145,7 +149,8 @@ class AbstractionModel(nn.Module):
         self.obs_space = obs_space
         self.config = config
         n = config.n_states
-        self.phi = make_encoder(obs_space, config.phi_hidden, n, centred=config.centre_pixels)
+        self.phi = make_encoder(obs_space, config.phi_hidden, n, centred=config.centre_pixels,
+                                normalized=config.normalize_inputs)
         if config.decoder == "sr":
             self.decoder = mlp([n, *config.psi_hidden, n])
         else:
@@ -405,6 +410,8 @@ def main(argv=None) -> int:
     parser.add_argument("--beta", type=float, default=None, help="entropy weight (default: the paper's)")
     parser.add_argument("--centre-pixels", action="store_true",
                         help="pixels: the CNN subtracts the data's mean image from its inputs (not the paper's)")
+    parser.add_argument("--raw-inputs", action="store_true",
+                        help="proprio: phi sees the raw observation, as the authors' code (default: scaled to [-1, 1])")
     parser.add_argument("--seed", type=int, default=0, help="seed of the data and the training (default 0)")
     parser.add_argument("--out", default="runs/abstraction", help="output folder")
     args = parser.parse_args(argv)
@@ -412,6 +419,8 @@ def main(argv=None) -> int:
         parser.error(f"unknown task {args.task!r}; valid tasks: {', '.join(suite.TASKS)}")
     if args.centre_pixels and args.obs_type != "pixels":
         parser.error(f"--centre-pixels needs --obs-type pixels, got --obs-type {args.obs_type}")
+    if args.raw_inputs and args.obs_type != "proprio":
+        parser.error(f"--raw-inputs needs --obs-type proprio, got --obs-type {args.obs_type}")
     if not args.dataset.endswith(".npz") and args.dataset not in DATASETS:
         parser.error(f"unknown dataset {args.dataset!r}; valid: {', '.join(DATASETS)} or a .npz file")
     for flag, value, least in (("--seed", args.seed, 0), ("--steps", args.steps, 1), ("--updates", args.updates, 1),
@@ -424,7 +433,8 @@ def main(argv=None) -> int:
     try:
         config = AbstractionConfig.for_task(args.task, args.obs_type, entropy=args.entropy,
                                             relaxation=args.relaxation, decoder=args.decoder,
-                                            centre_pixels=args.centre_pixels, **overrides)
+                                            centre_pixels=args.centre_pixels,
+                                            normalize_inputs=not args.raw_inputs, **overrides)
         if args.dataset.endswith(".npz"):
             data = TransitionDataset.load(args.dataset)
             dataset_name = data.meta["policy"]

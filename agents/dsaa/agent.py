@@ -14,12 +14,9 @@ Goal reaching (`DSAAGoalAgent.solve`: a start and a goal, episode after episode,
   from the sparse task reward (leaving the abstract state ends its sub-episode without reward);
 - with no path to the goal's abstract state, a uniformly random primitive action.
 
-Reward maximization (`DSAARewardAgent.solve`): SMDP Q-learning over (abstract state, abstract action),
-where an abstract action is an option to a neighbour on the graph or the self-loop (explore inside the
-abstract state with random actions); it acts greedily on its Q-values, and by the authors' lazy random
-walk (stay 25%, least-visited neighbour 25%, random neighbour 50%) with probability epsilon and wherever
-its Q-values are still all equal. The SMDP target discounts by gamma^k for a k-step abstract action.
-Online, the options keep training on the transitions it collects, with the task reward added.
+Reward maximization (`agents.dsaa.reward_agent.DSAARewardAgent`): abstract actions over the graph chosen
+by SMDP values and the authors' planner to the most rewarded one, learning online from the reward through
+iterations that retrain everything (the authors' Figure 7e loop; that module says which piece is whose).
 
 Iterative DSAA (`iterative_dsaa`): explore with the current options by a walk that prefers rarely
 visited abstract states, collect the next dataset, retrain abstraction, graph and options. Each
@@ -30,7 +27,7 @@ from __future__ import annotations
 
 import copy
 import json
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -40,7 +37,7 @@ from agents.dsaa.abstraction import (AbstractionConfig, AbstractionModel, balanc
                                 train_abstraction)
 from agents.base import EpisodeRecord, Method, run_episodes
 from agents.dsaa.checkpoint import load, save
-from agents.common.config_checks import check_ranges, check_sum_at_most_one
+from agents.common.config_checks import check_one_of, check_ranges, check_sum_at_most_one
 from agents.common.explore import TransitionDataset, collect, dataset_meta
 from agents.dsaa.graph import AbstractGraph
 from agents.dsaa.abstract_options import OptionConfig, Options
@@ -56,6 +53,11 @@ class DSAAConfig:
     # the learner inside the goal's abstract state (agents.common.soft_q_learner.goal_learner_config says why)
     goal_learner: SoftQConfig = field(default_factory=goal_learner_config)
 
+    def __post_init__(self):
+        if self.walk.self_loop == "option" and self.options.self_loop_penalty is None:
+            raise ValueError("walk.self_loop 'option' drives the self-loop by the option network's own head, which "
+                             "is trained only with options.self_loop_penalty set (authors' code: 5)")
+
     @classmethod
     def for_task(cls, task: str) -> "DSAAConfig":
         if suite.domain(task) == "maze":
@@ -63,7 +65,17 @@ class DSAAConfig:
             # alpha 0.1, 4000 updates left 36% of options reaching their target from random starts, 6000 81%
             # (and 97.5% with alpha 1); tests/agents/test_behaviour.py checks the rate.
             return cls(abstraction=AbstractionConfig.for_task(task), options=OptionConfig(n_updates=6000))
-        return cls(abstraction=AbstractionConfig.for_task(task))
+        # the arms: the authors' Figure 7e loop (agents.dsaa.reward_agent): online iterations of 100k steps,
+        # the task reward x 400 in every option head, the self-loop by its own head, the planner to the reward;
+        # phi on the raw observation, as theirs: scaled to [-1, 1], beta 25 collapses it to one abstract
+        # state (docs/results.md, the arms' abstraction ablation)
+        return cls(abstraction=AbstractionConfig.for_task(task, normalize_inputs=False),
+                   options=OptionConfig(task_reward_scale=400.0, self_loop_penalty=5.0),
+                   walk=WalkConfig(iteration_steps=100_000, plan_to_reward=True, self_loop="option"))
+
+
+OMIT = {"omit_at_default": True}
+SELF_LOOPS = ("random", "option")
 
 
 @dataclass(frozen=True)
@@ -75,14 +87,21 @@ class WalkConfig:
     epsilon: float = 0.2  # probability of a lazy-walk step instead of the greedy SMDP choice (this project)
     smdp_lr: float = 0.1  # tabular SMDP Q-learning step size (this project)
     smdp_gamma: float = 0.99  # per primitive step; gamma^k per abstract action (this project)
-    explore_steps: int = 100  # the self-loop: random actions until leaving, at most this many (authors' cap)
-    option_updates_per_step: float = 0.1  # online option training while acting (this project)
+    explore_steps: int = 100  # the self-loop: until leaving, at most this many steps (authors' cap)
+    option_updates_per_step: float = 0.1  # online option training while acting (authors: every 10 steps)
     explore_p_least_visited: float = 0.5  # iterative DSAA's walk prefers rarely visited states more
+    # added after results were stored, so left out of a default config's hash (eval.runner.config_json);
+    # the arms' values (DSAAConfig.for_task) are the authors' code, agents.dsaa.reward_agent says what each does
+    iteration_steps: int = field(default=0, metadata=OMIT)  # online steps between retrainings, 0: never (authors: 100k)
+    replay_steps: int = field(default=100_000, metadata=OMIT)  # the latest transitions retrained on (authors: 100k)
+    plan_to_reward: bool = field(default=False, metadata=OMIT)  # authors' `rewarding_options` planner
+    self_loop: str = field(default="random", metadata=OMIT)  # "random" actions or the "option" network's own head
 
     def __post_init__(self):
         check_ranges(self, probability=("p_stay", "p_least_visited", "epsilon", "explore_p_least_visited"),
-                     step_size=("smdp_lr",), discount=("smdp_gamma",), count=("explore_steps",),
-                     non_negative=("option_updates_per_step",))
+                     step_size=("smdp_lr",), discount=("smdp_gamma",), count=("explore_steps", "replay_steps"),
+                     non_negative=("option_updates_per_step",), non_negative_count=("iteration_steps",))
+        check_one_of(self, "self_loop", SELF_LOOPS)
         # the lazy walk draws one number: stay, else the least visited neighbour, else a random one
         check_sum_at_most_one(self, "p_stay", "p_least_visited")
         check_sum_at_most_one(self, "p_stay", "explore_p_least_visited")
@@ -157,7 +176,10 @@ class DSAA(Method):
 
     def run_abstract_action(self, env, obs, info, state: int, target: int):
         """The option (state -> target), or for target == state the self-loop: random actions inside state."""
-        if target == state:
+        if target == state and self.config.walk.self_loop == "option":  # its own head: stay, collect reward
+            policy = lambda o: self.options.act(o, state, state)  # noqa: E731
+            max_steps = self.config.walk.explore_steps
+        elif target == state:
             policy = lambda o: int(self.rng.integers(self.n_actions))  # noqa: E731
             max_steps = self.config.walk.explore_steps
         else:
@@ -212,7 +234,7 @@ class DSAA(Method):
 class DSAAGoalAgent(DSAA):
     """Goal reaching by planning on the abstract graph (see the module docstring)."""
 
-    def solve(self, env, n_episodes: int, reset_options: dict, seed: int) -> list[EpisodeRecord]:
+    def solve(self, env, n_episodes: int, reset_options: dict, seed: int, stop=None) -> list[EpisodeRecord]:
         """Runs `n_episodes` episodes of one task (the same reset options), learning throughout.
 
         All episodes run: diffusion time is the index of the first success, return curves need the rest.
@@ -220,7 +242,7 @@ class DSAAGoalAgent(DSAA):
         self._require_pretrained()
         learner = SoftQLearner(self.obs_space, self.n_actions, self.config.goal_learner, seed=seed)
         return run_episodes(env, n_episodes, reset_options, seed,
-                            lambda obs, info: self._episode(env, obs, info, learner))
+                            lambda obs, info: self._episode(env, obs, info, learner), stop)
 
     def _episode(self, env, obs, info, learner: SoftQLearner) -> EpisodeRecord:
         goal_state = self.assign(info["goal_obs"])
@@ -251,92 +273,6 @@ class DSAAGoalAgent(DSAA):
             obs, info, state = run.obs, run.info, now
             total, length, done = total + sum(run.rewards), length + run.steps, run.episode_over
         return EpisodeRecord(bool(info["success"]), total, length, options_run, option_successes)
-
-
-class DSAARewardAgent(DSAA):
-    """Reward maximization by SMDP Q-learning over abstract actions (see the module docstring)."""
-
-    def __init__(self, obs_space, n_actions: int, seed: int, config: DSAAConfig | None = None):
-        super().__init__(obs_space, n_actions, seed, config)
-        n = self.config.abstraction.n_states
-        self.q = np.zeros((n, n))  # Q[s, t]: abstract action "go to t" (t == s: explore inside s)
-        self.visits = np.zeros(n, dtype=np.int64)
-
-    def _pretrained(self, states: np.ndarray) -> None:
-        self.visits += np.bincount(states, minlength=len(self.visits))
-        self._reward_options()
-
-    def save(self, directory) -> None:
-        """DSAA's checkpoint, and smdp.json: the SMDP values and the visit counts, which pretraining starts
-        from the data's abstract states and the lazy walk reads (the options' replay buffer is not saved)."""
-        super().save(directory)
-        (Path(directory) / "smdp.json").write_text(json.dumps({"q": self.q.tolist(), "visits": self.visits.tolist()}))
-
-    def load(self, directory) -> None:
-        """Restores what `save` wrote; a missing, corrupt or mismatched file raises ValueError."""
-        path = Path(directory) / "smdp.json"
-        try:
-            values = json.loads(path.read_text())
-            q, visits = np.array(values["q"], dtype=np.float64), np.array(values["visits"], dtype=np.int64)
-        except (OSError, KeyError, TypeError, ValueError) as error:
-            raise ValueError(f"DSAA checkpoint in {directory} has no reward agent's {path.name}: {error}") from error
-        if q.shape != self.q.shape or visits.shape != self.visits.shape:
-            raise ValueError(f"DSAA checkpoint in {directory} does not match this agent: SMDP values of shape "
-                             f"{q.shape} and visits of {visits.shape}, expected {self.q.shape} and {self.visits.shape}")
-        super().load(directory)
-        self.q, self.visits = q, visits
-        self._reward_options()
-
-    def _reward_options(self) -> None:
-        """From now on the options learn from the task reward too (the rewarded setting)."""
-        self.options.config = replace(self.options.config, rewarded=True)
-
-    def choices(self, state: int) -> list[int]:
-        return [state, *self.graph.neighbours(state)]
-
-    def choose(self, state: int) -> int:
-        choices = self.choices(state)
-        values = self.q[state, choices]
-        if self.rng.random() < self.config.walk.epsilon or np.all(values == values[0]):
-            return self.lazy_walk(state, self.visits, self.config.walk.p_least_visited)
-        return choices[int(np.argmax(values))]
-
-    def smdp_update(self, state: int, target: int, run, next_state: int) -> None:
-        walk = self.config.walk
-        future = 0.0 if run.terminated else float(np.max(self.q[next_state, self.choices(next_state)]))
-        target_value = run.discounted_return(walk.smdp_gamma) + walk.smdp_gamma ** run.steps * future
-        self.q[state, target] += walk.smdp_lr * (target_value - self.q[state, target])
-
-    def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int) -> list[EpisodeRecord]:
-        """Runs `n_episodes` episodes, learning online (the SMDP values and the options persist across
-        calls: reward maximization is one task); one record per episode."""
-        self._require_pretrained()
-        return run_episodes(env, n_episodes, reset_options, seed, lambda obs, info: self._episode(env, obs, info))
-
-    def _episode(self, env, obs, info) -> EpisodeRecord:
-        total, length, options_run, option_successes, done = 0.0, 0, 0, 0, False
-        state = self.assign(obs)
-        while not done:
-            target = self.choose(state)
-            run = self.run_abstract_action(env, obs, info, state, target)
-            next_state = self.assign(run.obs)
-            self.smdp_update(state, target, run, next_state)
-            self._learn_options(run)
-            self.visits[next_state] += 1
-            if target != state:
-                options_run += 1
-                option_successes += int(next_state == target)
-                self._record(state, target, run, next_state)
-            obs, info, state = run.obs, run.info, next_state
-            total, length, done = total + sum(run.rewards), length + run.steps, run.episode_over
-        return EpisodeRecord(bool(info["success"]), total, length, options_run, option_successes)
-
-    def _learn_options(self, run) -> None:
-        obs, actions, rewards, next_obs, terminated = (np.asarray(x) for x in zip(*run.transitions))
-        self.options.add(obs, actions, next_obs, self.abstraction.assign(obs), self.abstraction.assign(next_obs),
-                         rewards, terminated)
-        for _ in range(int(round(run.steps * self.config.walk.option_updates_per_step))):
-            self.options.update()
 
 
 def explore_with_options(agent: DSAA, task: str, n_steps: int, seed: int, obs_type: str = "proprio"):
@@ -407,6 +343,8 @@ def iterative_dsaa(task: str, n_iterations: int, steps_per_iteration: int, confi
     history = []
     for iteration in range(n_iterations):
         agent_seed, walk_seed = iteration_seeds(seed, iteration, seeding)
+        from agents.dsaa.reward_agent import DSAARewardAgent  # it builds on this module
+
         agent_class = DSAAGoalAgent if suite.is_goal_task(task) else DSAARewardAgent
         agent = agent_class(env.observation_space, int(env.action_space.n), agent_seed, config)
         result = agent.pretrain(data)

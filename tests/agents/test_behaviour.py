@@ -283,7 +283,7 @@ def test_abstraction_cli_on_an_arm(tmp_path):
 
 @pytest.mark.slow
 def test_reward_maximization_learns_to_reach_the_reward(pretrained):
-    from agents.dsaa.agent import DSAARewardAgent
+    from agents.dsaa.reward_agent import DSAARewardAgent
 
     agent = DSAARewardAgent.from_pretrained(pretrained)  # the agent that its own pretraining would build
     env = suite.make("fourrooms_grid")
@@ -331,7 +331,7 @@ def _tiny_arm_setup():
 
 
 def test_reward_agent_checkpoint_keeps_its_smdp_values_and_visit_counts(tmp_path):
-    from agents.dsaa.agent import DSAARewardAgent
+    from agents.dsaa.reward_agent import DSAARewardAgent
 
     data, n_actions, config = _tiny_arm_setup()
     agent = DSAARewardAgent(data.obs_space, n_actions, seed=0, config=config)
@@ -353,7 +353,8 @@ def test_reward_agent_checkpoint_keeps_its_smdp_values_and_visit_counts(tmp_path
 
 
 def test_an_agent_from_another_kinds_pretraining_is_the_agent_its_own_pretraining_builds(tmp_path):
-    from agents.dsaa.agent import DSAA, DSAARewardAgent
+    from agents.dsaa.agent import DSAA
+    from agents.dsaa.reward_agent import DSAARewardAgent
 
     data, n_actions, config = _tiny_arm_setup()
     goal = DSAAGoalAgent(data.obs_space, n_actions, seed=3, config=config)

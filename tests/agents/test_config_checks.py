@@ -61,7 +61,7 @@ def test_every_default_config_is_in_range_and_checked(method):
     (SoftQConfig, "hidden", (64, 0), "one or more layer widths, integers >= 1"),
     (OptionConfig, "success_reward", -200.0, "a number >= 0"),
     (OptionConfig, "max_steps", 0, "an integer >= 1"),
-    (SoftQAgentConfig, "updates_per_step", -1, "an integer >= 0"),
+    (SoftQAgentConfig, "updates_per_step", -1, "a number >= 0"),
     (OptionAgentConfig, "epsilon", 2.0, "a probability in [0, 1]"),
     (OptionAgentConfig, "option_gamma", 1.0, "a discount in [0, 1)"),
     (FeatureOptionConfig, "patience", 0, "an integer >= 1"),

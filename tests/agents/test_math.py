@@ -227,7 +227,8 @@ def _reward_agent_on_a_star_graph():
     """A reward agent whose graph is state 0 with neighbours 1, 2, 3 (no training needed)."""
     from gymnasium import spaces
 
-    from agents.dsaa.agent import DSAAConfig, DSAARewardAgent
+    from agents.dsaa.agent import DSAAConfig
+    from agents.dsaa.reward_agent import DSAARewardAgent
 
     agent = DSAARewardAgent(spaces.Box(-1, 1, (2,)), 4, 0, DSAAConfig(abstraction=AbstractionConfig(n_states=4)))
     states = np.array([0, 0, 0, 1, 2, 3] * 10)

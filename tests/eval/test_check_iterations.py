@@ -15,7 +15,7 @@ def test_check_iterations_compares_a_rerun_with_the_archived_iterations(monkeypa
     from eval import presets
 
     tiny = presets.Budget(2000, 1, 1, 1, 100, training_scale=0.01, exploration_iterations=2)
-    monkeypatch.setattr(presets, "budget", lambda task, preset, protocol: tiny)
+    monkeypatch.setattr(presets, "PRETRAINED_ARMS", tiny)
     entropy, train = agents.dsaa.abstraction.negative_entropy, agents.dsaa.agent.train_abstraction
     coverage = agents.dsaa.agent.coverage
     assert check.main(["--task", "arm2d_hard", "--experiment", "legacy_offset_seeding", "--arm", "dsaa_beta2",

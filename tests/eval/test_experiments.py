@@ -7,16 +7,23 @@ from eval.experiments import EXPERIMENTS, RunExperiment
 
 
 def _run_experiments():
-    return [e for e in EXPERIMENTS.values() if isinstance(e, RunExperiment)]
+    """The run experiments with an archive (one declared but not run yet has none: the report says so)."""
+    return [e for e in EXPERIMENTS.values() if isinstance(e, RunExperiment) and report.archived(e.name)]
 
 
 def test_list_names_every_experiment_and_each_has_its_archive(capsys):
+    """Every archive is a declared experiment's; every experiment that today's code cannot rerun (legacy,
+    reference data, runs of an older commit) has one, and so does each that the README's table reads."""
     assert experiments.main(["list"]) == 0
     out = capsys.readouterr().out
-    for name in EXPERIMENTS:
+    for name, experiment in EXPERIMENTS.items():
         assert name in out
-        header, records = archive.read(experiments.archive_path(name))
-        assert header["experiment"] == name and records
+        rerunnable = isinstance(experiment, experiments.AbstractionExperiment) or \
+            (isinstance(experiment, RunExperiment) and experiment.runnable)
+        if not rerunnable or name.startswith("table1_"):
+            header, records = archive.read(experiments.archive_path(name))
+            assert header["experiment"] == name and records
+    assert {p.name.removesuffix(".jsonl.gz") for p in experiments.ARCHIVES.glob("*.jsonl.gz")} <= set(EXPERIMENTS)
 
 
 @pytest.mark.parametrize("experiment", _run_experiments(), ids=lambda e: e.name)
@@ -30,8 +37,9 @@ def test_an_experiments_archive_holds_each_declared_seed_of_each_arm_with_todays
         assert set(experiment.seeds) <= {r["seed"] for r in found}, label
         if arm.shared_from is None:
             assert sorted(r["seed"] for r in runs if r["method"] == label) == sorted(experiment.seeds), label
-        digest = experiments.config_hash(experiment, label)
-        assert {r["config_hash"] for r in found} - {None} <= {digest}, label
+        if experiment.runnable:  # runs of an older commit hash that commit's defaults
+            digest = experiments.config_hash(experiment, label)
+            assert {r["config_hash"] for r in found} - {None} <= {digest}, label
         assert all(r["task"] == experiment.task and r["protocol"] == experiment.protocol for r in found)
     assert {r["method"] for r in runs} <= set(experiment.arms)
 
@@ -54,8 +62,10 @@ def test_seeds_parse_and_bad_requests_are_named(capsys):
     assert "unknown experiment 'nope'; valid experiments: table1_grid_paper" in capsys.readouterr().err
     assert experiments.main(["run", "legacy_offset_seeding"]) == 2
     assert "git checkout e335eaa" in capsys.readouterr().err
-    assert experiments.main(["run", "arm2d_hard", "--seeds", "12"]) == 2
+    assert experiments.main(["run", "figure7e_hard", "--seeds", "12"]) == 2
     assert "declares seeds 0-9, not 12" in capsys.readouterr().err
+    assert experiments.main(["run", "arm2d_hard"]) == 2  # runs of an older protocol: the commit that repeats them
+    assert f"git checkout {experiments.PRETRAINED_PROTOCOL}" in capsys.readouterr().err
     with pytest.raises(SystemExit):
         experiments.main(["frobnicate"])
 

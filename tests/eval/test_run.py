@@ -108,16 +108,22 @@ def test_a_bad_override_is_a_clear_error_before_any_run(text, message, capsys):
     assert message in err and f"--set {text!r}: " in err  # every error quotes the override as it was typed
 
 
+QUICK_ARM_HASH = "80f3ed74a1e9"
+
+
 def test_a_field_added_at_its_default_keeps_the_config_hashes_of_stored_runs(tmp_path):
     """DSAA's config hashes as computed before `centre_pixels` existed (commit e54e3b9): stores filled then
     still resume. A default changed on purpose changes a hash too: then update these, and say so.
 
     Changed on purpose on 2026-12-17: iterative DSAA (the arms' paper preset) hashes its seeding
-    (agents.dsaa.agent.iteration_seeds); its hash was 8771d3a17895. Non-iterative runs' hashes did not move."""
+    (agents.dsaa.agent.iteration_seeds); its hash was 8771d3a17895. Non-iterative runs' hashes did not move.
+    Changed on purpose on 2026-12-19: the arms' protocol (online from the first step, the authors' loop;
+    eval.presets) and DSAA's arm defaults; the arm hashes were e3cf0b7740d3 (paper) and 806c677d71af (quick).
+    FourRooms' did not move: the new fields are left out of a default config's hash."""
     from eval import overrides, runner
 
-    before = {("fourrooms_grid", "paper"): "c9e6b0fdab3a", ("arm2d_hard", "paper"): "e3cf0b7740d3",
-              ("arm2d_hard", "quick"): "806c677d71af"}
+    before = {("fourrooms_grid", "paper"): "c9e6b0fdab3a", ("arm2d_hard", "paper"): "1f702e9314f2",
+              ("arm2d_hard", "quick"): QUICK_ARM_HASH}
     for (task, preset), digest in before.items():
         spec, = runner.make_specs(task, ["dsaa"], [0], "fair", preset, budget(task, preset, "fair"), str(tmp_path),
                                   False)
@@ -133,12 +139,15 @@ def test_only_dsaa_with_several_exploration_iterations_is_iterative_and_hashes_i
     """One predicate decides both what `_execute` runs and whether the hash names the seeding."""
     from eval import runner
 
-    arm_paper, arm_quick = budget("arm2d_hard", "paper", "fair"), budget("arm2d_hard", "quick", "fair")
+    from eval.presets import PRETRAINED_ARMS
+
+    arm_paper, arm_quick = PRETRAINED_ARMS, budget("arm2d_hard", "quick", "fair")  # today's arms iterate online
     assert arm_paper.exploration_iterations == 10 and arm_quick.exploration_iterations == 1
+    assert budget("arm2d_hard", "paper", "fair").exploration_iterations == 1
     assert runner.is_iterative("dsaa", arm_paper)
     assert not runner.is_iterative("soft_q", arm_paper) and not runner.is_iterative("dsaa", arm_quick)
     soft_q, = runner.make_specs("arm2d_hard", ["soft_q"], [0], "fair", "paper", arm_paper, str(tmp_path), False)
-    payload = {"budget": soft_q["budget"], "config": soft_q["config"], "tasks": soft_q["tasks"]}
+    payload = {"budget": runner.config_json(arm_paper), "config": soft_q["config"], "tasks": soft_q["tasks"]}
     assert soft_q["config_hash"] == runner.config_hash(payload)  # no seeding in a non-iterative run's hash
 
 

@@ -38,8 +38,8 @@ def test_three_routes_build_the_same_env(task):
 
 def test_gym_ids():
     assert [suite.gym_id(t) for t in suite.TASKS] == [
-        "dsaa/FourRoomsGrid-v0", "dsaa/FourRooms-v0", "dsaa/Arm2D-Easy-v0",
-        "dsaa/Arm2D-Hard-v0", "dsaa/Arm10-Easy-v0", "dsaa/Arm10-Hard-v0",
+        "dsaa/FourRoomsGrid-v0", "dsaa/FourRooms-v0", "dsaa/Arm2D-Easy-v0", "dsaa/Arm2D-Hard-v0",
+        "dsaa/Arm2D-EasyCode-v0", "dsaa/Arm2D-HardCode-v0", "dsaa/Arm10-Easy-v0", "dsaa/Arm10-Hard-v0",
     ]
 
 
@@ -278,6 +278,16 @@ def test_the_line_is_an_argument_and_decides_success():
     for bad in ("13", float("nan"), True):
         with pytest.raises(ValueError, match="line must be a finite number"):
             suite.make("arm2d_hard", line=bad)
+
+
+def test_the_code_tasks_are_arm2d_on_the_authors_lines():
+    """arm2d_easy_code and arm2d_hard_code: the lines of the configs that made Figure 7e, fixed by the name."""
+    for task, line in (("arm2d_easy_code", 13.0), ("arm2d_hard_code", 11.0)):
+        assert suite.make(task).task_line == line
+        assert gymnasium.make(suite.gym_id(task)).unwrapped.task_line == line
+        assert suite.domain(task) == "arm" and not suite.is_goal_task(task)
+        with pytest.raises(ValueError, match="line is fixed by the task name"):
+            suite.make(task, line=9.0)
 
 
 @pytest.mark.parametrize("task_name", MUJOCO_TASKS)

@@ -6,6 +6,7 @@ from absl.testing import absltest
 from dm_env import test_utils
 
 import suite
+from conftest import MUJOCO_TASKS
 
 
 class _TaskEnvironmentTest(test_utils.EnvironmentTestMixin):
@@ -22,7 +23,7 @@ class _TaskEnvironmentTest(test_utils.EnvironmentTestMixin):
             yield np.int64(rng.integers(spec.num_values))
 
 
-for _task in suite.TASKS:
+for _task in ("fourrooms_grid", *MUJOCO_TASKS):
     _name = "Test" + "".join(part.title() for part in _task.split("_")) + "DmEnv"
     globals()[_name] = type(_name, (_TaskEnvironmentTest, absltest.TestCase), {"task": _task})
 del _task, _name
