@@ -235,7 +235,7 @@ def _archived_keys(name: str) -> set[tuple]:
 
 
 def run(name: str, seeds=None, workers: int = 1, backend: str = "local", out: Path = RUNS,
-        ray_address: str | None = None) -> int:
+        ray_address: str | None = None, arms=None) -> int:
     experiment = get(name)
     if isinstance(experiment, LegacyArchive):
         raise ValueError(f"{name} is a legacy archive: today's code makes other runs; `git checkout "
@@ -250,10 +250,10 @@ def run(name: str, seeds=None, workers: int = 1, backend: str = "local", out: Pa
         return _run_exact(experiment, Path(out))
     if isinstance(experiment, AbstractionExperiment):
         return _run_abstractions(experiment, seeds, workers, Path(out))
-    return _run_sweep(experiment, seeds, workers, backend, Path(out), ray_address)
+    return _run_sweep(experiment, seeds, workers, backend, Path(out), ray_address, arms)
 
 
-def _run_sweep(experiment: RunExperiment, seeds, workers, backend, out: Path, ray_address) -> int:
+def _run_sweep(experiment: RunExperiment, seeds, workers, backend, out: Path, ray_address, arms=None) -> int:
     from eval import sweep
     from eval.store import ResultsStore, RunKey
 
@@ -263,7 +263,14 @@ def _run_sweep(experiment: RunExperiment, seeds, workers, backend, out: Path, ra
         raise ValueError(f"{experiment.name} declares seeds {_span(experiment.seeds)}, not {_span(unknown)}; "
                          "declare more seeds in eval/experiments.py to run them")
     archived = _archived_keys(experiment.name)
-    for label, arm in own_arms(experiment).items():
+    chosen = own_arms(experiment)
+    if arms is not None:
+        unknown = sorted(set(arms) - set(chosen))
+        if unknown:
+            raise ValueError(f"{experiment.name} has no arm {', '.join(unknown)} of its own; its arms: "
+                             f"{', '.join(chosen)}")
+        chosen = {label: arm for label, arm in chosen.items() if label in arms}
+    for label, arm in chosen.items():
         folder = out / experiment.name / label
         specs = arm_spec(experiment, arm, seeds, folder)
         store = ResultsStore(folder)
@@ -441,6 +448,7 @@ def main(argv=None) -> int:
     run_parser = commands.add_parser("run", help="run an experiment's missing runs into runs/experiments/NAME")
     run_parser.add_argument("name", help=f"one of: {', '.join(EXPERIMENTS)}")
     run_parser.add_argument("--seeds", help="a subset of the declared seeds, e.g. 0-9, 3 or 0,2,5-7 (default: all)")
+    run_parser.add_argument("--arms", help="a subset of its arms, comma-separated (default: all; run experiments only)")
     run_parser.add_argument("--workers", type=int, default=1, help="parallel runs (default 1)")
     run_parser.add_argument("--backend", default="local", choices=("local", "ray"),
                             help="local process pool or Ray (default local)")
@@ -462,7 +470,10 @@ def main(argv=None) -> int:
             if args.workers < 1:
                 raise ValueError(f"--workers must be a positive integer, got {args.workers}")
             seeds = parse_seeds(args.seeds) if args.seeds else None
-            return run(args.name, seeds, args.workers, args.backend, Path(args.out), args.ray_address)
+            arms = [a.strip() for a in args.arms.split(",")] if args.arms else None
+            if arms is not None and not isinstance(get(args.name), RunExperiment):
+                raise ValueError(f"--arms: {args.name} is an experiment of kind {get(args.name).kind!r}, not eval.run")
+            return run(args.name, seeds, args.workers, args.backend, Path(args.out), args.ray_address, arms)
         if args.command == "archive":
             archive_experiment(args.name, Path(args.out))
             return 0

@@ -64,6 +64,10 @@ def test_seeds_parse_and_bad_requests_are_named(capsys):
     assert "git checkout e335eaa" in capsys.readouterr().err
     assert experiments.main(["run", "figure7e_hard", "--seeds", "12"]) == 2
     assert "declares seeds 0-9, not 12" in capsys.readouterr().err
+    assert experiments.main(["run", "figure7e_easy", "--arms", "dsaa,nope"]) == 2
+    assert "figure7e_easy has no arm nope of its own; its arms: random, soft_q_authors, dsaa" in capsys.readouterr().err
+    assert experiments.main(["run", "figure1", "--arms", "dsaa"]) == 2
+    assert "--arms: figure1 is an experiment of kind 'exact', not eval.run" in capsys.readouterr().err
     assert experiments.main(["run", "arm2d_hard"]) == 2  # runs of an older protocol: the commit that repeats them
     assert f"git checkout {experiments.PRETRAINED_PROTOCOL}" in capsys.readouterr().err
     with pytest.raises(SystemExit):
