@@ -4,18 +4,20 @@ eval/pooling.py).
 
 Writes, under the runs folder: leaderboard.md, leaderboard.csv, leaderboard.html (a static page with
 the plots), diffusion_time.png (IQM and 95% CI per method), per_goal.csv and diffusion_per_goal.png
-(every goal's score) for goal-reaching tasks, per_episode.csv (every online episode) and returns.png
-(return against environment steps, mean and 95% bootstrap CI over seeds) for reward maximization, and
+(every goal's score) for goal-reaching tasks, per_episode.csv (every online episode), success.png (the
+success rate per episode) and returns.png (return against environment steps, mean and 95% bootstrap CI
+over seeds) for reward maximization, and
 per_iteration.csv (iterative DSAA's exploration iterations, from the runs' provenance). leaderboard.md
 names, under its table, the `--set` overrides and each method's config hash.
 Every number comes from the store; rebuilding from the same store gives the same files. The metric rows
 are diffusion_time and, for methods whose options are tables (random's are none), Machado's
-exact_diffusion_time in primitive steps; on the arms, final_return (the last episode's) and mean_return
+exact_diffusion_time in primitive steps; on the arms, final_return (the last episode's), mean_return
 (the mean over all of a run's online episodes: its area under the return curve per episode, which
-counts a success in any episode, not only the last). Below the table, rliable's probability that a run
-of the focus method (`--focus`, DSAA by default) beats each other method's: on the diffusion time for goal
-tasks, on mean_return for reward tasks; the same probabilities in improvements.csv, full precision, for
-scripts.
+counts a success in any episode, not only the last), episodes_to_threshold (the authors' stopping rule,
+censored) and final_success_rate (the last 10 episodes). Below the table, rliable's probability that a
+run of the focus method (`--focus`, DSAA by default) beats each other method's: on the diffusion time for
+goal tasks, on mean_return for reward tasks (on episodes_to_threshold under the paper protocol); the same
+probabilities in improvements.csv, full precision, for scripts.
 """
 
 from __future__ import annotations
@@ -273,6 +275,25 @@ def plot_diffusion(rows, path: Path) -> bool:
     return True
 
 
+def _band_plot(series, path: Path, xlabel: str, ylabel: str, title: str, ylim=None, marker_size=None) -> None:
+    """One curve per (label, x, values [runs, points]): the mean over runs and its 95% bootstrap band."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(7, 4))
+    markers = "osD^vP*X"
+    for index, (label, x, values) in enumerate(series):
+        low, high = bootstrap_mean_interval(values)
+        size = {"ms": marker_size} if marker_size else {}
+        ax.plot(x, values.mean(axis=0), marker=markers[index % len(markers)], alpha=0.85, label=label, **size)
+        ax.fill_between(x, low, high, alpha=0.2)
+    if ylim:
+        ax.set_ylim(*ylim)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=8)
+    ax.legend(fontsize=7)
+    _save(fig, path)
+
+
 def plot_returns(runs, path: Path) -> bool:
     curves = defaultdict(list)
     for run in runs:
@@ -282,24 +303,39 @@ def plot_returns(runs, path: Path) -> bool:
                 ([e["env_steps"] for e in episodes], [e["episode_return"] for e in episodes]))
     if not curves:
         return False
-    plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(7, 4))
-    markers = "osD^vP*X"
+    series = []
     for index, ((task, preset, method), seeds) in enumerate(sorted(curves.items())):
         length = min(len(steps) for steps, _ in seeds)
         steps = np.array(seeds[0][0][:length], dtype=np.float64)
         returns = np.array([r[:length] for _, r in seeds], dtype=np.float64)
-        low, high = bootstrap_mean_interval(returns)
         # curves that coincide (all zeros, say) would hide each other: each method is shifted a little in steps
         shift = (index - (len(curves) - 1) / 2) * 0.01 * (steps[-1] if len(steps) else 0.0)
-        ax.plot(steps + shift, returns.mean(axis=0), marker=markers[index % len(markers)], alpha=0.85,
-                label=f"{method} ({task}, {preset}, {len(returns)} seeds)")
-        ax.fill_between(steps + shift, low, high, alpha=0.2)
-    ax.set_xlabel("online environment steps")
-    ax.set_ylabel("episode return (steps with the ball below the line)")
-    ax.set_title("mean over seeds, 95% bootstrap CI", fontsize=8)
-    ax.legend(fontsize=7)
-    _save(fig, path)
+        series.append((f"{method} ({task}, {preset}, {len(returns)} seeds)", steps + shift, returns))
+    _band_plot(series, path, "online environment steps", "episode return (steps with the ball below the line)",
+               "mean over seeds, 95% bootstrap CI")
+    return True
+
+
+def plot_success(runs, path: Path) -> bool:
+    """Per method, the success rate over seeds per episode (an episode succeeds when it earns any reward),
+    with a 95% bootstrap band; a run that a stopping rule ended counts as a success from then on (the
+    authors' Figure 7e padding), one that ran out of episodes is drawn to its last."""
+    curves = defaultdict(list)
+    for run in runs:
+        if "success" in run["metrics"]:
+            curves[(run["task"], run["preset"], run["method"])].append(run)
+    if not curves:
+        return False
+    series = []
+    for index, ((task, preset, method), group) in enumerate(sorted(curves.items())):
+        length = max(len(r["metrics"]["success"]) for r in group)
+        padded = np.array([np.r_[r["metrics"]["success"], [float(bool(r["metrics"].get("stopped")))] *
+                                 (length - len(r["metrics"]["success"]))] for r in group], dtype=np.float64)
+        x = np.arange(1, length + 1) + (index - (len(curves) - 1) / 2) * 0.08  # coinciding curves stay apart
+        series.append((f"{method} ({task}, {preset}, {len(group)} seeds)", x, padded))
+    _band_plot(series, path, "episode", "success rate over seeds (any reward in the episode)",
+               "mean over seeds, 95% bootstrap CI; a run stopped by its rule counts as a success after",
+               ylim=(-0.05, 1.05), marker_size=3)
     return True
 
 
@@ -430,6 +466,8 @@ PICTURE_CAPTIONS = {
     "returns.png": "Episode return against online environment steps: the mean over seeds and its 95% bootstrap "
                    "interval, one marker per episode; methods are offset a little in steps so that overlapping "
                    "curves stay visible.",
+    "success.png": "Success rate per episode (an episode that earned any reward): the mean over seeds and its 95% "
+                   "bootstrap interval; a run stopped by the paper protocol's rule counts as a success after it.",
 }
 
 
@@ -460,7 +498,8 @@ def export(runs: list[dict], out_dir, focus: str = FOCUS) -> dict:
     pictures = [name for name, made in (("diffusion_time.png", plot_diffusion(rows, runs_dir / "diffusion_time.png")),
                                         ("diffusion_per_goal.png", plot_per_goal(goal_rows, runs_dir /
                                                                                  "diffusion_per_goal.png")),
-                                        ("returns.png", plot_returns(runs, runs_dir / "returns.png"))) if made]
+                                        ("returns.png", plot_returns(runs, runs_dir / "returns.png")),
+                                        ("success.png", plot_success(runs, runs_dir / "success.png"))) if made]
     abstractions = sorted(str(p.relative_to(runs_dir)) for p in runs_dir.glob("abstractions/*/abstraction.png"))
     write_html(rows, improvement_rows, pictures, abstractions, runs_dir / "leaderboard.html", focus,
                banners(runs) + notes)

@@ -658,9 +658,10 @@ def _figure7e_table(runs: list[dict]) -> tuple[list[str], dict]:
     return lines, stats
 
 
-def _figure7e_verdict(stats: dict, authors: list[int]) -> str:
+def _figure7e_verdict(stats: dict, authors: list[int], declared: int = 10) -> str:
     """The issue's target, as a rule: DSAA at the threshold on at least 9 of 10 seeds within the authors'
-    range of episodes, and their soft Q needing more episodes than DSAA with the CIs apart."""
+    range of episodes, and their soft Q needing more episodes than DSAA with the CIs apart; with fewer
+    seeds run than declared, open."""
     dsaa = stats["dsaa"]
     parts = [f"DSAA reached the threshold on {dsaa['met']} of {dsaa['n']} seeds (target 9 of 10)",
              f"its median {dsaa['median']:.0f} episodes is " +
@@ -672,6 +673,8 @@ def _figure7e_verdict(stats: dict, authors: list[int]) -> str:
         parts.append("soft Q (the authors' schedule) needs more episodes, CIs apart" if apart else
                      "soft Q (the authors' schedule) does not need more episodes with the CIs apart")
     reproduced = dsaa["met"] * 10 >= 9 * dsaa["n"] and min(authors) <= dsaa["median"] <= max(authors)
+    if dsaa["n"] < declared:
+        return f"**open** ({dsaa['n']} of {declared} seeds run): " + "; ".join(parts)
     return ("**reproduced**: " if reproduced else "**not reproduced**: ") + "; ".join(parts)
 
 
@@ -717,19 +720,26 @@ def online_arms_section() -> Section:
         runs = experiment_runs(name)
         table, stats = _figure7e_table(runs)
         counts = [c for c, ok in (episodes_from(s) for s in authors[("dsaa", task)]) if ok]
-        verdict = _figure7e_verdict(stats, counts)
+        verdict = _figure7e_verdict(stats, counts, len(experiment.seeds))
         seeds = sorted({r["seed"] for r in runs})
-        lines += [*table, "", f"Seeds {_span(seeds)}. Verdict: {verdict}.", "", _provenance(name, runs), ""]
+        run_seeds = f"Seeds run: {_span(seeds)}" + ("" if set(seeds) == set(experiment.seeds) else
+                                                    f" of the declared {_span(experiment.seeds)}")
+        lines += [*table, "", f"{run_seeds}. Verdict: {verdict}.", "", _provenance(name, runs), ""]
         summary.append((name, experiment.claim, f"DSAA at the threshold on {stats['dsaa']['met']} of "
                         f"{stats['dsaa']['n']} seeds, median {stats['dsaa']['median']:.0f} episodes", verdict))
     lines += ["The figure of the previous section draws these runs' padded curves (dashed) on the authors' axes.",
               ""]
-    for name in [n for n in experiments.EXPERIMENTS if n.startswith("reward_")]:
+    fair = [n for n in experiments.EXPERIMENTS if n.startswith("reward_")]
+    pending = [n for n in fair if not archived(n)]
+    if pending:
+        lines += ["### The fair protocol: declared, not run yet", "",
+                  "No archive yet for " + ", ".join(f"`{n}`" for n in pending) + ". Each is run by `python -m "
+                  "eval.experiments run NAME --workers 2` (any subset of `--seeds` and `--arms`, on any machine) "
+                  "and added by `archive NAME`. What one seed costs on this project's machine, part by part: "
+                  "[docs/performance.md](performance.md) (`bench/profile_arm_run.py`).", ""]
+    for name in [n for n in fair if n not in pending]:
         experiment = experiments.get(name)
         lines += [f"### `{experiment.task}`, the fair protocol", "", _command(name), ""]
-        if not archived(name):
-            lines += ["Not run yet: no archive.", ""]
-            continue
         runs = experiment_runs(name)
         lines += [*_success_table(runs), "", _returns_figure(runs, name), "", _provenance(name, runs), ""]
         here = "; ".join(f"{ARM_NAMES[m]} rewarded on {len(seeds_rewarded(g))} of {len(g)} seeds"
@@ -874,17 +884,22 @@ def readme_table() -> str:
         lines.append(f"| `{experiment.task}` | {experiment.protocol} | {dsaa['mean']:.2f} episodes | "
                      f"{ARM_NAMES[best['method']]} {best['mean']:.2f} | {chance:.2f} | "
                      f"{table1_verdict(name)} |")
-    for name, focus in (("arm2d_easy", "dsaa"), ("arm2d_hard", "dsaa"), ("arm10_easy", "dsaa_beta2")):
+    for name in ("figure7e_easy", "figure7e_hard"):
+        if not archived(name):
+            continue
         experiment = experiments.get(name)
         runs = experiment_runs(name)
-        groups = by_method(runs)
-        dsaa = groups[focus]
-        lines.append(f"| `{experiment.task}` | fair | {ARM_NAMES[focus]}: rewarded on {len(seeds_rewarded(dsaa))} of "
-                     f"{len(dsaa)} seeds | soft Q: {len(seeds_rewarded(groups['soft_q']))} of "
-                     f"{len(groups['soft_q'])} | {p_better(runs, focus, 'soft_q'):.2f} | "
-                     f"{_arm_verdict(runs, focus, 'soft_q').split(' (')[0]} |")
+        table, stats = _figure7e_table(runs)
+        dsaa, theirs = stats["dsaa"], stats.get("soft_q_authors")
+        other = f"soft Q (authors' schedule): {theirs['met']} of {theirs['n']}" if theirs else "-"
+        chance = f"{p_better(runs, 'dsaa', 'soft_q_authors'):.2f}" if theirs else "-"
+        counts = [c for c, ok in (episodes_from(s) for s in authors_runs()[("dsaa", name.split("_")[1])]) if ok]
+        lines.append(f"| `{experiment.task}` | paper | at the threshold on {dsaa['met']} of {dsaa['n']} seeds, median "
+                     f"{dsaa['median']:.0f} episodes | {other} | {chance} | "
+                     f"{_figure7e_verdict(stats, counts, len(experiment.seeds)).split(':')[0]} |")
     lines += ["", "Diffusion time: episodes to first reach the goal, mean over runs and goals (lower is better). "
-              "Arms: seeds on which any of the 20 online episodes earned a reward, at the paper's budgets. Details, "
+              "Arms (the authors' lines and stopping rule): seeds whose last 10 episodes succeeded more than 70% "
+              "of the time within 200 episodes of 5000 steps; P(DSAA better): needing fewer episodes. Details, "
               "commands and seeds: [docs/results.md](docs/results.md).", "", README_END]
     return "\n".join(lines)
 

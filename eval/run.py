@@ -19,7 +19,7 @@ import suite
 from agents.registry import METHODS, check_method
 from eval import leaderboard, overrides, sweep
 from eval.presets import PRESETS, PROTOCOLS, budget, default_methods, is_goal_task
-from eval.runner import make_specs
+from eval.runner import VIDEO_STEPS, make_specs
 from eval.store import ResultsStore, RunKey, StoreError
 
 
@@ -79,6 +79,8 @@ def parse_args(argv=None) -> argparse.Namespace:
     parser.add_argument("--ray-address", default=None, help="a Ray cluster to join (default: a local Ray)")
     parser.add_argument("--video", action=argparse.BooleanOptionalAction, default=True,
                         help="film the first seed's last episode per method (default: on)")
+    parser.add_argument("--video-steps", type=_positive_int, default=VIDEO_STEPS, metavar="N",
+                        help=f"the video's length: the last episode's first N steps (default {VIDEO_STEPS})")
     parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="METHOD.FIELD=VALUE",
                         help="change one setting of a method's config, e.g. dsaa.abstraction.beta=2 or "
                              "dsaa.walk.epsilon=1 (repeatable); a bad name lists the valid fields")
@@ -91,7 +93,8 @@ def parse_args(argv=None) -> argparse.Namespace:
         n_seeds = args.seeds or plan.n_seeds
         # every method's config, built once: a bad field or value fails here, before any run starts
         args.specs = make_specs(args.task, args.methods, list(range(args.first_seed, args.first_seed + n_seeds)),
-                                args.protocol, args.preset, plan, args.out, args.video, args.overrides)
+                                args.protocol, args.preset, plan, args.out, args.video, args.overrides,
+                                args.video_steps)
     except ValueError as error:
         parser.error(str(error))
     if os.path.exists(args.out) and not os.path.isdir(args.out):

@@ -34,7 +34,7 @@ from eval.overrides import parse as parse_override
 from eval.presets import AUTHORS_STOP, Budget, goal_tasks, is_goal_task, scaled_config
 from eval.video import LastEpisodeRecorder
 
-#: a reward task's video: the first this many steps of the run's last episode (10 s at 30 fps)
+#: a video: the first this many steps of the run's last episode (10 s at 30 fps; eval.run --video-steps)
 VIDEO_STEPS = 300
 #: the last episodes a reward task's final success rate is taken over (the stopping rule's window)
 FINAL_WINDOW = 10
@@ -79,7 +79,7 @@ def is_iterative(method: str, budget: Budget) -> bool:
 
 
 def make_specs(task: str, methods, seeds, protocol: str, preset: str, budget: Budget, out: str,
-               video: bool, overrides=()) -> list[dict]:
+               video: bool, overrides=(), video_steps: int = VIDEO_STEPS) -> list[dict]:
     """One spec per (method, seed); the goal tasks are fixed by the protocol, not the seed. `overrides`
     (`eval.overrides.Override`s) change settings of their method's config, and so its config hash."""
     tasks = goal_tasks(task, protocol, budget.n_tasks) if is_goal_task(task) else [None]
@@ -101,7 +101,7 @@ def make_specs(task: str, methods, seeds, protocol: str, preset: str, budget: Bu
                           "budget": asdict(budget), "tasks": tasks, "config": config, "method_config": built,
                           "overrides": changed,
                           "config_hash": config_hash(payload), "out": out,
-                          "video": bool(video and seed == seeds[0])})
+                          "video": bool(video and seed == seeds[0]), "video_steps": int(video_steps)})
     return specs
 
 
@@ -177,10 +177,13 @@ def _execute(spec: dict, progress) -> dict:
                              config)
     episodes, metrics = [], {}
     last_env = env
-    if spec["video"] and is_goal_task(task):  # the first seed films its last episode: the final policy
-        last_env = LastEpisodeRecorder(suite.make(task, **env_kwargs, render_mode="rgb_array"), budget.n_episodes - 1)
-    elif spec["video"]:  # a stopping rule may end the run early: film each episode's start, keep the last
-        last_env = LastEpisodeRecorder(suite.make(task, **env_kwargs, render_mode="rgb_array"), None, VIDEO_STEPS)
+    if spec["video"]:  # the first seed films its last episode (the final policy), its first video_steps steps
+        label = f"{spec['method']}, seed {spec['seed']}"
+        frames = spec.get("video_steps", VIDEO_STEPS)
+        filmed = suite.make(task, **env_kwargs, render_mode="rgb_array")
+        # goal reaching: the last task's last episode; reward: a stopping rule may end any episode last, so
+        # each episode's start is filmed and the latest kept
+        last_env = LastEpisodeRecorder(filmed, budget.n_episodes - 1 if is_goal_task(task) else None, frames, label)
     if is_goal_task(task):
         times, solved = [], []
         for index, (start_cell, goal) in enumerate(spec["tasks"]):

@@ -28,15 +28,21 @@ def test_list_names_every_experiment_and_each_has_its_archive(capsys):
 
 @pytest.mark.parametrize("experiment", _run_experiments(), ids=lambda e: e.name)
 def test_an_experiments_archive_holds_each_declared_seed_of_each_arm_with_todays_config(experiment):
-    """Every own arm has exactly the declared seeds archived, and where a run recorded its config hash it is
-    the one today's code computes: a change of a default that would change these runs fails here."""
+    """Every own arm has exactly the declared seeds archived (an experiment of today's arms: a subset, the
+    rest still to run), and where a run recorded its config hash it is the one today's code computes: a
+    change of a default that would change these runs fails here."""
     runs = archive.runs_of(experiments.archive_path(experiment.name))
     for label, arm in experiment.arms.items():
         source, source_arm = arm.shared_from or (experiment.name, label)
         found = [r for r in archive.runs_of(experiments.archive_path(source)) if r["method"] == source_arm]
-        assert set(experiment.seeds) <= {r["seed"] for r in found}, label
-        if arm.shared_from is None:
-            assert sorted(r["seed"] for r in runs if r["method"] == label) == sorted(experiment.seeds), label
+        if experiment.runnable and not experiment.name.startswith("table1_"):
+            # seeds may still be to run: every archived one is declared, once (the report names the rest)
+            mine = [r["seed"] for r in found]
+            assert len(mine) == len(set(mine)) and set(mine) <= set(experiment.seeds), label
+        else:
+            assert set(experiment.seeds) <= {r["seed"] for r in found}, label
+            if arm.shared_from is None:
+                assert sorted(r["seed"] for r in runs if r["method"] == label) == sorted(experiment.seeds), label
         if experiment.runnable:  # runs of an older commit hash that commit's defaults
             digest = experiments.config_hash(experiment, label)
             assert {r["config_hash"] for r in found} - {None} <= {digest}, label

@@ -94,3 +94,15 @@ def test_changed_code_is_a_new_identity_and_never_resumes_old_runs(tmp_path, mon
     assert digest("versioned", versioned) == digest("versioned", versioned + "# an edit\n")  # the version decides
     assert digest("versioned", versioned) != digest("versioned", versioned.replace("'1'", "'2'"))
     assert registry.method_identity("dsaa", "arm2d_hard") == {}  # the built-in methods' hashes are unchanged
+
+
+def test_a_folder_with_its_own_agents_package_does_not_shadow_ours(tmp_path):
+    """OGBench's layout has an agents/ package at the top; run from there, `python -m eval.run` imported it
+    instead of dsaa-bench's and failed (ModuleNotFoundError: agents.registry). Now ours come first, and a
+    warning names the folder's package."""
+    (tmp_path / "agents").mkdir()
+    (tmp_path / "agents" / "__init__.py").write_text("")
+    result = _run(tmp_path, "eval.run", "--help")
+    assert "usage: python -m eval.run" in result.stdout
+    assert f"{tmp_path / 'agents'} shadows dsaa-bench's `agents` package" in result.stderr
+    assert "shadows" not in _run(ROOT, "eval.run", "--help").stderr

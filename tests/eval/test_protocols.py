@@ -80,11 +80,14 @@ def test_the_paper_protocol_stops_a_run_at_the_authors_rule_and_caps_it():
 
 
 def test_the_video_of_a_run_that_may_stop_early_is_the_start_of_its_last_episode():
-    env = LastEpisodeRecorder(suite.make("fourrooms_grid", render_mode="rgb_array", max_episode_steps=20), None, 5)
+    env = LastEpisodeRecorder(suite.make("fourrooms_grid", render_mode="rgb_array", max_episode_steps=20), None, 5,
+                              label="random, seed 0")
     for episode in range(3):
         env.reset(seed=episode)
         for _ in range(8 + episode):
             env.step(0)
     assert env.episode == 2 and len(env.frames) == 5  # the last episode's first frames only
+    band = env.frames[-1][:12]  # the overlay: white text on a black band along the top
+    assert band.max() > 200 and np.mean(band == 0) > 0.5 and env.frames[-1].shape == env.env.render().shape
     with pytest.raises(ValueError, match="max_frames must be a positive integer or None, got 0"):
         LastEpisodeRecorder(env.env, None, 0)

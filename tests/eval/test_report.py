@@ -68,3 +68,29 @@ def test_the_stopping_rule_finds_every_saved_run_of_the_authors_at_its_saved_len
                                         (len(successes) + 1, False)), record["name"]
             if method == "dsaa":
                 assert successes[0] is False  # their first entry, appended before any episode ran
+
+
+def _paper_run(method, seed, successes):
+    from eval.metrics import episodes_to_threshold
+
+    episodes, met = episodes_to_threshold(successes)
+    return {"task": "arm2d_easy_code", "protocol": "paper", "preset": "paper", "method": method, "seed": seed,
+            "config_hash": "h", "provenance": {},
+            "metrics": {"return": [float(s) for s in successes], "final_return": float(successes[-1]),
+                        "success": successes, "episodes_to_threshold": episodes, "threshold_met": met,
+                        "final_success_rate": sum(successes[-10:]) / 10, "stopped": met}}
+
+
+def test_the_figure7e_table_and_verdict_are_rules_over_the_runs():
+    """Episodes to the threshold per seed (censored as >N), their median, and the target as a rule: 9 of 10
+    seeds at the threshold within the authors' range, soft Q slower with the CIs apart; open with fewer."""
+    fast = [_paper_run("dsaa", s, [False] * (30 + s) + [True] * 10) for s in range(10)]
+    slow = [_paper_run("soft_q_authors", s, [False] * 200) for s in range(10)]
+    lines, stats = report._figure7e_table(fast + slow)
+    assert stats["dsaa"]["met"] == 10 and stats["dsaa"]["median"] == 42.5 and stats["soft_q_authors"]["met"] == 0
+    assert any("| >200, >200," in line for line in lines)
+    verdict = report._figure7e_verdict(stats, [33, 56])
+    assert verdict.startswith("**reproduced**") and "needs more episodes, CIs apart" in verdict
+    assert report._figure7e_verdict(stats, [33, 40]).startswith("**not reproduced**")  # median outside their range
+    _, few = report._figure7e_table(fast[:3] + slow[:3])
+    assert report._figure7e_verdict(few, [33, 56]).startswith("**open** (3 of 10 seeds run)")
