@@ -826,8 +826,8 @@ def discussion_section() -> Section:
              "The paper's loss then prefers a near-constant encoder whose Gumbel noise alone keeps the marginal "
              "uniform, and everything downstream that plans over the abstraction (Figure 5, the arms) inherits "
              "it. The paper gives no reason for its weights and shows one picture per setting, so it cannot say "
-             "how often its own runs avoided this.", "",
-             "**The arms.** Over the three arm tasks, the seeds rewarded: " + ", ".join(
+             "how often its own runs avoided this." + _raw_inputs_sentence(), "",
+             "**The arms, before 2026-12-19.** Over the three arm tasks, the seeds rewarded: " + ", ".join(
                  f"{ARM_NAMES[m]} {len(seeds_rewarded(g))} of {len(g)}" for m, g in by_method(arm_runs).items()) +
              f". Of those {len(arm_runs)} runs, {kept} kept the reward over their last 5 episodes: a found reward "
              "is not kept, and the SMDP values, which should route the agent back to it, make no measurable "
@@ -840,9 +840,23 @@ def discussion_section() -> Section:
              "rooms.", "",
              "**Doubts about the paper.** The appendix puts beta on the SR term in one formula and on the entropy "
              "everywhere else. The arms' lines differ between the paper (y < 11 and 9) and the authors' configs "
-             "(13 and 11); this project follows the paper's text. The paper's Random was scored by another rule "
-             "than the other methods.", ""]
+             "(13 and 11); this project's `arm2d_easy` and `arm2d_hard` follow the text, `arm2d_easy_code` and "
+             "`arm2d_hard_code` the configs. The paper's Random was scored by another rule than the other "
+             "methods.", ""]
     return Section(lines, [])
+
+
+def _raw_inputs_sentence() -> str:
+    """What the arms' abstraction on the authors' raw inputs adds to the main finding (empty until run)."""
+    if not archived("arms_raw_inputs"):
+        return ""
+    runs = abstraction_runs("arms_raw_inputs")
+    collapsed = sum(_balance(m) < COLLAPSE_BALANCE for m in runs.values())
+    if 2 * collapsed < len(runs):
+        return (f" On the arms, the collapse at beta 25 comes with phi's inputs scaled to [-1, 1]: on the raw "
+                f"observation, as the authors feed it, {collapsed} of {len(runs)} runs collapse (the arms section).")
+    return (f" On the arms, phi on the raw observation, as the authors feed it, collapses too: {collapsed} of "
+            f"{len(runs)} runs (the arms section).")
 
 
 def sections() -> list[Section]:

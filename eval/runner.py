@@ -112,15 +112,27 @@ def provenance(task: str) -> dict:
             versions[package] = metadata.version(package)
         except metadata.PackageNotFoundError:
             versions[package] = None
-    try:
-        commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True,
-                                cwd=Path(__file__).resolve().parent).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        commit = None
+    commit = git_commit()
     env_id = suite.gym_id(task)
     return {"versions": versions, "env_id": env_id, "env_version": env_id.rsplit("-v", 1)[-1],
             "git_commit": commit, "python": platform.python_version(), "machine": platform.machine(),
             "cpu": cpu_kind()}
+
+
+def git_commit() -> str | None:
+    """The commit of this code: the one a wheel was built from (setup.py writes eval/_build.py), else git's
+    in a clone (an editable install); None where neither is known. The wheel's comes first: an installed
+    package may sit inside someone else's git repository."""
+    try:
+        from eval._build import GIT_COMMIT
+        return GIT_COMMIT
+    except ImportError:
+        pass
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True,
+                              cwd=Path(__file__).resolve().parent).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return None
 
 
 def cpu_kind() -> dict:

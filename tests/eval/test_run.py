@@ -412,3 +412,25 @@ def test_help_explains_every_flag_and_lists_the_choices(capsys):
     with pytest.raises(SystemExit):  # the agents run on the CPU: the flag that was always refused is gone
         eval_run.parse_args(["--task", "arm2d_hard", "--device", "cuda"])
     assert "unrecognized arguments: --device cuda" in capsys.readouterr().err
+
+
+def test_a_wheel_records_the_commit_it_was_built_from(tmp_path, monkeypatch):
+    """Runs from an installed wheel recorded git_commit None: setup.py now writes it into the wheel."""
+    import subprocess
+    import sys
+    import types
+    import zipfile
+
+    from eval import runner
+
+    root = Path(__file__).resolve().parents[2]
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", str(root),
+                    "-w", str(tmp_path)], check=True, capture_output=True)
+    [wheel] = tmp_path.glob("dsaa_bench-*.whl")
+    head = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=root).stdout.strip()
+    with zipfile.ZipFile(wheel) as archive:
+        assert f"GIT_COMMIT = {head!r}" in archive.read("eval/_build.py").decode()
+    monkeypatch.setitem(sys.modules, "eval._build", types.SimpleNamespace(GIT_COMMIT="abc123"))
+    assert runner.git_commit() == "abc123"  # an installed wheel's, before any git repository around it
+    monkeypatch.delitem(sys.modules, "eval._build")
+    assert runner.git_commit() == head and not (root / "eval" / "_build.py").exists()
