@@ -32,7 +32,7 @@ class StickyRandom(Method):
     def pretrain(self, dataset) -> dict:
         return {}  # nothing to learn from the reward-free data
 
-    def solve(self, env, n_episodes: int, reset_options, seed: int) -> list[EpisodeRecord]:
+    def solve(self, env, n_episodes: int, reset_options, seed: int, stop=None) -> list[EpisodeRecord]:
         rng = np.random.default_rng(seed)
 
         def episode(obs, info) -> EpisodeRecord:
@@ -44,4 +44,4 @@ class StickyRandom(Method):
                 total, length, done = total + float(reward), length + 1, terminated or truncated
             return EpisodeRecord(bool(info["success"]), total, length)
 
-        return run_episodes(env, n_episodes, reset_options, seed, episode)
+        return run_episodes(env, n_episodes, reset_options, seed, episode, stop)  # stop: --protocol paper's rule

@@ -12,6 +12,7 @@ from gymnasium import spaces
 
 from agents import registry
 from agents.base import Method
+from eval.presets import QUICK_EPISODES
 from eval.store import ResultsStore
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -32,10 +33,11 @@ def test_the_example_method_is_scored_on_two_tasks_and_compared_with_the_referen
     name = "my_method:StickyRandom"
     _run(tmp_path, "eval.run", "--task", "fourrooms_grid", "--preset", "paper", "--methods", name, "--seeds", "2",
          "--workers", "2", "--no-video", "--out", "runs/mine")
-    _run(tmp_path, "eval.run", "--task", "arm2d_hard", "--preset", "paper", "--methods", name, "--seeds", "1",
+    # the arms at the quick preset (the example's paper preset is 200 episodes of 5000 steps, 3 min a seed)
+    _run(tmp_path, "eval.run", "--task", "arm2d_hard", "--preset", "quick", "--methods", name, "--seeds", "1",
          "--no-video", "--out", "runs/mine_arm")
     [arm_run] = ResultsStore(tmp_path / "runs" / "mine_arm").runs()
-    assert arm_run["method"] == name and len(arm_run["metrics"]["return"]) == 20
+    assert arm_run["method"] == name and len(arm_run["metrics"]["return"]) == QUICK_EPISODES
     compared = _run(tmp_path, "eval.leaderboard", "--runs", "runs/mine", "--reference", "--focus", name,
                     "--out", "runs/compared")
     table = (tmp_path / "runs" / "compared" / "leaderboard.md").read_text()
@@ -65,7 +67,7 @@ def test_a_registered_method_is_built_and_a_bad_one_is_named(monkeypatch):
     for name, message in (("no_such_module:X", "cannot import 'no_such_module'"),
                           ("agents.base:Nope", "agents.base has no 'Nope'"),
                           ("sticky", "valid methods: random, eigenoptions, successor_options, contrastive, soft_q, "
-                                     "dsaa, plain, or a method of your own as package.module:Class")):
+                                     "soft_q_authors, dsaa, plain, or a method of your own as package.module:Class")):
         with pytest.raises(ValueError, match=message):
             registry.check_method(name)
 
