@@ -71,9 +71,9 @@ def budget(task: str, preset: str, protocol: str) -> Budget:
         # protocol stops a run by the authors' rule (success rate of the last 10 episodes above 0.7), so
         # 200 is its cap; the fair protocol runs every episode, no early stop.
         return Budget(0, 10, 1, 200, 5000, stop_threshold=AUTHORS_STOP if protocol == "paper" else None)
-    # quick: 2 seeds of 20 episodes on a 15% training schedule, DSAA retraining every 5 episodes
+    # quick: 2 seeds of 20 episodes on a 10% training schedule, DSAA retraining every 5 episodes
     # (QUICK_ITERATION_STEPS); a pipeline check, not a result (eval.run says so)
-    return Budget(0, 2, 1, QUICK_EPISODES, 5000, training_scale=0.15,
+    return Budget(0, 2, 1, QUICK_EPISODES, 5000, training_scale=0.1,
                   stop_threshold=AUTHORS_STOP if protocol == "paper" else None)
 
 

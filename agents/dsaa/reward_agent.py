@@ -130,11 +130,13 @@ class DSAARewardAgent(DSAA):
                             stop)
 
     def _episode(self, env, obs, info) -> EpisodeRecord:
-        record = self._random_episode(env, obs) if self.abstraction is None else self._abstract_episode(env, obs, info)
-        self.online_steps += record.length
         walk = self.config.walk
         if walk.iteration_steps and self.online_steps - self.retrained_at >= walk.iteration_steps:
+            # due since the last episode ended, done as this one starts: a run's last episode (its cap or its
+            # stopping rule) is never followed by a retraining that nothing uses
             self.retrain()
+        record = self._random_episode(env, obs) if self.abstraction is None else self._abstract_episode(env, obs, info)
+        self.online_steps += record.length
         return record
 
     def _random_episode(self, env, obs) -> EpisodeRecord:

@@ -55,6 +55,8 @@ def test_the_first_iteration_is_uniform_and_the_options_replay_keeps_its_task_re
     records = agent.solve(env, 3, None, seed=0)
     assert [r.options_run for r in records[:2]] == [0, 0]  # iteration 1: primitives only
     assert len(agent.history) == 1 and agent.history[0]["online_steps"] == 400 and records[2].length == 200
+    agent.solve(env, 1, None, seed=1)  # steps 600-800: the second retraining is due after the run's last episode
+    assert len(agent.history) == 1 and agent.online_steps == 800  # and is not made: no episode follows
     stored = agent.options.buffer.contents()
     np.testing.assert_array_equal(stored["reward"][:400], (stored["next_obs"][:400, -1] < line).astype(np.float32))
     assert stored["reward"].sum() > 0

@@ -108,7 +108,7 @@ def test_a_bad_override_is_a_clear_error_before_any_run(text, message, capsys):
     assert message in err and f"--set {text!r}: " in err  # every error quotes the override as it was typed
 
 
-QUICK_ARM_HASH = "80f3ed74a1e9"
+QUICK_ARM_HASH = "457ce93bdc0e"
 
 
 def test_a_field_added_at_its_default_keeps_the_config_hashes_of_stored_runs(tmp_path):
