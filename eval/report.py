@@ -755,6 +755,10 @@ def online_arms_section() -> Section:
         collapsed = [c for c in rows if _collapsed(rows, c)]
         here = "data balance " + ", ".join(f"{c} {rows[c]['dataset_balance_mean']:.2f}" for c in rows)
         verdict = "most seeds collapse in " + ", ".join(collapsed) if collapsed else "no configuration collapses"
+        _, scaled = _sweep_table("ablations", {"arms_entropy_weight": experiments.get("ablations").groups[
+            "arms_entropy_weight"]})
+        verdict += " (scaled inputs, the ablations section: " + ", ".join(
+            f"`{c}` {scaled[c]['collapsed']}/{scaled[c]['n_seeds']} collapsed" for c in ("arm2d_n8", "arm10_n8")) + ")"
         lines += [f"Verdict: {verdict}.", "", _provenance(name), ""]
         summary.append((name, experiments.get(name).claim, here, verdict))
     else:
