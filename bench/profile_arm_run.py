@@ -1,11 +1,11 @@
 """Where an arm run's time goes: one DSAA seed and one soft Q seed, timed part by part, one thread.
 
-    python bench/profile_arm_run.py                       # about 4 min on the dev VM
-    python bench/profile_arm_run.py --steps 50000 --abstraction-updates 5000
+    python bench/profile_arm_run.py                       # about 6 min on the dev VM
+    python bench/profile_arm_run.py --steps 50000 --abstraction-updates 5000 --soft-q-steps 10000
 
 DSAA runs the arms' default loop (agents.dsaa.reward_agent) on arm2d_easy_code for two iterations of
 `--steps` steps with `--abstraction-updates` per retraining; soft Q (this project's, one update per step)
-and soft Q on the authors' schedule run `--steps` steps each. Each part's time is exclusive (a part called
+and soft Q on the authors' schedule run `--soft-q-steps` steps each. Each part's time is exclusive (a part called
 inside another is the inner one's): env steps, abstraction updates, option updates (after a retraining
 and online), acting (phi and the option network on one observation), soft Q updates and acting, and the
 rest (Python: the loops, the replay, the graph). Then the per-unit costs extrapolated to one seed of the
@@ -114,6 +114,7 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python bench/profile_arm_run.py", description=__doc__.split("\n\n")[0])
     parser.add_argument("--steps", type=int, default=25_000, help="DSAA's steps per iteration, soft Q's steps")
     parser.add_argument("--abstraction-updates", type=int, default=2_000, help="per DSAA retraining")
+    parser.add_argument("--soft-q-steps", type=int, default=5_000, help="soft Q's steps (one update each)")
     args = parser.parse_args(argv)
     torch.set_num_threads(1)
     instrument()
@@ -123,20 +124,23 @@ def main(argv=None) -> int:
     config = DSAAConfig.for_task(task)
     config = replace(config, abstraction=replace(config.abstraction, n_updates=args.abstraction_updates),
                      walk=replace(config.walk, iteration_steps=args.steps))
-    episodes = max(1, 2 * args.steps // 5000)
-    run(f"DSAA, 2 iterations of {args.steps:,} steps", lambda: reward_agent.DSAARewardAgent(
+    # two iterations and the first episode of a third, so that both retrainings happen (each is made as the
+    # episode after its iteration starts)
+    episodes = 2 * max(1, args.steps // 5000) + 1
+    run(f"DSAA, 2 iterations of {args.steps:,} steps and one episode", lambda: reward_agent.DSAARewardAgent(
         env.observation_space, n_actions, 0, config).solve(env, episodes, None, seed=0))
     dsaa = dict(TIMES), dict(CALLS)
-    soft_episodes = max(1, args.steps // 5000)
-    run(f"soft Q, {args.steps:,} steps, one update per step", lambda: SoftQAgent(
+    soft_episodes = max(1, args.soft_q_steps // 5000)
+    run(f"soft Q, {soft_episodes * 5000:,} steps, one update per step", lambda: SoftQAgent(
         env.observation_space, n_actions, 0, SoftQAgentConfig()).solve(env, soft_episodes, None, seed=0))
     soft = dict(TIMES), dict(CALLS)
-    run(f"soft Q (the authors' schedule), {args.steps:,} steps", lambda: SoftQAgent(
+    run(f"soft Q (the authors' schedule), {soft_episodes * 5000:,} steps", lambda: SoftQAgent(
         env.observation_space, n_actions, 0, authors_config(task)).solve(env, soft_episodes, None, seed=0))
 
     rate = matmul_rate()
     per = lambda times, calls, part: times.get(part, 0.0) / max(1, calls.get(part, 0))  # noqa: E731
-    per_abstraction_update = dsaa[0]["abstraction updates"] / (2 * args.abstraction_updates)  # 1 retraining = 1 call
+    retrainings = dsaa[1]["abstraction updates"]  # one train_abstraction call each
+    per_abstraction_update = dsaa[0]["abstraction updates"] / (retrainings * args.abstraction_updates)
     paper = DSAAConfig.for_task(task)
     iterations, steps = 10, 1_000_000  # the paper protocol's cap: 200 episodes, 10 retrainings at most
     counts = {"env steps": steps, "abstraction updates": iterations * paper.abstraction.n_updates,
@@ -153,9 +157,9 @@ def main(argv=None) -> int:
              "option updates, online": 2 * paper.options.soft_q.batch_size * 4 * option}
     unit = {"env steps": per(*dsaa, "env steps"), "abstraction updates": per_abstraction_update,
             "option updates, after retraining": dsaa[0]["option updates, after retraining"] /
-            max(1, 2 * paper.options.n_updates),
+            max(1, retrainings * paper.options.n_updates),
             "option updates, online": dsaa[0]["option updates, online"] /
-            max(1, dsaa[1]["option update calls"] - 2 * paper.options.n_updates)}
+            max(1, dsaa[1]["option update calls"] - retrainings * paper.options.n_updates)}
     print(f"\nOne DSAA seed of the paper protocol at its cap (200 episodes, 10 retrainings), one thread; "
           f"matmul rate {rate:.0f} GFLOP/s (512 x 512, float32):")
     print("| part | count | ms each | minutes | floor, minutes |\n|---|---|---|---|---|")

@@ -576,8 +576,11 @@ def _authors_figure(runs, path: Path, ours=None) -> None:
         ax.set_xscale("log")
         ax.set_title(f"{task} (their line y < {13 if task == 'easy' else 11})", fontsize=9)
         ax.set_xlabel("episode")
-    axes[0].set_ylabel("success rate over 9 seeds")
+    axes[0].set_ylabel("success rate over 9 seeds (theirs)")
     axes[1].legend(fontsize=6)
+    ours_easy = [line for line in axes[0].get_lines() if line.get_linestyle() == "--"]
+    if ours_easy:  # this project's runs (dashed) get a legend of their own on the left panel
+        axes[0].legend(handles=ours_easy, fontsize=6, loc="upper left")
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -644,8 +647,8 @@ def _figure7e_table(runs: list[dict]) -> tuple[list[str], dict]:
     P(DSAA needs fewer episodes), from the leaderboard's rows."""
     rows = {r["method"]: r for r in leaderboard.table_rows(runs) if r["metric"] == "episodes_to_threshold"}
     better = {r["baseline"]: r["p_dsaa_better"] for r in leaderboard.improvements(runs, "dsaa")}
-    lines = ["| method | seeds at the threshold | episodes to the threshold, per seed | median | IQM [95% CI] | "
-             "P(DSAA needs fewer) |", "|---|---|---|---|---|---|"]
+    lines = ["| method | seeds | at the threshold | episodes to the threshold, per seed | median | IQM [95% CI] | "
+             "P(DSAA needs fewer) |", "|---|---|---|---|---|---|---|"]
     stats = {}
     for method, group in sorted(by_method(runs).items(), key=lambda item: leaderboard._method_rank(item[0])):
         group = sorted(group, key=lambda r: r["seed"])
@@ -653,9 +656,12 @@ def _figure7e_table(runs: list[dict]) -> tuple[list[str], dict]:
         median = float(np.median([r["metrics"]["episodes_to_threshold"] for r in group]))
         stats[method] = {"met": met, "n": len(group), "median": median, "row": rows[method]}
         chance = "-" if method == "dsaa" or method not in better else f"{better[method]:.2f}"
-        lines.append(f"| {ARM_NAMES[method]} | {met} of {len(group)} | {', '.join(map(_episodes_cell, group))} | "
-                     f"{median:.0f} | {interval(rows[method])} | {chance} |")
+        lines.append(f"| {ARM_NAMES[method]} | {_span([r['seed'] for r in group])} | {met} of {len(group)} | "
+                     f"{', '.join(map(_episodes_cell, group))} | {median:.0f} | {interval(rows[method])} | {chance} |")
     return lines, stats
+
+
+MIN_SEEDS_FOR_CI = 3  # fewer seeds than this on either side: no interval comparison
 
 
 def _figure7e_verdict(stats: dict, authors: list[int], declared: int = 10) -> str:
@@ -667,7 +673,10 @@ def _figure7e_verdict(stats: dict, authors: list[int], declared: int = 10) -> st
              f"its median {dsaa['median']:.0f} episodes is " +
              ("within" if min(authors) <= dsaa["median"] <= max(authors) else "outside") +
              f" the authors' {min(authors)}-{max(authors)}"]
-    if "soft_q_authors" in stats:
+    if "soft_q_authors" in stats and min(stats["soft_q_authors"]["n"], dsaa["n"]) < MIN_SEEDS_FOR_CI:
+        parts.append(f"soft Q (the authors' schedule) on {stats['soft_q_authors']['n']} seed(s): too few to "
+                     "compare by intervals")
+    elif "soft_q_authors" in stats:
         theirs = stats["soft_q_authors"]["row"]
         apart = theirs["ci_low"] > dsaa["row"]["ci_high"]
         parts.append("soft Q (the authors' schedule) needs more episodes, CIs apart" if apart else
@@ -723,7 +732,7 @@ def online_arms_section() -> Section:
         verdict = _figure7e_verdict(stats, counts, len(experiment.seeds))
         seeds = sorted({r["seed"] for r in runs})
         run_seeds = f"Seeds run: {_span(seeds)}" + ("" if set(seeds) == set(experiment.seeds) else
-                                                    f" of the declared {_span(experiment.seeds)}")
+                                                    f" of the declared {_span(experiment.seeds)} (per method above)")
         lines += [*table, "", f"{run_seeds}. Verdict: {verdict}.", "", _provenance(name, runs), ""]
         summary.append((name, experiment.claim, f"DSAA at the threshold on {stats['dsaa']['met']} of "
                         f"{stats['dsaa']['n']} seeds, median {stats['dsaa']['median']:.0f} episodes", verdict))

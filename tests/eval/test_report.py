@@ -94,3 +94,5 @@ def test_the_figure7e_table_and_verdict_are_rules_over_the_runs():
     assert report._figure7e_verdict(stats, [33, 40]).startswith("**not reproduced**")  # median outside their range
     _, few = report._figure7e_table(fast[:3] + slow[:3])
     assert report._figure7e_verdict(few, [33, 56]).startswith("**open** (3 of 10 seeds run)")
+    _, one = report._figure7e_table(fast + slow[:1])
+    assert "on 1 seed(s): too few to compare by intervals" in report._figure7e_verdict(one, [33, 56])
