@@ -396,7 +396,9 @@ def copy_pictures(name: str, out: Path = RUNS) -> list[Path]:
     return copied
 
 
-def archive_experiment(name: str, out: Path = RUNS, root: Path | None = None) -> Path:
+def archive_experiment(name: str, out: Path = RUNS, root: Path | None = None, note: str | None = None) -> Path:
+    """Merges the finished runs under `out` into the experiment's archive; `note` (kept in its header, and
+    shown under the experiment in the report) replaces the archive's note, e.g. which runs are missing."""
     from eval import archive
 
     copy_pictures(name, out)
@@ -406,7 +408,8 @@ def archive_experiment(name: str, out: Path = RUNS, root: Path | None = None) ->
     path = archive_path(name, root)
     header, old = archive.read(path) if path.exists() else ({"note": None}, [])
     records = archive.merged(old, new, path)
-    archive.write(path, name, records, header.get("note"), header.get("recorded"))
+    archive.write(path, name, records, header.get("note") if note is None else (note or None),
+                  header.get("recorded"))
     print(f"{path}: {len(records)} records ({len(records) - len(old)} new)")
     return path
 
@@ -457,6 +460,9 @@ def main(argv=None) -> int:
     archive_parser = commands.add_parser("archive", help="merge the stores' runs into docs/archives/NAME.jsonl.gz")
     archive_parser.add_argument("name", help=f"one of: {', '.join(EXPERIMENTS)}")
     archive_parser.add_argument("--out", default=str(RUNS), help=f"where the stores are (default {RUNS})")
+    archive_parser.add_argument("--note", default=None,
+                                help="a note for the archive's header, shown under the experiment in the report "
+                                     "(e.g. a run started and not finished); '' removes it")
     render_parser = commands.add_parser("render", help="write docs/results.md, its figures and the README's table")
     render_parser.add_argument("--check", action="store_true",
                                help="write nothing; exit 1 if a rendered file differs from the committed one")
@@ -475,7 +481,7 @@ def main(argv=None) -> int:
                 raise ValueError(f"--arms: {args.name} is an experiment of kind {get(args.name).kind!r}, not eval.run")
             return run(args.name, seeds, args.workers, args.backend, Path(args.out), args.ray_address, arms)
         if args.command == "archive":
-            archive_experiment(args.name, Path(args.out))
+            archive_experiment(args.name, Path(args.out), note=args.note)
             return 0
         from eval import report
 

@@ -733,7 +733,9 @@ def online_arms_section() -> Section:
         seeds = sorted({r["seed"] for r in runs})
         run_seeds = f"Seeds run: {_span(seeds)}" + ("" if set(seeds) == set(experiment.seeds) else
                                                     f" of the declared {_span(experiment.seeds)} (per method above)")
-        lines += [*table, "", f"{run_seeds}. Verdict: {verdict}.", "", _provenance(name, runs), ""]
+        note = _records(name)[0].get("note")
+        lines += [*table, "", f"{run_seeds}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "",
+                  _provenance(name, runs), ""]
         summary.append((name, experiment.claim, f"DSAA at the threshold on {stats['dsaa']['met']} of "
                         f"{stats['dsaa']['n']} seeds, median {stats['dsaa']['median']:.0f} episodes", verdict))
     lines += ["The figure of the previous section draws these runs' padded curves (dashed) on the authors' axes.",

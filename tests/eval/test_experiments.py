@@ -95,6 +95,10 @@ def test_run_then_archive_resumes_from_the_store_and_the_archive(tmp_path, monke
     assert [(r["arm"], r["seed"], r["config_hash"]) for r in records] == [
         ("random", 1, experiments.config_hash(tiny, "random"))]
     assert records[0]["provenance"]["cpu"]["torch_capability"]  # the CPU kind travels with the run
+    assert experiments.main(["archive", "tiny", "--out", str(out), "--note", "seed 0 is to run"]) == 0
+    assert archive.read(path)[0]["note"] == "seed 0 is to run"  # kept by a later archive, removed by ''
+    experiments.archive_experiment("tiny", out, tmp_path / "archives")
+    assert archive.read(path)[0]["note"] == "seed 0 is to run"
     assert experiments.main(["run", "tiny", "--seeds", "1", "--out", str(tmp_path / "elsewhere")]) == 0
     assert "1 already archived or in" in capsys.readouterr().out  # a fresh machine resumes from the archive
     tampered = [{**records[0], "metrics": {**records[0]["metrics"], "final_return": 99.0}}]
