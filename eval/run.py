@@ -80,7 +80,8 @@ def parse_args(argv=None) -> argparse.Namespace:
     parser.add_argument("--video", action=argparse.BooleanOptionalAction, default=True,
                         help="film the first seed's last episode per method (default: on)")
     parser.add_argument("--video-steps", type=_positive_int, default=VIDEO_STEPS, metavar="N",
-                        help=f"the video's length: the last episode's first N steps (default {VIDEO_STEPS})")
+                        help=f"the video's length: the last episode's first N steps (default {VIDEO_STEPS}; "
+                             "under --protocol paper on the arms every episode's are rendered, any may be the last)")
     parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="METHOD.FIELD=VALUE",
                         help="change one setting of a method's config, e.g. dsaa.abstraction.beta=2 or "
                              "dsaa.walk.epsilon=1 (repeatable); a bad name lists the valid fields")

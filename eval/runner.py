@@ -193,9 +193,10 @@ def _execute(spec: dict, progress) -> dict:
         label = f"{spec['method']}, seed {spec['seed']}"
         frames = spec.get("video_steps", VIDEO_STEPS)
         filmed = suite.make(task, **env_kwargs, render_mode="rgb_array")
-        # goal reaching: the last task's last episode; reward: a stopping rule may end any episode last, so
-        # each episode's start is filmed and the latest kept
-        last_env = LastEpisodeRecorder(filmed, budget.n_episodes - 1 if is_goal_task(task) else None, frames, label)
+        # the last episode; under a stopping rule any episode may be the last, so each one's start is filmed
+        # and the latest kept (rendering every episode: the paper protocol's first seed pays for it)
+        last = None if budget.stop_threshold is not None and not is_goal_task(task) else budget.n_episodes - 1
+        last_env = LastEpisodeRecorder(filmed, last, frames, label)
     if is_goal_task(task):
         times, solved = [], []
         for index, (start_cell, goal) in enumerate(spec["tasks"]):

@@ -224,7 +224,7 @@ def test_a_failed_video_never_loses_the_finished_run(tmp_path, tiny_budget, monk
     assert eval_run.main(["--task", "arm2d_hard", "--methods", "random", "--seeds", "1", "--workers", "1",
                           "--out", str(out)]) == 0
     [run] = ResultsStore(out).runs()
-    assert run["provenance"]["artifacts"]["error"] == ("RuntimeError: rendering episode 0 failed: RuntimeError: "
+    assert run["provenance"]["artifacts"]["error"] == ("RuntimeError: rendering episode 2 failed: RuntimeError: "
                                                        "no GL context here")
     assert len(run["metrics"]["return"]) == TINY.n_episodes  # every episode ran, the filmed one included
     assert "random seed 0 is stored, but its video or picture failed: RuntimeError" in capsys.readouterr().err
