@@ -687,6 +687,20 @@ def _figure7e_verdict(stats: dict, authors: list[int], declared: int = 10) -> st
     return ("**reproduced**: " if reproduced else "**not reproduced**: ") + "; ".join(parts)
 
 
+def authors_dsaa_counts(task: str) -> list[int]:
+    """The episodes the authors' DSAA seeds took to their threshold on `task` ("easy" or "hard")."""
+    return [c for c, ok in (episodes_from(s) for s in authors_runs()[("dsaa", task)]) if ok]
+
+
+@functools.lru_cache(maxsize=None)
+def figure7e_result(name: str) -> tuple[list[str], dict, str]:
+    """An archived Figure 7e experiment's table, stats and verdict, computed once per render (the report's
+    section and the README's table both show them)."""
+    experiment = experiments.get(name)
+    table, stats = _figure7e_table(experiment_runs(name))
+    return table, stats, _figure7e_verdict(stats, authors_dsaa_counts(name.split("_")[1]), len(experiment.seeds))
+
+
 def _success_table(runs: list[dict]) -> list[str]:
     rows = {(r["method"], r["metric"]): r for r in leaderboard.table_rows(runs)}
     lines = ["| method | seeds rewarded | final success rate (last 10 episodes), IQM [95% CI] | episodes to the "
@@ -716,7 +730,6 @@ def online_arms_section() -> Section:
              "5000-step episode, `soft_q_authors`); the fair protocol gives every method the same 200 episodes "
              "(1M steps), no early stop, and this project's soft Q (one update per step).", ""]
     summary = []
-    authors = authors_runs()
     for task in ("easy", "hard"):
         name = f"figure7e_{task}"
         experiment = experiments.get(name)
@@ -727,9 +740,7 @@ def online_arms_section() -> Section:
             summary.append((name, experiment.claim, "not run yet", "-"))
             continue
         runs = experiment_runs(name)
-        table, stats = _figure7e_table(runs)
-        counts = [c for c, ok in (episodes_from(s) for s in authors[("dsaa", task)]) if ok]
-        verdict = _figure7e_verdict(stats, counts, len(experiment.seeds))
+        table, stats, verdict = figure7e_result(name)
         seeds = sorted({r["seed"] for r in runs})
         run_seeds = f"Seeds run: {_span(seeds)}" + ("" if set(seeds) == set(experiment.seeds) else
                                                     f" of the declared {_span(experiment.seeds)} (per method above)")
@@ -918,14 +929,12 @@ def readme_table() -> str:
             continue
         experiment = experiments.get(name)
         runs = experiment_runs(name)
-        table, stats = _figure7e_table(runs)
+        _, stats, verdict = figure7e_result(name)
         dsaa, theirs = stats["dsaa"], stats.get("soft_q_authors")
         other = f"soft Q (authors' schedule): {theirs['met']} of {theirs['n']}" if theirs else "-"
         chance = f"{p_better(runs, 'dsaa', 'soft_q_authors'):.2f}" if theirs else "-"
-        counts = [c for c, ok in (episodes_from(s) for s in authors_runs()[("dsaa", name.split("_")[1])]) if ok]
         lines.append(f"| `{experiment.task}` | paper | at the threshold on {dsaa['met']} of {dsaa['n']} seeds, median "
-                     f"{dsaa['median']:.0f} episodes | {other} | {chance} | "
-                     f"{_figure7e_verdict(stats, counts, len(experiment.seeds)).split(':')[0]} |")
+                     f"{dsaa['median']:.0f} episodes | {other} | {chance} | {verdict.split(':')[0]} |")
     lines += ["", "Diffusion time: episodes to first reach the goal, mean over runs and goals (lower is better). "
               "Arms (the authors' lines and stopping rule): seeds whose last 10 episodes succeeded more than 70% "
               "of the time within 200 episodes of 5000 steps; P(DSAA better): needing fewer episodes. Details, "

@@ -30,7 +30,7 @@ from gymnasium import spaces
 from torch import nn
 
 import suite
-from agents.common.config_checks import check_ranges
+from agents.common.config_checks import check_one_of, check_ranges
 from agents.common.networks import flush_denormals, is_image_space, make_encoder, mlp, predict, seeded
 
 ENTROPY_MODES = ("marginal", "per_sample")
@@ -64,8 +64,7 @@ class AbstractionConfig:
 
     def __post_init__(self):
         for name, valid in (("entropy", ENTROPY_MODES), ("relaxation", RELAXATIONS), ("decoder", DECODERS)):
-            if getattr(self, name) not in valid:
-                raise ValueError(f"unknown {name} {getattr(self, name)!r}; valid values: {', '.join(valid)}")
+            check_one_of(self, name, valid)
         if not (isinstance(self.n_states, int) and not isinstance(self.n_states, bool) and self.n_states >= 2):
             raise ValueError(f"AbstractionConfig.n_states must be an integer >= 2, got {self.n_states!r}")
         check_ranges(self, positive=("tau", "lr"), discount=("gamma",), non_negative=("beta",),

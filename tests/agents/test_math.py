@@ -122,7 +122,7 @@ def test_assign_is_the_argmax_of_phi():
 
 
 def test_config_rejects_bad_values():
-    with pytest.raises(ValueError, match=r"unknown entropy 'joint'; valid values: marginal, per_sample"):
+    with pytest.raises(ValueError, match=r"AbstractionConfig.entropy must be one of marginal, per_sample, got 'joint'"):
         AbstractionConfig(entropy="joint")
     with pytest.raises(ValueError, match=r"AbstractionConfig.gamma must be a discount in \[0, 1\), got 1.0"):
         AbstractionConfig(gamma=1.0)

@@ -96,7 +96,7 @@ def test_an_override_sets_one_nested_field_and_keeps_the_rest():
     ("dsaa.abstraction.beta.x=2", "dsaa.abstraction.beta is a single setting"),
     ("dsaa.abstraction.beta=two", "'two' is not a float"),
     ("dsaa.abstraction.n_states=2.5", "'2.5' is not an int"),
-    ("dsaa.abstraction.relaxation=hard", "unknown relaxation 'hard'; valid values: gumbel, softmax"),
+    ("dsaa.abstraction.relaxation=hard", "AbstractionConfig.relaxation must be one of gumbel, softmax, got 'hard'"),
     ("dsaa.walk.epsilon=1.5", "WalkConfig.epsilon must be a probability in [0, 1], got 1.5"),
     ("dsaa.options.soft_q.gamma=1", "SoftQConfig.gamma must be a discount in [0, 1), got 1.0"),
     ("soft_q.learner.batch_size=0", "SoftQConfig.batch_size must be an integer >= 1, got 0"),
