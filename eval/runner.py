@@ -83,6 +83,8 @@ def make_specs(task: str, methods, seeds, protocol: str, preset: str, budget: Bu
     """One spec per (method, seed); the goal tasks are fixed by the protocol, not the seed. `overrides`
     (`eval.overrides.Override`s) change settings of their method's config, and so its config hash."""
     tasks = goal_tasks(task, protocol, budget.n_tasks) if is_goal_task(task) else [None]
+    # the code's commit as the runs are scheduled: a run that finishes after a later commit was still made by this
+    commit = git_commit()
     specs = []
     for method in methods:
         changed = [str(o) for o in overrides if o.method == method]
@@ -101,18 +103,20 @@ def make_specs(task: str, methods, seeds, protocol: str, preset: str, budget: Bu
                           "budget": asdict(budget), "tasks": tasks, "config": config, "method_config": built,
                           "overrides": changed,
                           "config_hash": config_hash(payload), "out": out,
-                          "video": bool(video and seed == seeds[0]), "video_steps": int(video_steps)})
+                          "video": bool(video and seed == seeds[0]), "video_steps": int(video_steps),
+                          "git_commit": commit})
     return specs
 
 
-def provenance(task: str) -> dict:
+def provenance(task: str, commit: str | None = None) -> dict:
+    """What made a run: package versions, the env, the commit (`commit`, else this code's now), the machine."""
     versions = {}
     for package in PACKAGES:
         try:
             versions[package] = metadata.version(package)
         except metadata.PackageNotFoundError:
             versions[package] = None
-    commit = git_commit()
+    commit = commit or git_commit()
     env_id = suite.gym_id(task)
     return {"versions": versions, "env_id": env_id, "env_version": env_id.rsplit("-v", 1)[-1],
             "git_commit": commit, "python": platform.python_version(), "machine": platform.machine(),
@@ -226,7 +230,8 @@ def _execute(spec: dict, progress) -> dict:
     if online:
         summary = {**summary, "online_iterations": online}
     return {"metrics": metrics, "episodes": episodes, "config": spec["config"],
-            "provenance": {**provenance(task), "artifacts": artifacts, "overrides": spec.get("overrides", []),
+            "provenance": {**provenance(task, spec.get("git_commit")), "artifacts": artifacts,
+                           "overrides": spec.get("overrides", []),
                            "pretrain": {k: v for k, v in summary.items() if _jsonable(v)}},
             "wall_seconds": time.perf_counter() - start}
 

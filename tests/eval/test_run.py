@@ -172,6 +172,14 @@ def test_an_override_changes_the_config_hash_and_reaches_the_run(tmp_path, monke
     assert "made with `--set eigenoptions.n_eigenvectors=2`" in (tmp_path / "leaderboard.md").read_text()
 
 
+def test_a_run_records_the_commit_it_was_scheduled_at(tmp_path, monkeypatch):
+    """Runs recorded the commit at their end: one started before a commit and finished after named the later."""
+    monkeypatch.setattr(runner, "git_commit", lambda: "scheduled")
+    spec, = runner.make_specs("fourrooms_grid", ["random"], [0], "fair", "quick", TINY, str(tmp_path), False)
+    monkeypatch.setattr(runner, "git_commit", lambda: "later")
+    assert runner.execute(spec)["provenance"]["git_commit"] == "scheduled"
+
+
 def test_eval_run_refuses_to_mix_two_configs_of_a_method_in_one_store(tmp_path, capsys):
     out = tmp_path / "runs"
     store = ResultsStore(out)
