@@ -163,17 +163,21 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
 )}
 
 
+def reference_experiments(keys) -> list[str]:
+    """The experiments that are the reference of the (task, protocol, preset) keys (not the ablations, whose
+    baseline arm is another experiment's), archived or not."""
+    keys = set(keys)
+    return [e.name for e in EXPERIMENTS.values() if isinstance(e, RunExperiment) and e.reference and
+            (e.task, e.protocol, e.preset) in keys]
+
+
 def reference_runs(keys) -> list[dict]:
-    """The archived reference runs of the (task, protocol, preset) keys: every arm of the experiments that
-    are a task's reference (not the ablations, whose baseline arm is another experiment's), by arm name."""
+    """The archived reference runs of the (task, protocol, preset) keys: every arm of their reference
+    experiments that have an archive, by arm name (a declared experiment not run yet has none)."""
     from eval import archive
 
-    runs = []
-    for experiment in EXPERIMENTS.values():
-        if isinstance(experiment, RunExperiment) and experiment.reference and \
-                (experiment.task, experiment.protocol, experiment.preset) in set(keys):
-            runs += archive.runs_of(archive_path(experiment.name))
-    return runs
+    return [run for name in reference_experiments(keys) if archive_path(name).exists()
+            for run in archive.runs_of(archive_path(name))]
 
 
 def get(name: str):

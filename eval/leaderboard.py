@@ -538,14 +538,17 @@ def main(argv=None) -> int:
     try:
         runs = pooled_runs(stores, args.archives)
         if args.reference:
-            from eval.experiments import reference_runs
+            from eval.experiments import reference_experiments, reference_runs
 
             keys = {(run["task"], run["protocol"], run["preset"]) for run in runs}
             found = reference_runs(keys)
             if not found:
+                declared = reference_experiments(keys)
                 parser.error("--reference: no reference runs of " + ", ".join(f"{t} ({p} protocol, {s} preset)"
                                                                              for t, p, s in sorted(keys)) +
-                             "; the reference runs are at the paper preset (eval.run --preset paper)")
+                             ("; declared but not run yet: " + ", ".join(declared) + " (python -m "
+                              "eval.experiments run NAME, then archive NAME)" if declared else
+                              "; the reference runs are at the paper preset (eval.run --preset paper)"))
             runs = pooled_runs(extra=runs + found)  # the union checked as one sweep; nothing is read again
         if args.seeds is not None:
             runs = pooled_runs(extra=runs, seeds=args.seeds)

@@ -105,3 +105,21 @@ def test_run_then_archive_resumes_from_the_store_and_the_archive(tmp_path, monke
     archive.write(path, "tiny", tampered)
     with pytest.raises(archive.ArchiveError, match="other results than the store's"):
         experiments.archive_experiment("tiny", out, tmp_path / "archives")
+
+
+def test_reference_runs_are_the_archived_reference_experiments_and_skip_those_not_run(tmp_path, monkeypatch, capsys):
+    """`eval.leaderboard --reference` on a task whose reference experiment was declared but not archived
+    raised ArchiveError (a traceback); it now pools what is archived and names what is still to run."""
+    from eval import leaderboard
+
+    key = ("arm2d_easy_code", "paper", "paper")
+    assert experiments.reference_experiments([key]) == ["figure7e_easy"]
+    runs = experiments.reference_runs([key])
+    assert runs and {(r["task"], r["protocol"], r["preset"]) for r in runs} == {key}
+    mine = tmp_path / "mine"  # a user's store of that task: the archived runs themselves will do
+    archive.into_store(experiments.archive_path("figure7e_easy"), mine)
+    monkeypatch.setattr(experiments, "ARCHIVES", tmp_path / "none")  # no archive: every reference still to run
+    assert experiments.reference_runs([key]) == []
+    with pytest.raises(SystemExit):
+        leaderboard.main(["--runs", str(mine), "--reference", "--out", str(tmp_path / "out")])
+    assert "declared but not run yet: figure7e_easy (python -m eval.experiments run NAME" in capsys.readouterr().err
