@@ -106,7 +106,8 @@ def scaled(config, scale: float):
                 changes[key] = max(50, int(value * scale))
             elif key == "iteration_steps" and value:
                 changes[key] = min(value, QUICK_ITERATION_STEPS)
-            elif key == "updates_per_step":  # flat soft Q's online updates (DSAA's options keep their rate)
+            elif key == "updates_per_step":  # flat soft Q's online updates (the arms: 0.01 a step; DSAA's
+                # options keep their 0.1: quick is a pipeline check, not a comparison)
                 changes[key] = value * scale
             elif hasattr(field_value, "__dataclass_fields__"):
                 changes[key] = shrink(field_value)

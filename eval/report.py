@@ -728,7 +728,8 @@ def online_arms_section() -> Section:
              "episodes ran and the last 10 succeeded more than 70% of the time, at most 200 episodes (a run at the "
              "cap is censored: shown as >200), and compares DSAA with soft Q as the authors ran it (one update per "
              "5000-step episode, `soft_q_authors`); the fair protocol gives every method the same 200 episodes "
-             "(1M steps), no early stop, and this project's soft Q (one update per step).", ""]
+             "(1M steps), no early stop, and this project's soft Q (discount 0.999, one update every 10 steps: "
+             "`agents/baselines/flat_soft_q.py` says why).", ""]
     summary = []
     for task in ("easy", "hard"):
         name = f"figure7e_{task}"

@@ -1,7 +1,8 @@
 """Flat soft Q-learning (Haarnoja et al. 2017) on the task reward: the paper's Arm2D baseline.
 
 One `agents.common.soft_q_learner.SoftQLearner` over primitive actions, with the appendix's network sizes, a target
-network and, as this project runs it (`soft_q`), one update per environment step. It uses no reward-free
+network and, as this project runs it on the arms (`soft_q`), a discount of 0.999 and one update every 10
+environment steps (`SoftQAgentConfig.for_task`). It uses no reward-free
 data (pretraining is a no-op), so it sees only the online episodes; `shaped_reward` is the hook the
 contrastive method fills in.
 
@@ -13,7 +14,7 @@ canonical logsumexp (agents.common.soft_q_learner), so the learner is theirs in 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -30,9 +31,10 @@ OMIT = {"omit_at_default": True}  # added after results were stored: the hash of
 class SoftQAgentConfig:
     # the appendix's soft-Q trunk (64-128-256-512), gamma 0.95, alpha 0.1, batch 512, target copy every 20
     # updates, lr 1e-3: the settings of the authors' DSAA options (their Arm2D config.json), which this
-    # project's soft Q shares; the authors' own soft Q baseline used others (`authors_config`)
+    # project's soft Q shares, with a longer discount on the arms (for_task); the authors' own soft Q
+    # baseline used others (`authors_config`)
     learner: SoftQConfig = field(default_factory=SoftQConfig)
-    updates_per_step: float = 1  # this project (a fraction: one update every 1/x steps; the quick preset's)
+    updates_per_step: float = 1  # this project (the arms: 0.1, for_task; a fraction: one every 1/x steps)
     updates_per_episode: int = field(default=0, metadata=OMIT)  # updates after each episode (authors: 1)
     random_action_prob: float = field(default=0.0, metadata=OMIT)  # forced uniform actions (authors: 0.3)
     reward_scale: float = field(default=1.0, metadata=OMIT)  # the learner's reward is the task's x this (authors: 100)
@@ -44,10 +46,22 @@ class SoftQAgentConfig:
     @classmethod
     def for_task(cls, task: str) -> "SoftQAgentConfig":
         """FourRooms: the learner DSAA uses inside the goal's abstract state (agents.dsaa.agent), so that every
-        goal-reaching method learns the task with the same learner; the arms: the paper's baseline."""
+        goal-reaching method learns the task with the same learner; the arms: the paper's baseline with a
+        discount that reaches the reward (ARM_GAMMA)."""
         if suite.is_goal_task(task):
             return cls(learner=goal_learner_config())
-        return cls()
+        # one update every 10 steps: the rate of DSAA's option network while it acts (the authors' every 10
+        # steps), so both learn online from the same number of gradient steps; CleanRL's dqn.py trains every
+        # 10 steps too. One a step would cost about 1M updates (many hours on 2 cores) per fair-protocol seed.
+        return cls(learner=replace(SoftQConfig(), gamma=ARM_GAMMA), updates_per_step=0.1)
+
+
+#: the arms' flat discount. This project's choice, made from the task and not tuned by runs: the first reward
+#: comes at least 668 steps after the reset (the scripted sweep's, suite.scripted, the shortest seen), where the
+#: appendix's 0.95 leaves it a weight of 0.95^668 = 1e-15 and so no flat learner could credit it; 0.999 (a
+#: horizon of 1,000 of the episode's 5,000 steps) leaves 0.51. DSAA's options keep 0.95: their targets are
+#: abstract states a few hundred steps away, and its planner carries the reward between them.
+ARM_GAMMA = 0.999
 
 
 def authors_config(task: str) -> SoftQAgentConfig:

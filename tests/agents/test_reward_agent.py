@@ -173,3 +173,23 @@ def test_soft_q_as_the_authors_ran_it_updates_once_per_episode(monkeypatch):
     assert [r.length for r in records] == [200] * 3 and updates == [400, 600]  # after episodes 2 and 3 only
     assert (authors_config("x").learner.lr, authors_config("x").learner.alpha, authors_config("x").reward_scale,
             authors_config("x").random_action_prob) == (0.01, 0.01, 100.0, 0.3)
+
+
+@pytest.mark.parametrize("task", ["arm2d_easy_code", "arm2d_hard_code", "arm2d_easy", "arm2d_hard", "arm10_easy",
+                                  "arm10_hard"])
+def test_the_arms_flat_learner_can_credit_the_first_reward_from_the_reset(task):
+    """Soft Q's gamma 0.95 weighed a reward at the scripted sweep's distance from the reset (668 steps or
+    more) by 1e-15: no flat learner credits that. The arms' discount now leaves it at least a tenth."""
+    from agents.registry import default_config
+    from suite.scripted import scripted_policy
+
+    env = suite.make(task)
+    obs, info = env.reset(seed=0)
+    policy = scripted_policy(env)
+    for steps in range(1, 5001):
+        obs, reward, _, _, info = env.step(policy(obs, info))
+        if reward > 0:
+            break
+    assert reward > 0 and steps >= 600  # the reward is far from the reset on every arm
+    assert default_config("soft_q", task).learner.gamma ** steps >= 0.1
+    assert default_config("dsaa", task).options.soft_q.gamma == 0.95  # DSAA's options keep the authors' value
