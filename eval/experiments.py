@@ -124,9 +124,11 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     RunExperiment("figure7e_hard", "Figure 7e: DSAA converges on every seed, soft Q more slowly", "arm2d_hard_code",
                   "paper", "paper", FIGURE7E_METHODS),
     # the fair reward protocol: the same 200 online episodes for every method, every method learning from the
-    # reward from its first step, no early stop
+    # reward from its first step, no early stop (arm10_hard: not in the paper; the task's reference runs)
     *(RunExperiment(f"reward_{task}", "Figure 7e: DSAA beats soft Q on the arms", task, "fair", "paper", ARM_METHODS)
       for task in ("arm2d_easy", "arm2d_hard", "arm2d_easy_code", "arm2d_hard_code", "arm10_easy")),
+    RunExperiment("reward_arm10_hard", "(returns on the 10-joint arm are not in the paper)", "arm10_hard", "fair",
+                  "paper", ARM_METHODS),
     AbstractionExperiment("arms_raw_inputs", "Appendix A.3: the arms' N=8 abstraction with beta 25 (the authors' "
                           "inputs: raw degrees and coordinates)", {"arms_raw_inputs": FIVE}),
     # The arm runs of the protocol before 2026-12-19: reward-free exploration iterations, then 20 online episodes

@@ -148,7 +148,8 @@ def _provenance(name: str, runs=None) -> str:
         walls = [r["wall_seconds"] for r in runs if r.get("wall_seconds") is not None]
         cpus = sorted({(r["provenance"].get("cpu") or {}).get("model") for r in runs} - {None})
         if walls:
-            parts.append(f"wall time {min(walls) / 60:.0f} to {max(walls) / 60:.0f} min a run")
+            parts.append(f"wall time {min(walls) / 60:.0f} to {max(walls) / 60:.0f} min a run, "
+                         f"{sum(walls) / 3600:.1f} h in all")
         if cpus:
             parts.append("CPU " + "; ".join(cpus))
     if recorded.get("machine") and not any(p.startswith("CPU") for p in parts):

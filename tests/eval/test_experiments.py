@@ -123,3 +123,12 @@ def test_reference_runs_are_the_archived_reference_experiments_and_skip_those_no
     with pytest.raises(SystemExit):
         leaderboard.main(["--runs", str(mine), "--reference", "--out", str(tmp_path / "out")])
     assert "declared but not run yet: figure7e_easy (python -m eval.experiments run NAME" in capsys.readouterr().err
+
+
+def test_every_task_has_a_declared_reference_experiment_at_the_paper_preset():
+    """Issue 45: arm10_hard had no reference run at all, not even a declared one to run."""
+    import suite
+
+    for task in suite.TASKS:
+        protocols = ("fair", "paper") if not task.endswith("_code") else ("paper",)
+        assert any(experiments.reference_experiments([(task, p, "paper")]) for p in protocols), task
