@@ -3,15 +3,14 @@
     python bench/profile_arm_run.py                       # about 6 min on the dev VM
     python bench/profile_arm_run.py --steps 50000 --abstraction-updates 5000 --soft-q-steps 10000
 
-DSAA runs the arms' default loop (agents.dsaa.reward_agent) on arm2d_easy_code for two iterations of
-`--steps` steps with `--abstraction-updates` per retraining; soft Q (this project's, one update per step)
-and soft Q on the authors' schedule run `--soft-q-steps` steps each. Each part's time is exclusive (a part called
-inside another is the inner one's): env steps, abstraction updates, option updates (after a retraining
-and online), acting (phi and the option network on one observation), soft Q updates and acting, and the
-rest (Python: the loops, the replay, the graph). Then the per-unit costs extrapolated to one seed of the
-paper schedule, beside the compute floor: the FLOPs of its matrix products at this machine's rate for a
-512 x 512 float32 product, measured in the same run.
-"""
+DSAA runs the arms' default loop (agents.dsaa.reward_agent) on arm2d_easy_code for two iterations of `--steps`
+steps with `--abstraction-updates` per retraining; soft Q at one update per step (its cost per update; the
+arms' `soft_q` makes one every 10 steps) and soft Q on the authors' schedule run `--soft-q-steps` steps each.
+Each part's time is exclusive (a part called inside another is the inner one's): env steps, abstraction
+updates, option updates (after a retraining and online), acting (phi and the option network on one
+observation), soft Q updates and acting, and the rest (Python: the loops, the replay, the graph). Then the
+per-unit costs extrapolated to one seed of the paper schedule, beside the compute floor: the FLOPs of its
+matrix products at this machine's rate for a 512 x 512 float32 product, measured in the same run."""
 
 from __future__ import annotations
 
@@ -127,8 +126,9 @@ def main(argv=None) -> int:
     # two iterations and the first episode of a third, so that both retrainings happen (each is made as the
     # episode after its iteration starts)
     episodes = 2 * max(1, args.steps // 5000) + 1
-    run(f"DSAA, 2 iterations of {args.steps:,} steps and one episode", lambda: reward_agent.DSAARewardAgent(
-        env.observation_space, n_actions, 0, config).solve(env, episodes, None, seed=0))
+    agent = reward_agent.DSAARewardAgent(env.observation_space, n_actions, 0, config)
+    run(f"DSAA, 2 iterations of {args.steps:,} steps and one episode",
+        lambda: agent.solve(env, episodes, None, seed=0))
     dsaa = dict(TIMES), dict(CALLS)
     soft_episodes = max(1, args.soft_q_steps // 5000)
     run(f"soft Q, {soft_episodes * 5000:,} steps, one update per step", lambda: SoftQAgent(
@@ -139,7 +139,7 @@ def main(argv=None) -> int:
 
     rate = matmul_rate()
     per = lambda times, calls, part: times.get(part, 0.0) / max(1, calls.get(part, 0))  # noqa: E731
-    retrainings = dsaa[1]["abstraction updates"]  # one train_abstraction call each
+    retrainings = len(agent.history)  # the agent's own record of its retrainings
     per_abstraction_update = dsaa[0]["abstraction updates"] / (retrainings * args.abstraction_updates)
     paper = DSAAConfig.for_task(task)
     iterations, steps = 10, 1_000_000  # the paper protocol's cap: 200 episodes, 10 retrainings at most
@@ -171,7 +171,8 @@ def main(argv=None) -> int:
           f"{steps * acting / 60:.1f} | - |")
     soft_unit = per(*soft, "soft Q updates")
     print(f"\nsoft Q (one update per step) over the same 1M steps: {1_000_000 * soft_unit / 60:.0f} min of updates "
-          f"({1000 * soft_unit:.2f} ms each)")
+          f"({1000 * soft_unit:.2f} ms each); at the arms' default of one every 10 steps (`soft_q`): "
+          f"{100_000 * soft_unit / 60:.0f} min")
     return 0
 
 
