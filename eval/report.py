@@ -743,9 +743,11 @@ def online_arms_section() -> Section:
             continue
         runs = experiment_runs(name)
         table, stats, verdict = figure7e_result(name)
-        seeds = sorted({r["seed"] for r in runs})
-        run_seeds = f"Seeds run: {_span(seeds)}" + ("" if set(seeds) == set(experiment.seeds) else
-                                                    f" of the declared {_span(experiment.seeds)} (per method above)")
+        per_method = {method: {r["seed"] for r in group} for method, group in by_method(runs).items()}
+        if all(seeds == set(experiment.seeds) for seeds in per_method.values()):
+            run_seeds = f"Seeds run: {_span(experiment.seeds)}, every method"
+        else:  # the methods ran different seeds so far: the table's seeds column says which
+            run_seeds = f"Seeds run: per method in the table's seeds column, of the declared {_span(experiment.seeds)}"
         note = _records(name)[0].get("note")
         lines += [*table, "", f"{run_seeds}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "",
                   _provenance(name, runs), ""]
