@@ -83,6 +83,15 @@ class ExactExperiment(Experiment):
 
 
 @dataclass(frozen=True)
+class ProbeExperiment(Experiment):
+    """A seeded measurement by a module's main(["--out", FOLDER, *args]), which writes one JSON table per
+    file into FOLDER; each file is archived as a table named by its stem."""
+    module: str
+    args: tuple[str, ...] = ()
+    kind = "probe"
+
+
+@dataclass(frozen=True)
 class LegacyArchive(Experiment):
     """Runs that the current code no longer makes (kept for the record, never rerun by `run`)."""
     commit: str  # the commit whose docs/reproduce.sh repeats them
@@ -158,6 +167,8 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
                            "arm10": (0,)},
                           probes=(("--task", "fourrooms_grid", "--seeds", "5"),
                                   ("--task", "fourrooms", "--steps", "50000", "--seeds", "5"))),
+    ProbeExperiment("arms_one_action", "(not in the paper) what one action, held with the authors' 30% forced "
+                    "random actions, reaches on their lines", "eval.probe_one_action"),
     ReferenceData("authors_figure7e", "Figure 7e: DSAA converges on every seed of both Arm2D tasks, soft Q more "
                   "slowly", "amnonattali/dsaa saved_data/*.pickle"),
     LegacyArchive("legacy_offset_seeding", "The arm runs made before iterative DSAA's seeding fix (2026-12-17), "
@@ -254,6 +265,12 @@ def run(name: str, seeds=None, workers: int = 1, backend: str = "local", out: Pa
                          "there repeat them")
     if isinstance(experiment, ExactExperiment):
         return _run_exact(experiment, Path(out))
+    if isinstance(experiment, ProbeExperiment):
+        import importlib
+
+        importlib.import_module(experiment.module).main(["--out", str(Path(out) / name), *experiment.args])
+        print(f"then: python -m eval.experiments archive {name}")
+        return 0
     if isinstance(experiment, AbstractionExperiment):
         return _run_abstractions(experiment, seeds, workers, Path(out))
     return _run_sweep(experiment, seeds, workers, backend, Path(out), ray_address, arms)
@@ -338,6 +355,9 @@ def collect(name: str, out: Path = RUNS) -> list[dict]:
         if not path.exists():
             raise ValueError(f"{path} is missing: run `python -m eval.experiments run {name}` first")
         return [{"kind": "table", "name": "sr_distance", "rows": json.loads(path.read_text())}]
+    if isinstance(experiment, ProbeExperiment):
+        return [{"kind": "table", "name": path.stem, "rows": json.loads(path.read_text())}
+                for path in sorted(folder.glob("*.json"))]
     raise ValueError(f"{name} is a {experiment.kind}: nothing under {folder} is added to it")
 
 
@@ -445,6 +465,8 @@ def describe(experiment) -> str:
         what = f"not rerun; `git checkout {experiment.commit}` repeats it"
     elif isinstance(experiment, ReferenceData):
         what = f"from {experiment.source}"
+    elif isinstance(experiment, ProbeExperiment):
+        what = f"python -m {experiment.module}"
     else:
         what = "exact computation"
     return f"{experiment.name:24} {experiment.kind:18} {what}"

@@ -22,6 +22,7 @@ import numpy as np
 
 from eval import archive, experiments, leaderboard
 from eval.abstraction_sweep import GROUPS, summarize
+from eval.presets import AUTHORS_STOP
 
 ROOT = experiments.ROOT
 REPORT = ROOT / "docs" / "results.md"
@@ -714,6 +715,41 @@ def _success_table(runs: list[dict]) -> list[str]:
     return lines
 
 
+def _one_action_block(summary: list) -> list[str]:
+    """What one action, held with the authors' 30% forced random actions, reaches on their lines: the part
+    of soft Q's success there that needs no learning beyond preferring that action."""
+    name = "arms_one_action"
+    lines = ["### One action, held, on the authors' lines", "", _command(name), "",
+             "The authors' soft Q forces a uniform action 30% of the time, so a network that prefers one action "
+             "everywhere acts as \"that action with probability 0.7, else uniform\". `eval.probe_one_action` runs "
+             "that policy for every action, and uniform actions, for 20 episodes of 5000 steps per task "
+             "(seeded), and counts the episodes that earn any reward.", ""]
+    if not archived(name):
+        summary.append((name, experiments.get(name).claim, "not run yet", "-"))
+        return lines + ["Not run yet: no archive.", ""]
+    rows = table(name, "one_action")
+    lines += ["| task | policy | episodes with reward | median step of the first reward |", "|---|---|---|---|"]
+    lines += [f"| `{r['task']}` | {r['policy']} | {r['successes']} of {r['episodes']} | "
+              f"{r['median_first_reward_step'] or '-'} |" for r in rows]
+    parts = []
+    for task in dict.fromkeys(r["task"] for r in rows):
+        mine = [r for r in rows if r["task"] == task]
+        uniform = next(r for r in mine if r["policy"] == "uniform")
+        best = max((r for r in mine if r["policy"] != "uniform"), key=lambda r: r["successes"])
+        parts.append(f"on `{task}` the best held action ({best['policy']}) earns the reward in "
+                     f"{best['successes']} of {best['episodes']} episodes, uniform actions in "
+                     f"{uniform['successes']} of {uniform['episodes']}")
+    here = "; ".join(parts)
+    enough = [r for r in rows if r["policy"] != "uniform" and r["successes"] > AUTHORS_STOP * r["episodes"]]
+    verdict = ("a held action alone succeeds more often than the stopping rule asks (0.7) on " +
+               ", ".join(sorted({f"`{r['task']}`" for r in enough})) if enough else
+               "no held action succeeds as often as the stopping rule asks (above 0.7): a run that meets it has "
+               "learned more than a preference for one action")
+    lines += ["", f"So {here}; {verdict}.", "", _provenance(name), ""]
+    summary.append((name, experiments.get(name).claim, here, "a measurement"))
+    return lines
+
+
 def online_arms_section() -> Section:
     """Figure 7e under the authors' protocol, the fair reward protocol, and the arms' abstraction inputs."""
     from suite.arm import AUTHORS_CODE_LINES
@@ -755,6 +791,7 @@ def online_arms_section() -> Section:
                         f"{stats['dsaa']['n']} seeds, median {stats['dsaa']['median']:.0f} episodes", verdict))
     lines += ["The figure of the previous section draws these runs' padded curves (dashed) on the authors' axes.",
               ""]
+    lines += _one_action_block(summary)
     fair = [n for n in experiments.EXPERIMENTS if n.startswith("reward_")]
     pending = [n for n in fair if not archived(n)]
     if pending:

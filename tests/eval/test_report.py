@@ -96,3 +96,23 @@ def test_the_figure7e_table_and_verdict_are_rules_over_the_runs():
     assert report._figure7e_verdict(few, [33, 56]).startswith("**open** (3 of 10 seeds run)")
     _, one = report._figure7e_table(fast + slow[:1])
     assert "on 1 seed(s): too few to compare by intervals" in report._figure7e_verdict(one, [33, 56])
+
+
+def test_the_one_action_verdict_is_a_rule_over_its_table(monkeypatch):
+    """Whether a held action alone would meet the stopping rule's rate is computed, not written."""
+    def rows(held):
+        return [{"task": "arm2d_easy_code", "policy": "uniform", "episodes": 20, "successes": 1,
+                 "median_first_reward_step": 3000},
+                {"task": "arm2d_easy_code", "policy": "action 4", "episodes": 20, "successes": held,
+                 "median_first_reward_step": 1500}]
+
+    monkeypatch.setattr(report, "archived", lambda name: True)
+    monkeypatch.setattr(report, "_provenance", lambda name, runs=None: "")
+    for held, expected in ((7, "no held action succeeds as often as the stopping rule asks"),
+                           (15, "a held action alone succeeds more often than the stopping rule asks (0.7) on "
+                                "`arm2d_easy_code`")):
+        monkeypatch.setattr(report, "table", lambda name, table_name, held=held: rows(held))
+        summary = []
+        text = "\n".join(report._one_action_block(summary))
+        assert expected in text and f"(action 4) earns the reward in {held} of 20 episodes" in text
+        assert "uniform actions in 1 of 20" in summary[0][2]
