@@ -507,6 +507,9 @@ def main(argv=None) -> int:
             arms = [a.strip() for a in args.arms.split(",")] if args.arms else None
             if arms is not None and not isinstance(get(args.name), RunExperiment):
                 raise ValueError(f"--arms: {args.name} is an experiment of kind {get(args.name).kind!r}, not eval.run")
+            if seeds is not None and isinstance(get(args.name), (ExactExperiment, ProbeExperiment)):
+                raise ValueError(f"--seeds: {args.name} is an experiment of kind {get(args.name).kind!r}, which "
+                                 "has no seeds to choose")
             return run(args.name, seeds, args.workers, args.backend, Path(args.out), args.ray_address, arms)
         if args.command == "archive":
             archive_experiment(args.name, Path(args.out), note=args.note)

@@ -74,6 +74,8 @@ def test_seeds_parse_and_bad_requests_are_named(capsys):
     assert "figure7e_easy has no arm nope of its own; its arms: random, soft_q_authors, dsaa" in capsys.readouterr().err
     assert experiments.main(["run", "figure1", "--arms", "dsaa"]) == 2
     assert "--arms: figure1 is an experiment of kind 'exact', not eval.run" in capsys.readouterr().err
+    assert experiments.main(["run", "arms_one_action", "--seeds", "3"]) == 2  # it has none: never ignored silently
+    assert "--seeds: arms_one_action is an experiment of kind 'probe', which has no seeds" in capsys.readouterr().err
     assert experiments.main(["run", "arm2d_hard"]) == 2  # runs of an older protocol: the commit that repeats them
     assert f"git checkout {experiments.PRETRAINED_PROTOCOL}" in capsys.readouterr().err
     with pytest.raises(SystemExit):
