@@ -663,6 +663,13 @@ def _figure7e_table(runs: list[dict]) -> tuple[list[str], dict]:
     return lines, stats
 
 
+def _dsaa_at_threshold(stats: dict) -> str:
+    if "dsaa" not in stats:
+        return "DSAA not run yet"
+    dsaa = stats["dsaa"]
+    return f"DSAA at the threshold on {dsaa['met']} of {dsaa['n']} seeds, median {dsaa['median']:.0f} episodes"
+
+
 MIN_SEEDS_FOR_CI = 3  # fewer seeds than this on either side: no interval comparison
 
 
@@ -670,6 +677,8 @@ def _figure7e_verdict(stats: dict, authors: list[int], declared: int = 10) -> st
     """The issue's target, as a rule: DSAA at the threshold on at least 9 of 10 seeds within the authors'
     range of episodes, and their soft Q needing more episodes than DSAA with the CIs apart; with fewer
     seeds run than declared, open."""
+    if "dsaa" not in stats:
+        return f"**open** (0 of {declared} seeds run): DSAA not run yet"
     dsaa = stats["dsaa"]
     parts = [f"DSAA reached the threshold on {dsaa['met']} of {dsaa['n']} seeds (target 9 of 10)",
              f"its median {dsaa['median']:.0f} episodes is " +
@@ -787,8 +796,7 @@ def online_arms_section() -> Section:
         note = _records(name)[0].get("note")
         lines += [*table, "", f"{run_seeds}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "",
                   _provenance(name, runs), ""]
-        summary.append((name, experiment.claim, f"DSAA at the threshold on {stats['dsaa']['met']} of "
-                        f"{stats['dsaa']['n']} seeds, median {stats['dsaa']['median']:.0f} episodes", verdict))
+        summary.append((name, experiment.claim, _dsaa_at_threshold(stats), verdict))
     lines += ["The figure of the previous section draws these runs' padded curves (dashed) on the authors' axes.",
               ""]
     lines += _one_action_block(summary)
@@ -971,11 +979,11 @@ def readme_table() -> str:
         experiment = experiments.get(name)
         runs = experiment_runs(name)
         _, stats, verdict = figure7e_result(name)
-        dsaa, theirs = stats["dsaa"], stats.get("soft_q_authors")
+        theirs = stats.get("soft_q_authors")
         other = f"soft Q (authors' schedule): {theirs['met']} of {theirs['n']}" if theirs else "-"
-        chance = f"{p_better(runs, 'dsaa', 'soft_q_authors'):.2f}" if theirs else "-"
-        lines.append(f"| `{experiment.task}` | paper | at the threshold on {dsaa['met']} of {dsaa['n']} seeds, median "
-                     f"{dsaa['median']:.0f} episodes | {other} | {chance} | {verdict.split(':')[0]} |")
+        chance = f"{p_better(runs, 'dsaa', 'soft_q_authors'):.2f}" if theirs and "dsaa" in stats else "-"
+        lines.append(f"| `{experiment.task}` | paper | {_dsaa_at_threshold(stats).removeprefix('DSAA ')} | {other} | "
+                     f"{chance} | {verdict.split(':')[0]} |")
     lines += ["", "Diffusion time: episodes to first reach the goal, mean over runs and goals (lower is better). "
               "Arms (the authors' lines and stopping rule): seeds whose last 10 episodes succeeded more than 70% "
               "of the time within 200 episodes of 5000 steps; P(DSAA better): needing fewer episodes. Details, "

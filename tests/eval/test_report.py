@@ -94,6 +94,8 @@ def test_the_figure7e_table_and_verdict_are_rules_over_the_runs():
     assert report._figure7e_verdict(stats, [33, 40]).startswith("**not reproduced**")  # median outside their range
     _, few = report._figure7e_table(fast[:3] + slow[:3])
     assert report._figure7e_verdict(few, [33, 56]).startswith("**open** (3 of 10 seeds run)")
+    _, baselines_only = report._figure7e_table(slow[:2])  # an archive of the baselines' first seeds only
+    assert report._figure7e_verdict(baselines_only, [33, 56]) == "**open** (0 of 10 seeds run): DSAA not run yet"
     _, one = report._figure7e_table(fast + slow[:1])
     assert "on 1 seed(s): too few to compare by intervals" in report._figure7e_verdict(one, [33, 56])
 
