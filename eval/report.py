@@ -656,7 +656,8 @@ def _figure7e_table(runs: list[dict]) -> tuple[list[str], dict]:
         group = sorted(group, key=lambda r: r["seed"])
         met = sum(r["metrics"]["threshold_met"] for r in group)
         median = float(np.median([r["metrics"]["episodes_to_threshold"] for r in group]))
-        stats[method] = {"met": met, "n": len(group), "median": median, "row": rows[method]}
+        stats[method] = {"met": met, "n": len(group), "median": median, "row": rows[method],
+                         "p_dsaa_better": better.get(method)}
         chance = "-" if method == "dsaa" or method not in better else f"{better[method]:.2f}"
         lines.append(f"| {ARM_NAMES[method]} | {_span([r['seed'] for r in group])} | {met} of {len(group)} | "
                      f"{', '.join(map(_episodes_cell, group))} | {median:.0f} | {interval(rows[method])} | {chance} |")
@@ -977,11 +978,10 @@ def readme_table() -> str:
         if not archived(name):
             continue
         experiment = experiments.get(name)
-        runs = experiment_runs(name)
         _, stats, verdict = figure7e_result(name)
         theirs = stats.get("soft_q_authors")
         other = f"soft Q (authors' schedule): {theirs['met']} of {theirs['n']}" if theirs else "-"
-        chance = f"{p_better(runs, 'dsaa', 'soft_q_authors'):.2f}" if theirs and "dsaa" in stats else "-"
+        chance = f"{theirs['p_dsaa_better']:.2f}" if theirs and theirs["p_dsaa_better"] is not None else "-"
         lines.append(f"| `{experiment.task}` | paper | {_dsaa_at_threshold(stats).removeprefix('DSAA ')} | {other} | "
                      f"{chance} | {verdict.split(':')[0]} |")
     lines += ["", "Diffusion time: episodes to first reach the goal, mean over runs and goals (lower is better). "
