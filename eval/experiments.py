@@ -266,11 +266,7 @@ def run(name: str, seeds=None, workers: int = 1, backend: str = "local", out: Pa
     if isinstance(experiment, ExactExperiment):
         return _run_exact(experiment, Path(out))
     if isinstance(experiment, ProbeExperiment):
-        import importlib
-
-        importlib.import_module(experiment.module).main(["--out", str(Path(out) / name), *experiment.args])
-        print(f"then: python -m eval.experiments archive {name}")
-        return 0
+        return _run_probe(experiment, Path(out))
     if isinstance(experiment, AbstractionExperiment):
         return _run_abstractions(experiment, seeds, workers, Path(out))
     return _run_sweep(experiment, seeds, workers, backend, Path(out), ray_address, arms)
@@ -336,6 +332,14 @@ def _run_exact(experiment: ExactExperiment, out: Path) -> int:
     folder = out / experiment.name
     folder.mkdir(parents=True, exist_ok=True)
     sr_distance.main(["--out", str(folder / "figure1_sr_distance.png")])
+    print(f"then: python -m eval.experiments archive {experiment.name}")
+    return 0
+
+
+def _run_probe(experiment: ProbeExperiment, out: Path) -> int:
+    import importlib
+
+    importlib.import_module(experiment.module).main(["--out", str(out / experiment.name), *experiment.args])
     print(f"then: python -m eval.experiments archive {experiment.name}")
     return 0
 

@@ -664,11 +664,13 @@ def _figure7e_table(runs: list[dict]) -> tuple[list[str], dict]:
     return lines, stats
 
 
-def _dsaa_at_threshold(stats: dict) -> str:
+def _dsaa_at_threshold(stats: dict, subject: str = "DSAA ") -> str:
+    """DSAA's count at the threshold; `subject` starts the phrase (empty where a table column names DSAA)."""
     if "dsaa" not in stats:
-        return "DSAA not run yet"
+        return f"{subject}not run yet"
     dsaa = stats["dsaa"]
-    return f"DSAA at the threshold on {dsaa['met']} of {dsaa['n']} seeds, median {dsaa['median']:.0f} episodes"
+    return (f"{subject}at the threshold on {dsaa['met']} of {dsaa['n']} seeds, median {dsaa['median']:.0f} "
+            "episodes")
 
 
 MIN_SEEDS_FOR_CI = 3  # fewer seeds than this on either side: no interval comparison
@@ -982,7 +984,7 @@ def readme_table() -> str:
         theirs = stats.get("soft_q_authors")
         other = f"soft Q (authors' schedule): {theirs['met']} of {theirs['n']}" if theirs else "-"
         chance = f"{theirs['p_dsaa_better']:.2f}" if theirs and theirs["p_dsaa_better"] is not None else "-"
-        lines.append(f"| `{experiment.task}` | paper | {_dsaa_at_threshold(stats).removeprefix('DSAA ')} | {other} | "
+        lines.append(f"| `{experiment.task}` | paper | {_dsaa_at_threshold(stats, subject='')} | {other} | "
                      f"{chance} | {verdict.split(':')[0]} |")
     lines += ["", "Diffusion time: episodes to first reach the goal, mean over runs and goals (lower is better). "
               "Arms (the authors' lines and stopping rule): seeds whose last 10 episodes succeeded more than 70% "
