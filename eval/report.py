@@ -22,7 +22,7 @@ import numpy as np
 
 from eval import archive, experiments, leaderboard
 from eval.abstraction_sweep import GROUPS, summarize
-from eval.presets import AUTHORS_STOP
+from eval.presets import AUTHORS_STOP, budget
 
 ROOT = experiments.ROOT
 REPORT = ROOT / "docs" / "results.md"
@@ -31,6 +31,8 @@ PICTURES = ROOT / "docs" / "img" / "results"  # committed pictures: montages wri
 FIGURES = PICTURES  # where the rendered figures go (a scratch folder while --check compares)
 README_BEGIN, README_END = "<!-- results table: rendered by `python -m eval.experiments render` -->", \
     "<!-- end of the rendered results table -->"
+QUICKSTART_BEGIN, QUICKSTART_END = "<!-- main command's output: rendered by `python -m eval.experiments render` -->", \
+    "<!-- end of the rendered output -->"
 ARM_NAMES = {"random": "random actions", "soft_q": "soft Q", "soft_q_authors": "soft Q (the authors' schedule)",
              "dsaa": "DSAA", "dsaa_beta2": "DSAA, beta 2",
              "dsaa_walk_only": "DSAA, walk alone", "eigenoptions": "eigenoptions",
@@ -993,16 +995,49 @@ def readme_table() -> str:
     return "\n".join(lines)
 
 
+def quickstart_block() -> str:
+    """What the main command printed, from the quickstart archive (its runs are the command's, by test)."""
+    lines = [QUICKSTART_BEGIN, ""]
+    if not archived("quickstart"):
+        lines += ["(not archived yet: `python -m eval.experiments run quickstart && python -m eval.experiments "
+                  "archive quickstart`)", "", QUICKSTART_END]
+        return "\n".join(lines)
+    runs = experiment_runs("quickstart")
+    rows = {(r["method"], r["metric"]): r for r in leaderboard.table_rows(runs)}
+    better = {r["baseline"]: r["p_dsaa_better"] for r in leaderboard.improvements(runs)}
+    lines += ["| method | final success rate (last 10 episodes), mean | mean return, IQM [95% CI] | "
+              "episodes rewarded | P(DSAA better), mean return |", "|---|---|---|---|---|"]
+    for method, group in sorted(by_method(runs).items(), key=lambda item: leaderboard._method_rank(item[0])):
+        rewarded, total = rewarded_episodes(group)
+        chance = f"{better[method]:.2f}" if method in better else "-"
+        lines.append(f"| {ARM_NAMES[method]} | {rows[(method, 'final_success_rate')]['mean']:.2f} | "
+                     f"{interval(rows[(method, 'mean_return')])} | {rewarded} of {total} | {chance} |")
+    experiment = experiments.get("quickstart")
+    commits = sorted({(r["provenance"].get("git_commit") or "?")[:7] for r in runs})
+    cpus = sorted({(r["provenance"].get("cpu") or {}).get("model") or "?" for r in runs})
+    plan = budget(experiment.task, experiment.preset, experiment.protocol)
+    lines += ["", f"Seeds {_span(experiment.seeds)}, {plan.n_episodes} episodes of {plan.episode_steps} steps each, "
+              f"{plan.training_scale:.0%} of every training budget: the quick preset checks the "
+              "pipeline and is not a result (the report's runs are). Rendered by `python -m eval.experiments "
+              f"render` from [`docs/archives/quickstart.jsonl.gz`](docs/archives/quickstart.jsonl.gz) (commit "
+              f"{', '.join(commits)}, {', '.join(cpus)}; its time on 2 cores: [docs/performance.md]"
+              "(docs/performance.md)).", "", QUICKSTART_END]
+    return "\n".join(lines)
+
+
 def table1_verdict(name: str) -> str:
     part = table1_section()
     return next(v for n, _, _, v in part.summary if n == name)
 
 
 def render_readme(text: str) -> str:
-    pattern = re.compile(re.escape(README_BEGIN) + ".*?" + re.escape(README_END), re.S)
-    if not pattern.search(text):
-        raise ValueError(f"README.md has no rendered results table (the lines {README_BEGIN!r} ... {README_END!r})")
-    return pattern.sub(lambda _: readme_table(), text)
+    for begin, end, what, block in ((README_BEGIN, README_END, "results table", readme_table),
+                                    (QUICKSTART_BEGIN, QUICKSTART_END, "main command's output", quickstart_block)):
+        pattern = re.compile(re.escape(begin) + ".*?" + re.escape(end), re.S)
+        if not pattern.search(text):
+            raise ValueError(f"README.md has no rendered {what} (the lines {begin!r} ... {end!r})")
+        text = pattern.sub(lambda _, block=block: block(), text)
+    return text
 
 
 def rendered(figures: Path) -> dict[Path, bytes]:

@@ -134,3 +134,19 @@ def test_every_task_has_a_declared_reference_experiment_at_the_paper_preset():
     for task in suite.TASKS:
         protocols = ("fair", "paper") if not task.endswith("_code") else ("paper",)
         assert any(experiments.reference_experiments([(task, p, "paper")]) for p in protocols), task
+
+
+def test_the_quickstart_experiment_is_the_main_command_as_it_runs():
+    """The README shows the quickstart archive as what `python -m eval.run --task arm2d_hard` prints: the
+    experiment must schedule exactly the command's runs (task, budgets, configs and their hashes, seeds)."""
+    from eval import run
+
+    def identity(spec):  # where the runs go and whether they film are not part of a run's result
+        return sorted((k, repr(v)) for k, v in spec.items() if k not in {"out", "video", "video_steps"})
+
+    experiment = EXPERIMENTS["quickstart"]
+    declared = [s for arm in experiment.arms.values() for s in experiments.arm_spec(experiment, arm, experiment.seeds,
+                                                                                    "unused")]
+    command = run.parse_args(["--task", "arm2d_hard"]).specs
+    assert sorted(map(identity, declared)) == sorted(map(identity, command))
+    assert not experiment.reference

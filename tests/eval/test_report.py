@@ -40,9 +40,11 @@ def test_an_arm_verdict_says_better_only_when_the_intervals_are_apart():
 
 def test_the_readme_table_is_the_rendered_one_and_a_missing_marker_is_named():
     text = (ROOT / "README.md").read_text()
-    assert report.readme_table() in text
+    assert report.readme_table() in text and report.quickstart_block() in text
     with pytest.raises(ValueError, match="no rendered results table"):
         report.render_readme("# a README without the markers\n")
+    with pytest.raises(ValueError, match="no rendered main command's output"):
+        report.render_readme(f"{report.README_BEGIN}\n{report.README_END}\n")
 
 
 @pytest.mark.parametrize("doc", ["README.md", "docs/results.md", "docs/history.md"])
