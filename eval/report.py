@@ -659,7 +659,9 @@ def _figure7e_table(runs: list[dict]) -> tuple[list[str], dict]:
         met = sum(r["metrics"]["threshold_met"] for r in group)
         median = float(np.median([r["metrics"]["episodes_to_threshold"] for r in group]))
         stats[method] = {"met": met, "n": len(group), "median": median, "row": rows[method],
-                         "p_dsaa_better": better.get(method)}
+                         "p_dsaa_better": better.get(method),
+                         "met_at": [r["metrics"]["episodes_to_threshold"] for r in group
+                                    if r["metrics"]["threshold_met"]]}
         chance = "-" if method == "dsaa" or method not in better else f"{better[method]:.2f}"
         lines.append(f"| {ARM_NAMES[method]} | {_span([r['seed'] for r in group])} | {met} of {len(group)} | "
                      f"{', '.join(map(_episodes_cell, group))} | {median:.0f} | {interval(rows[method])} | {chance} |")
@@ -679,28 +681,34 @@ MIN_SEEDS_FOR_CI = 3  # fewer seeds than this on either side: no interval compar
 
 
 def _figure7e_verdict(stats: dict, authors: list[int], declared: int = 10) -> str:
-    """The issue's target, as a rule: DSAA at the threshold on at least 9 of 10 seeds within the authors'
-    range of episodes, and their soft Q needing more episodes than DSAA with the CIs apart; with fewer
-    seeds run than declared, open."""
+    """The issue's target, as a rule: DSAA at the threshold on at least 9 of 10 seeds, its median within the
+    authors' range of episodes, and their soft Q needing more episodes than DSAA with the CIs apart. With
+    fewer seeds run than declared: open; DSAA's part alone: partly reproduced."""
     if "dsaa" not in stats:
         return f"**open** (0 of {declared} seeds run): DSAA not run yet"
     dsaa = stats["dsaa"]
+    low, high = min(authors), max(authors)
+    below, above = (sum(e < low for e in dsaa["met_at"]), sum(e > high for e in dsaa["met_at"]))
+    inside = len(dsaa["met_at"]) - below - above
     parts = [f"DSAA reached the threshold on {dsaa['met']} of {dsaa['n']} seeds (target 9 of 10)",
-             f"its median {dsaa['median']:.0f} episodes is " +
-             ("within" if min(authors) <= dsaa["median"] <= max(authors) else "outside") +
-             f" the authors' {min(authors)}-{max(authors)}"]
+             f"its median {dsaa['median']:.0f} episodes is " + ("within" if low <= dsaa["median"] <= high else
+                                                                 "outside") +
+             f" the authors' {low}-{high} (of the {dsaa['met']} seeds that met it, {inside} inside that range, "
+             f"{below} below, {above} above)"]
+    slower = False
     if "soft_q_authors" in stats and min(stats["soft_q_authors"]["n"], dsaa["n"]) < MIN_SEEDS_FOR_CI:
         parts.append(f"soft Q (the authors' schedule) on {stats['soft_q_authors']['n']} seed(s): too few to "
                      "compare by intervals")
     elif "soft_q_authors" in stats:
-        theirs = stats["soft_q_authors"]["row"]
-        apart = theirs["ci_low"] > dsaa["row"]["ci_high"]
-        parts.append("soft Q (the authors' schedule) needs more episodes, CIs apart" if apart else
-                     "soft Q (the authors' schedule) does not need more episodes with the CIs apart")
-    reproduced = dsaa["met"] * 10 >= 9 * dsaa["n"] and min(authors) <= dsaa["median"] <= max(authors)
+        slower = stats["soft_q_authors"]["row"]["ci_low"] > dsaa["row"]["ci_high"]
+        parts.append("soft Q (the authors' schedule) needs more episodes, CIs apart" if slower else
+                     "soft Q (the authors' schedule) is not shown to need more episodes: the CIs overlap")
+    dsaa_part = dsaa["met"] * 10 >= 9 * dsaa["n"] and low <= dsaa["median"] <= high
     if dsaa["n"] < declared:
         return f"**open** ({dsaa['n']} of {declared} seeds run): " + "; ".join(parts)
-    return ("**reproduced**: " if reproduced else "**not reproduced**: ") + "; ".join(parts)
+    if dsaa_part and not slower:
+        return "**partly reproduced** (DSAA's part of the target, not soft Q's): " + "; ".join(parts)
+    return ("**reproduced**: " if dsaa_part else "**not reproduced**: ") + "; ".join(parts)
 
 
 def authors_dsaa_counts(task: str) -> list[int]:
@@ -913,6 +921,7 @@ def discussion_section() -> Section:
              "is not kept, and the SMDP values, which should route the agent back to it, make no measurable "
              "difference (the SMDP-choice section). Random actions, which the paper does not run, are the floor "
              "every method must clear.", "",
+             *_figure7e_discussion(),
              f"**The fair protocol.** The authors' Table 1 has one start, one pretraining seed and no interval; "
              f"with 30 start-goal pairs from all cells and 5 seeds, P(DSAA better than contrastive) is "
              f"{p_better(fair, 'dsaa', 'contrastive'):.2f} on the grid, and on the point mass contrastive is ahead. "
@@ -924,6 +933,27 @@ def discussion_section() -> Section:
              "`arm2d_hard_code` the configs. The paper's Random was scored by another rule than the other "
              "methods.", ""]
     return Section(lines, [])
+
+
+def _figure7e_discussion() -> list[str]:
+    """Figure 7e's verdicts in one paragraph, computed like its section's (nothing where no archive)."""
+    parts = []
+    for name in ("figure7e_easy", "figure7e_hard"):
+        if not archived(name):
+            continue
+        _, stats, verdict = figure7e_result(name)
+        theirs = stats.get("soft_q_authors")
+        line = f"on `{experiments.get(name).task}` {verdict.split(':')[0]}, {_dsaa_at_threshold(stats)}"
+        if theirs:
+            line += f", soft Q on the authors' schedule on {theirs['met']} of {theirs['n']}"
+        parts.append(line)
+    if not parts:
+        return []
+    return ["**Figure 7e, as the authors ran it.** Under their lines, loop and stopping rule: " + "; ".join(parts) +
+            ". Their soft Q makes one update per 5000-step episode, so \"soft Q more slowly\" compares DSAA with "
+            "a learner starved of updates; the fair protocol gives this project's soft Q its updates" +
+            ("" if any(archived(n) for n in experiments.EXPERIMENTS if n.startswith("reward_")) else
+             " and is declared, not run yet") + ".", ""]
 
 
 def _raw_inputs_sentence() -> str:

@@ -98,6 +98,12 @@ def test_the_figure7e_table_and_verdict_are_rules_over_the_runs():
     assert report._figure7e_verdict(few, [33, 56]).startswith("**open** (3 of 10 seeds run)")
     _, baselines_only = report._figure7e_table(slow[:2])  # an archive of the baselines' first seeds only
     assert report._figure7e_verdict(baselines_only, [33, 56]) == "**open** (0 of 10 seeds run): DSAA not run yet"
+    close = [_paper_run("soft_q_authors", s, [False] * (32 + s) + [True] * 10) for s in range(10)]
+    _, overlapping = report._figure7e_table(fast + close)  # soft Q as fast as DSAA: only DSAA's part holds
+    verdict = report._figure7e_verdict(overlapping, [33, 56])
+    assert verdict.startswith("**partly reproduced**") and "the CIs overlap" in verdict
+    assert "10 inside that range, 0 below, 0 above" in verdict and "4 inside that range, 0 below, 6 above" in \
+        report._figure7e_verdict(overlapping, [38, 41])
     _, one = report._figure7e_table(fast + slow[:1])
     assert "on 1 seed(s): too few to compare by intervals" in report._figure7e_verdict(one, [33, 56])
 
