@@ -704,6 +704,10 @@ def _figure7e_verdict(stats: dict, authors: list[int], declared: int = 10) -> st
         parts.append("soft Q (the authors' schedule) needs more episodes, CIs apart" if slower else
                      "soft Q (the authors' schedule) is not shown to need more episodes: the CIs overlap")
     dsaa_part = dsaa["met"] * 10 >= 9 * dsaa["n"] and low <= dsaa["median"] <= high
+    missed = dsaa["n"] - dsaa["met"]
+    if dsaa["n"] < declared and (declared - missed) * 10 < 9 * declared:  # the seeds left cannot reach 9 of 10
+        return (f"**not reproduced** ({dsaa['n']} of {declared} seeds run, {missed} missed the threshold, so at most "
+                f"{declared - missed} of {declared} can meet it): " + "; ".join(parts))
     if dsaa["n"] < declared:
         return f"**open** ({dsaa['n']} of {declared} seeds run): " + "; ".join(parts)
     if dsaa_part and not slower:

@@ -104,6 +104,9 @@ def test_the_figure7e_table_and_verdict_are_rules_over_the_runs():
     assert verdict.startswith("**partly reproduced**") and "the CIs overlap" in verdict
     assert "10 inside that range, 0 below, 0 above" in verdict and "4 inside that range, 0 below, 6 above" in \
         report._figure7e_verdict(overlapping, [38, 41])
+    stuck = [_paper_run("dsaa", s, [False] * 200) for s in range(2)]  # two misses: 9 of 10 is out of reach
+    _, early = report._figure7e_table(stuck + fast[2:4] + slow)
+    assert report._figure7e_verdict(early, [33, 56]).startswith("**not reproduced** (4 of 10 seeds run, 2 missed")
     _, one = report._figure7e_table(fast + slow[:1])
     assert "on 1 seed(s): too few to compare by intervals" in report._figure7e_verdict(one, [33, 56])
 
