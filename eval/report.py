@@ -149,7 +149,7 @@ def _provenance(name: str, runs=None) -> str:
             parts.append(f"wall time {min(walls) / 60:.1f} to {max(walls) / 60:.1f} min a run, one core each")
     if runs:
         walls = [r["wall_seconds"] for r in runs if r.get("wall_seconds") is not None]
-        cpus = sorted({(r["provenance"].get("cpu") or {}).get("model") for r in runs} - {None})
+        cpus = _cpu_models(runs)
         if walls:
             parts.append(f"wall time {min(walls) / 60:.0f} to {max(walls) / 60:.0f} min a run, "
                          f"{sum(walls) / 3600:.1f} h in all")
@@ -161,6 +161,16 @@ def _provenance(name: str, runs=None) -> str:
         parts.append(recorded["wall"])
     archived = f"[`docs/archives/{name}.jsonl.gz`](archives/{name}.jsonl.gz)"
     return f"*Runs: {archived}" + (f"; {'; '.join(parts)}" if parts else "") + ".*"
+
+
+def _cpu_models(runs: list[dict]) -> list[str]:
+    """The CPU models the runs recorded (a run that recorded none is left out)."""
+    return sorted({(r["provenance"].get("cpu") or {}).get("model") for r in runs} - {None})
+
+
+def _headline(verdict: str) -> str:
+    """A verdict's bold word and its parenthesis, without the reasons after the colon."""
+    return verdict.split(":")[0]
 
 
 def _leaderboard_table(rows: list[dict], improvements: list[dict], metric: str, focus: str = "dsaa") -> list[str]:
@@ -947,7 +957,7 @@ def _figure7e_discussion() -> list[str]:
             continue
         _, stats, verdict = figure7e_result(name)
         theirs = stats.get("soft_q_authors")
-        line = f"on `{experiments.get(name).task}` {verdict.split(':')[0]}, {_dsaa_at_threshold(stats)}"
+        line = f"on `{experiments.get(name).task}` {_headline(verdict)}, {_dsaa_at_threshold(stats)}"
         if theirs:
             line += f", soft Q on the authors' schedule on {theirs['met']} of {theirs['n']}"
         parts.append(line)
@@ -1021,7 +1031,7 @@ def readme_table() -> str:
         other = f"soft Q (authors' schedule): {theirs['met']} of {theirs['n']}" if theirs else "-"
         chance = f"{theirs['p_dsaa_better']:.2f}" if theirs and theirs["p_dsaa_better"] is not None else "-"
         lines.append(f"| `{experiment.task}` | paper | {_dsaa_at_threshold(stats, subject='')} | {other} | "
-                     f"{chance} | {verdict.split(':')[0]} |")
+                     f"{chance} | {_headline(verdict)} |")
     lines += ["", "Diffusion time: episodes to first reach the goal, mean over runs and goals (lower is better). "
               "Arms (the authors' lines and stopping rule): seeds whose last 10 episodes succeeded more than 70% "
               "of the time within 200 episodes of 5000 steps; P(DSAA better): needing fewer episodes. Details, "
@@ -1048,7 +1058,7 @@ def quickstart_block() -> str:
                      f"{interval(rows[(method, 'mean_return')])} | {rewarded} of {total} | {chance} |")
     experiment = experiments.get("quickstart")
     commits = sorted({(r["provenance"].get("git_commit") or "?")[:7] for r in runs})
-    cpus = sorted({(r["provenance"].get("cpu") or {}).get("model") or "?" for r in runs})
+    cpus = _cpu_models(runs) or ["?"]
     plan = budget(experiment.task, experiment.preset, experiment.protocol)
     lines += ["", f"Seeds {_span(experiment.seeds)}, {plan.n_episodes} episodes of {plan.episode_steps} steps each, "
               f"{plan.training_scale:.0%} of every training budget: the quick preset checks the "
