@@ -741,14 +741,36 @@ def figure7e_result(name: str) -> tuple[list[str], dict, str]:
 
 def _success_table(runs: list[dict]) -> list[str]:
     rows = {(r["method"], r["metric"]): r for r in leaderboard.table_rows(runs)}
-    lines = ["| method | seeds rewarded | final success rate (last 10 episodes), IQM [95% CI] | episodes to the "
-             "threshold, IQM [95% CI] | threshold met |", "|---|---|---|---|---|"]
+    lines = ["| method | seeds | seeds rewarded | final success rate (last 10 episodes), IQM [95% CI] | episodes to "
+             "the threshold, IQM [95% CI] | threshold met |", "|---|---|---|---|---|---|"]
     for method, group in sorted(by_method(runs).items(), key=lambda item: leaderboard._method_rank(item[0])):
         met = sum(r["metrics"]["threshold_met"] for r in group)
-        lines.append(f"| {ARM_NAMES[method]} | {len(seeds_rewarded(group))} of {len(group)} | "
+        lines.append(f"| {ARM_NAMES[method]} | {_span([r['seed'] for r in group])} | "
+                     f"{len(seeds_rewarded(group))} of {len(group)} | "
                      f"{interval(rows[(method, 'final_success_rate')])} | "
                      f"{interval(rows[(method, 'episodes_to_threshold')])} | {met} of {len(group)} |")
     return lines
+
+
+def _rewarded_seeds(group: list[dict] | None) -> str:
+    return f"rewarded on {len(seeds_rewarded(group))} of {len(group)} seeds" if group else "not run yet"
+
+
+def _fair_verdict(runs: list[dict], declared: int) -> str:
+    """The fair protocol's verdict on DSAA against this project's soft Q (mean return, intervals): open while
+    either has fewer seeds than declared, and then only "so far" from MIN_SEEDS_FOR_CI seeds on each side."""
+    groups = by_method(runs)
+    missing = [ARM_NAMES[m] for m in ("dsaa", "soft_q") if m not in groups]
+    if missing:
+        return f"**open** (0 of {declared} seeds run): {' and '.join(missing)} not run yet"
+    counts = {m: len(groups[m]) for m in ("dsaa", "soft_q")}
+    if min(counts.values()) >= declared:
+        return _arm_verdict(runs, "dsaa", "soft_q")
+    run = (f"{counts['dsaa']} of {declared} seeds run" if counts["dsaa"] == counts["soft_q"] else
+           f"DSAA {counts['dsaa']}, soft Q {counts['soft_q']} of {declared} seeds run")
+    if min(counts.values()) < MIN_SEEDS_FOR_CI:
+        return f"**open** ({run}): too few seeds to compare by intervals"
+    return f"**open** ({run}): so far " + _arm_verdict(runs, "dsaa", "soft_q").replace("**", "")
 
 
 def _one_action_block(summary: list) -> list[str]:
@@ -839,10 +861,13 @@ def online_arms_section() -> Section:
         experiment = experiments.get(name)
         lines += [f"### `{experiment.task}`, the fair protocol", "", _command(name), ""]
         runs = experiment_runs(name)
-        lines += [*_success_table(runs), "", _returns_figure(runs, name), "", _provenance(name, runs), ""]
         here = "; ".join(f"{ARM_NAMES[m]} rewarded on {len(seeds_rewarded(g))} of {len(g)} seeds"
-                         for m, g in by_method(runs).items())
-        summary.append((name, experiment.claim, here, _arm_verdict(runs, "dsaa", "soft_q")))
+                         for m, g in sorted(by_method(runs).items(), key=lambda i: leaderboard._method_rank(i[0])))
+        verdict = _fair_verdict(runs, len(experiment.seeds))
+        note = _records(name)[0].get("note")
+        lines += [*_success_table(runs), "", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""),
+                  "", _returns_figure(runs, name), "", _provenance(name, runs), ""]
+        summary.append((name, experiment.claim, here, verdict))
     name = "arms_raw_inputs"
     lines += ["### The arms' abstraction on the authors' inputs", "", _command(name), "",
               "The arms' N = 8 abstraction of 100k uniform steps with the paper's beta 25, phi on the raw observation "
@@ -1032,10 +1057,21 @@ def readme_table() -> str:
         chance = f"{theirs['p_dsaa_better']:.2f}" if theirs and theirs["p_dsaa_better"] is not None else "-"
         lines.append(f"| `{experiment.task}` | paper | {_dsaa_at_threshold(stats, subject='')} | {other} | "
                      f"{chance} | {_headline(verdict)} |")
+    fair = [n for n in experiments.EXPERIMENTS if n.startswith("reward_") and archived(n)]
+    for name in fair:
+        experiment = experiments.get(name)
+        runs = experiment_runs(name)
+        groups = by_method(runs)
+        chance = f"{p_better(runs, 'dsaa', 'soft_q'):.2f}" if {"dsaa", "soft_q"} <= set(groups) else "-"
+        lines.append(f"| `{experiment.task}` | fair | {_rewarded_seeds(groups.get('dsaa'))} | "
+                     f"soft Q {_rewarded_seeds(groups.get('soft_q'))} | {chance} | "
+                     f"{_headline(_fair_verdict(runs, len(experiment.seeds)))} |")
     lines += ["", "Diffusion time: episodes to first reach the goal, mean over runs and goals (lower is better). "
               "Arms (the authors' lines and stopping rule): seeds whose last 10 episodes succeeded more than 70% "
-              "of the time within 200 episodes of 5000 steps; P(DSAA better): needing fewer episodes. Details, "
-              "commands and seeds: [docs/results.md](docs/results.md).", "", README_END]
+              "of the time within 200 episodes of 5000 steps; P(DSAA better): needing fewer episodes." +
+              (" Arms, fair: 200 episodes for every method, no early stop; P(DSAA better): a higher mean return."
+               if fair else "") + " Details, commands and seeds: [docs/results.md](docs/results.md).", "",
+              README_END]
     return "\n".join(lines)
 
 

@@ -129,3 +129,21 @@ def test_the_one_action_verdict_is_a_rule_over_its_table(monkeypatch):
         text = "\n".join(report._one_action_block(summary))
         assert expected in text and f"(action 4) earns the reward in {held} of 20 episodes" in text
         assert "uniform actions in 1 of 20" in summary[0][2]
+
+
+def test_the_fair_verdict_stays_open_until_every_declared_seed_ran():
+    """With fewer seeds than declared the fair protocol's verdict is open; from MIN_SEEDS_FOR_CI seeds on each
+    side it adds the comparison so far; with every seed, the intervals decide."""
+    ahead = [_arm_run("dsaa", s, [100.0 + s, 200.0]) for s in range(10)]
+    behind = [_arm_run("soft_q", s, [0.0, float(s % 2)]) for s in range(10)]
+    assert report._fair_verdict(ahead[:1] + behind[:1], 10) == \
+        "**open** (1 of 10 seeds run): too few seeds to compare by intervals"
+    assert report._fair_verdict(ahead[:4] + behind[:3], 10).startswith(
+        "**open** (DSAA 4, soft Q 3 of 10 seeds run): so far DSAA better than soft Q (P = 1.00")
+    assert report._fair_verdict(ahead[:2], 10) == "**open** (0 of 10 seeds run): soft Q not run yet"
+    assert report._fair_verdict(ahead + behind, 10).startswith("DSAA **better** than soft Q")
+    table = report._success_table([_paper_run("dsaa", s, [False] * 30 + [True] * 10) for s in (0, 1, 2, 5)] +
+                                  [_paper_run("soft_q", 0, [False] * 40)])
+    assert table[2].startswith("| soft Q | 0 | 0 of 1 | 0.00 [0.00, 0.00] |")
+    # at episode 38 the last 10 hold 8 successes: above 0.7
+    assert table[3] == "| DSAA | 0,1,2,5 | 4 of 4 | 1.00 [1.00, 1.00] | 38.00 [38.00, 38.00] | 4 of 4 |"
