@@ -752,8 +752,13 @@ def _success_table(runs: list[dict]) -> list[str]:
     return lines
 
 
-def _rewarded_seeds(group: list[dict] | None) -> str:
-    return f"rewarded on {len(seeds_rewarded(group))} of {len(group)} seeds" if group else "not run yet"
+def _rewarded_online(group: list[dict] | None) -> str:
+    """A fair-protocol arm in a phrase: its episodes with reward, and its seeds at the authors' threshold."""
+    if not group:
+        return "not run yet"
+    rewarded, episodes = rewarded_episodes(group)
+    met = sum(r["metrics"]["threshold_met"] for r in group)
+    return f"{rewarded} of {episodes} episodes rewarded, the threshold met on {met} of {len(group)} seeds"
 
 
 def _fair_verdict(runs: list[dict], declared: int) -> str:
@@ -861,7 +866,7 @@ def online_arms_section() -> Section:
         experiment = experiments.get(name)
         lines += [f"### `{experiment.task}`, the fair protocol", "", _command(name), ""]
         runs = experiment_runs(name)
-        here = "; ".join(f"{ARM_NAMES[m]} rewarded on {len(seeds_rewarded(g))} of {len(g)} seeds"
+        here = "; ".join(f"{ARM_NAMES[m]}: {_rewarded_online(g)}"
                          for m, g in sorted(by_method(runs).items(), key=lambda i: leaderboard._method_rank(i[0])))
         verdict = _fair_verdict(runs, len(experiment.seeds))
         note = _records(name)[0].get("note")
@@ -1062,16 +1067,17 @@ def readme_table() -> str:
         experiment = experiments.get(name)
         runs = experiment_runs(name)
         groups = by_method(runs)
-        chance = f"{p_better(runs, 'dsaa', 'soft_q'):.2f}" if {"dsaa", "soft_q"} <= set(groups) else "-"
-        lines.append(f"| `{experiment.task}` | fair | {_rewarded_seeds(groups.get('dsaa'))} | "
-                     f"soft Q {_rewarded_seeds(groups.get('soft_q'))} | {chance} | "
+        compared = all(len(groups.get(m, [])) >= MIN_SEEDS_FOR_CI for m in ("dsaa", "soft_q"))
+        chance = f"{p_better(runs, 'dsaa', 'soft_q'):.2f}" if compared else "-"
+        lines.append(f"| `{experiment.task}` | fair | {_rewarded_online(groups.get('dsaa'))} | "
+                     f"soft Q: {_rewarded_online(groups.get('soft_q'))} | {chance} | "
                      f"{_headline(_fair_verdict(runs, len(experiment.seeds)))} |")
     lines += ["", "Diffusion time: episodes to first reach the goal, mean over runs and goals (lower is better). "
               "Arms (the authors' lines and stopping rule): seeds whose last 10 episodes succeeded more than 70% "
               "of the time within 200 episodes of 5000 steps; P(DSAA better): needing fewer episodes." +
-              (" Arms, fair: 200 episodes for every method, no early stop; P(DSAA better): a higher mean return."
-               if fair else "") + " Details, commands and seeds: [docs/results.md](docs/results.md).", "",
-              README_END]
+              (f" Arms, fair: 200 episodes for every method, no early stop; P(DSAA better): a higher mean return, "
+               f"from {MIN_SEEDS_FOR_CI} seeds a method." if fair else "") +
+              " Details, commands and seeds: [docs/results.md](docs/results.md).", "", README_END]
     return "\n".join(lines)
 
 
