@@ -93,6 +93,11 @@ def rewarded_episodes(runs: list[dict]) -> tuple[int, int]:
     return sum(value > 0 for value in returns), len(returns)
 
 
+def threshold_met(runs: list[dict]) -> int:
+    """How many of these runs met the authors' stopping rule (the last 10 episodes above 70% success)."""
+    return sum(r["metrics"]["threshold_met"] for r in runs)
+
+
 def row_of(rows: list[dict], method: str, metric: str) -> dict:
     return next(r for r in rows if r["method"] == method and r["metric"] == metric)
 
@@ -666,7 +671,7 @@ def _figure7e_table(runs: list[dict]) -> tuple[list[str], dict]:
     stats = {}
     for method, group in sorted(by_method(runs).items(), key=lambda item: leaderboard._method_rank(item[0])):
         group = sorted(group, key=lambda r: r["seed"])
-        met = sum(r["metrics"]["threshold_met"] for r in group)
+        met = threshold_met(group)
         median = float(np.median([r["metrics"]["episodes_to_threshold"] for r in group]))
         stats[method] = {"met": met, "n": len(group), "median": median, "row": rows[method],
                          "p_dsaa_better": better.get(method),
@@ -744,7 +749,7 @@ def _success_table(runs: list[dict]) -> list[str]:
     lines = ["| method | seeds | seeds rewarded | final success rate (last 10 episodes), IQM [95% CI] | episodes to "
              "the threshold, IQM [95% CI] | threshold met |", "|---|---|---|---|---|---|"]
     for method, group in sorted(by_method(runs).items(), key=lambda item: leaderboard._method_rank(item[0])):
-        met = sum(r["metrics"]["threshold_met"] for r in group)
+        met = threshold_met(group)
         lines.append(f"| {ARM_NAMES[method]} | {_span([r['seed'] for r in group])} | "
                      f"{len(seeds_rewarded(group))} of {len(group)} | "
                      f"{interval(rows[(method, 'final_success_rate')])} | "
@@ -757,7 +762,7 @@ def _rewarded_online(group: list[dict] | None) -> str:
     if not group:
         return "not run yet"
     rewarded, episodes = rewarded_episodes(group)
-    met = sum(r["metrics"]["threshold_met"] for r in group)
+    met = threshold_met(group)
     return f"{rewarded} of {episodes} episodes rewarded, the threshold met on {met} of {len(group)} seeds"
 
 
@@ -776,6 +781,18 @@ def _fair_verdict(runs: list[dict], declared: int) -> str:
     if min(counts.values()) < MIN_SEEDS_FOR_CI:
         return f"**open** ({run}): too few seeds to compare by intervals"
     return f"**open** ({run}): so far " + _arm_verdict(runs, "dsaa", "soft_q").replace("**", "")
+
+
+@functools.lru_cache(maxsize=None)
+def fair_result(name: str) -> tuple[list[dict], str, float | None]:
+    """An archived fair-protocol experiment's runs, verdict and P(DSAA's mean return beats soft Q's), computed
+    once per render (the report's section and the README's table both show them). P is None while either
+    method has fewer than MIN_SEEDS_FOR_CI seeds, the verdict's own rule for comparing at all."""
+    runs = experiment_runs(name)
+    counts = {m: len(g) for m, g in by_method(runs).items()}
+    compared = min(counts.get("dsaa", 0), counts.get("soft_q", 0)) >= MIN_SEEDS_FOR_CI
+    return (runs, _fair_verdict(runs, len(experiments.get(name).seeds)),
+            p_better(runs, "dsaa", "soft_q") if compared else None)
 
 
 def _one_action_block(summary: list) -> list[str]:
@@ -865,10 +882,9 @@ def online_arms_section() -> Section:
     for name in [n for n in fair if n not in pending]:
         experiment = experiments.get(name)
         lines += [f"### `{experiment.task}`, the fair protocol", "", _command(name), ""]
-        runs = experiment_runs(name)
+        runs, verdict, _ = fair_result(name)
         here = "; ".join(f"{ARM_NAMES[m]}: {_rewarded_online(g)}"
                          for m, g in sorted(by_method(runs).items(), key=lambda i: leaderboard._method_rank(i[0])))
-        verdict = _fair_verdict(runs, len(experiment.seeds))
         note = _records(name)[0].get("note")
         lines += [*_success_table(runs), "", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""),
                   "", _returns_figure(runs, name), "", _provenance(name, runs), ""]
@@ -1064,14 +1080,11 @@ def readme_table() -> str:
                      f"{chance} | {_headline(verdict)} |")
     fair = [n for n in experiments.EXPERIMENTS if n.startswith("reward_") and archived(n)]
     for name in fair:
-        experiment = experiments.get(name)
-        runs = experiment_runs(name)
+        runs, verdict, chance = fair_result(name)
         groups = by_method(runs)
-        compared = all(len(groups.get(m, [])) >= MIN_SEEDS_FOR_CI for m in ("dsaa", "soft_q"))
-        chance = f"{p_better(runs, 'dsaa', 'soft_q'):.2f}" if compared else "-"
-        lines.append(f"| `{experiment.task}` | fair | {_rewarded_online(groups.get('dsaa'))} | "
-                     f"soft Q: {_rewarded_online(groups.get('soft_q'))} | {chance} | "
-                     f"{_headline(_fair_verdict(runs, len(experiment.seeds)))} |")
+        lines.append(f"| `{experiments.get(name).task}` | fair | {_rewarded_online(groups.get('dsaa'))} | "
+                     f"soft Q: {_rewarded_online(groups.get('soft_q'))} | "
+                     f"{'-' if chance is None else f'{chance:.2f}'} | {_headline(verdict)} |")
     lines += ["", "Diffusion time: episodes to first reach the goal, mean over runs and goals (lower is better). "
               "Arms (the authors' lines and stopping rule): seeds whose last 10 episodes succeeded more than 70% "
               "of the time within 200 episodes of 5000 steps; P(DSAA better): needing fewer episodes." +

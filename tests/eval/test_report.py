@@ -131,7 +131,7 @@ def test_the_one_action_verdict_is_a_rule_over_its_table(monkeypatch):
         assert "uniform actions in 1 of 20" in summary[0][2]
 
 
-def test_the_fair_verdict_stays_open_until_every_declared_seed_ran():
+def test_the_fair_verdict_stays_open_until_every_declared_seed_ran(monkeypatch):
     """With fewer seeds than declared the fair protocol's verdict is open; from MIN_SEEDS_FOR_CI seeds on each
     side it adds the comparison so far; with every seed, the intervals decide."""
     ahead = [_arm_run("dsaa", s, [100.0 + s, 200.0]) for s in range(10)]
@@ -142,6 +142,10 @@ def test_the_fair_verdict_stays_open_until_every_declared_seed_ran():
         "**open** (DSAA 4, soft Q 3 of 10 seeds run): so far DSAA better than soft Q (P = 1.00")
     assert report._fair_verdict(ahead[:2], 10) == "**open** (0 of 10 seeds run): soft Q not run yet"
     assert report._fair_verdict(ahead + behind, 10).startswith("DSAA **better** than soft Q")
+    # the README's P(DSAA better) follows the same rule: none below MIN_SEEDS_FOR_CI seeds on either side
+    for runs, expected in ((ahead[:4] + behind[:2], None), (ahead[:3] + behind[:3], 1.0)):
+        monkeypatch.setattr(report, "experiment_runs", lambda name, runs=runs: runs)
+        assert report.fair_result.__wrapped__("reward_arm2d_easy_code")[2] == expected
     table = report._success_table([_paper_run("dsaa", s, [False] * 30 + [True] * 10) for s in (0, 1, 2, 5)] +
                                   [_paper_run("soft_q", 0, [False] * 40)])
     assert table[2].startswith("| soft Q | 0 | 0 of 1 | 0.00 [0.00, 0.00] |")
