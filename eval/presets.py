@@ -89,7 +89,10 @@ PRETRAINED_ARMS = Budget(100_000, 10, 1, 20, 5000, exploration_iterations=10)
 
 def scaled_config(name: str, task: str, scale: float):
     """The method's default config with every training-update count multiplied by `scale` (and DSAA's
-    online iterations shortened to QUICK_ITERATION_STEPS, so that a quick run retrains more than once)."""
+    online iterations shortened to QUICK_ITERATION_STEPS, so that a quick run retrains more than once).
+    Online update rates are not scaled: soft Q's updates per step and DSAA's options' stay as they are (an
+    online learner at a tenth of its rate found no reward in the quick preset's episodes on the arms; at its
+    own it learns within them on some seeds: the README's quickstart table shows which)."""
     return scaled(default_config(name, task), scale)
 
 
@@ -106,9 +109,6 @@ def scaled(config, scale: float):
                 changes[key] = max(50, int(value * scale))
             elif key == "iteration_steps" and value:
                 changes[key] = min(value, QUICK_ITERATION_STEPS)
-            elif key == "updates_per_step":  # flat soft Q's online updates (the arms: 0.01 a step; DSAA's
-                # options keep their 0.1: quick is a pipeline check, not a comparison)
-                changes[key] = value * scale
             elif hasattr(field_value, "__dataclass_fields__"):
                 changes[key] = shrink(field_value)
         return replace(obj, **changes)

@@ -45,6 +45,10 @@ def test_quick_preset_scales_every_training_budget():
     assert quick.options.n_updates == int(full.options.n_updates * 0.3)
     eigen = scaled_config("eigenoptions", "fourrooms", 0.5)
     assert eigen.laplacian.n_updates == 1500 and eigen.agent.feature_options.n_updates == 1000
+    # online update rates are not training budgets: the quick arms keep soft Q's and DSAA's options' own
+    soft_q, dsaa = scaled_config("soft_q", "arm2d_hard", 0.1), scaled_config("dsaa", "arm2d_hard", 0.1)
+    assert soft_q.updates_per_step == scaled_config("soft_q", "arm2d_hard", 1.0).updates_per_step == 0.1
+    assert dsaa.walk.option_updates_per_step == scaled_config("dsaa", "arm2d_hard", 1.0).walk.option_updates_per_step
 
 
 @pytest.mark.parametrize("argv, message", [
