@@ -1115,12 +1115,16 @@ def quickstart_block() -> str:
     commits = sorted({(r["provenance"].get("git_commit") or "?")[:7] for r in runs})
     cpus = _cpu_models(runs) or ["?"]
     plan = budget(experiment.task, experiment.preset, experiment.protocol)
+    picture = FIGURES / "quickstart_success.png"
+    leaderboard.plot_success(runs, picture)
     lines += ["", f"Seeds {_span(experiment.seeds)}, {plan.n_episodes} episodes of {plan.episode_steps} steps each, "
-              f"{plan.training_scale:.0%} of every training budget: the quick preset checks the "
-              "pipeline and is not a result (the report's runs are). Rendered by `python -m eval.experiments "
-              f"render` from [`docs/archives/quickstart.jsonl.gz`](docs/archives/quickstart.jsonl.gz) (commit "
-              f"{', '.join(commits)}, {', '.join(cpus)}; its time on 2 cores: [docs/performance.md]"
-              "(docs/performance.md)).", "", QUICKSTART_END]
+              f"{plan.training_scale:.0%} of every training budget (the online update rates in full): the quick "
+              "preset checks the pipeline and is not a result (the report's runs are). Rendered by `python -m "
+              f"eval.experiments render` from [`docs/archives/quickstart.jsonl.gz`](docs/archives/quickstart.jsonl.gz) "
+              f"(commit {', '.join(commits)}, {', '.join(cpus)}; its time on 2 cores: [docs/performance.md]"
+              "(docs/performance.md)).", "",
+              f"![the main command's success rate per episode, mean over seeds](docs/img/results/{picture.name})", "",
+              QUICKSTART_END]
     return "\n".join(lines)
 
 
@@ -1148,7 +1152,8 @@ def rendered(figures: Path) -> dict[Path, bytes]:
         report = render_report(sections())
         readme = render_readme(README.read_text())
         out = {REPORT: report.encode(), README: readme.encode()}
-        for path in sorted([*FIGURES.glob("*_returns.png"), FIGURES / "authors_figure7e.png"]):
+        for path in sorted([*FIGURES.glob("*_returns.png"), *FIGURES.glob("*_success.png"),
+                            FIGURES / "authors_figure7e.png"]):
             out[saved / path.name] = path.read_bytes()
         return out
     finally:
