@@ -1055,19 +1055,21 @@ def render_report(parts: list[Section]) -> str:
 
 
 def readme_table() -> str:
-    """One row per task: the headline numbers, as the report computes them."""
-    lines = [README_BEGIN, "", "| task | protocol | DSAA | best other method | P(DSAA better) | verdict |",
-             "|---|---|---|---|---|---|"]
+    """The headline in two sentences and one row per task: the numbers and verdicts the report computes."""
+    rows, paper, fair_said = [], [], []
     for name in ("table1_grid_paper", "table1_grid_fair", "table1_fourrooms_fair"):
         experiment = experiments.get(name)
         runs = experiment_runs(name)
-        rows = [r for r in leaderboard.table_rows(runs) if r["metric"] == "diffusion_time"]
-        dsaa = next(r for r in rows if r["method"] == "dsaa")
-        best = min((r for r in rows if r["method"] != "dsaa"), key=lambda r: r["mean"])
-        chance = p_better(runs, "dsaa", best["method"])
-        lines.append(f"| `{experiment.task}` | {experiment.protocol} | {dsaa['mean']:.2f} episodes | "
-                     f"{ARM_NAMES[best['method']]} {best['mean']:.2f} | {chance:.2f} | "
-                     f"{table1_verdict(name)} |")
+        scores = [r for r in leaderboard.table_rows(runs) if r["metric"] == "diffusion_time"]
+        dsaa = next(r for r in scores if r["method"] == "dsaa")
+        best = min((r for r in scores if r["method"] != "dsaa"), key=lambda r: r["mean"])
+        headline = table1_verdict(name)
+        rows.append(f"| `{experiment.task}` | {experiment.protocol} | {dsaa['mean']:.2f} episodes | "
+                    f"{ARM_NAMES[best['method']]} {best['mean']:.2f} | {p_better(runs, 'dsaa', best['method']):.2f} | "
+                    f"{headline} |")
+        (paper if experiment.protocol == "paper" else fair_said).append(
+            (f"Table 1 on `{experiment.task}`" if experiment.protocol == "paper" else f"`{experiment.task}`",
+             headline))
     for name in ("figure7e_easy", "figure7e_hard"):
         if not archived(name):
             continue
@@ -1076,15 +1078,23 @@ def readme_table() -> str:
         theirs = stats.get("soft_q_authors")
         other = f"soft Q (authors' schedule): {theirs['met']} of {theirs['n']}" if theirs else "-"
         chance = f"{theirs['p_dsaa_better']:.2f}" if theirs and theirs["p_dsaa_better"] is not None else "-"
-        lines.append(f"| `{experiment.task}` | paper | {_dsaa_at_threshold(stats, subject='')} | {other} | "
-                     f"{chance} | {_headline(verdict)} |")
+        rows.append(f"| `{experiment.task}` | paper | {_dsaa_at_threshold(stats, subject='')} | {other} | "
+                    f"{chance} | {_headline(verdict)} |")
+        paper.append((f"Figure 7e on `{experiment.task}`", _headline(verdict)))
     fair = [n for n in experiments.EXPERIMENTS if n.startswith("reward_") and archived(n)]
     for name in fair:
         runs, verdict, chance = fair_result(name)
         groups = by_method(runs)
-        lines.append(f"| `{experiments.get(name).task}` | fair | {_rewarded_online(groups.get('dsaa'))} | "
-                     f"soft Q: {_rewarded_online(groups.get('soft_q'))} | "
-                     f"{'-' if chance is None else f'{chance:.2f}'} | {_headline(verdict)} |")
+        task = experiments.get(name).task
+        rows.append(f"| `{task}` | fair | {_rewarded_online(groups.get('dsaa'))} | "
+                    f"soft Q: {_rewarded_online(groups.get('soft_q'))} | "
+                    f"{'-' if chance is None else f'{chance:.2f}'} | {_headline(verdict)} |")
+        fair_said.append((f"`{task}`", _headline(verdict)))
+    summary = ("Under the paper's protocols: " + "; ".join(f"{claim}: {said}" for claim, said in paper) +
+               ". Under the fair ones (the same data or budget for every method): " +
+               "; ".join(f"{claim}: {said}" for claim, said in fair_said) + ".")
+    lines = [README_BEGIN, "", summary, "", "| task | protocol | DSAA | best other method | P(DSAA better) | verdict |",
+             "|---|---|---|---|---|---|", *rows]
     lines += ["", "Diffusion time: episodes to first reach the goal, mean over runs and goals (lower is better). "
               "Arms (the authors' lines and stopping rule): seeds whose last 10 episodes succeeded more than 70% "
               "of the time within 200 episodes of 5000 steps; P(DSAA better): needing fewer episodes." +

@@ -47,6 +47,18 @@ def test_the_readme_table_is_the_rendered_one_and_a_missing_marker_is_named():
         report.render_readme(f"{report.README_BEGIN}\n{report.README_END}\n")
 
 
+def test_the_readme_headline_says_every_rows_verdict():
+    """The two sentences above the README's table are the table's verdicts, paper protocols then fair."""
+    block = report.readme_table().splitlines()
+    headline = block[2]
+    rows = [line for line in block if line.startswith("| `")]
+    assert headline.startswith("Under the paper's protocols: ") and ". Under the fair ones" in headline
+    paper, fair = headline.split(". Under the fair ones")
+    for row in rows:
+        task, protocol, *_, verdict = [cell.strip() for cell in row.strip("|").split("|")]
+        assert f"{task}: {verdict}" in (paper if protocol == "paper" else fair), row
+
+
 @pytest.mark.parametrize("doc", ["README.md", "docs/results.md", "docs/history.md"])
 def test_every_file_a_document_links_is_committed(doc):
     path = ROOT / doc
