@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from agents.registry import METHODS
-from eval.metrics import bootstrap_mean_interval, probability_of_improvement, summarize
+from eval.metrics import bootstrap_mean_interval, probability_of_improvement, summarize, trailing_mean
 from eval.pooling import load_store, pooled_runs
 
 FOCUS = "dsaa"
@@ -294,7 +294,9 @@ def _band_plot(series, path: Path, xlabel: str, ylabel: str, title: str, ylim=No
     _save(fig, path)
 
 
-def plot_returns(runs, path: Path) -> bool:
+def plot_returns(runs, path: Path, window: int = 1) -> bool:
+    """Per method, the episode return against online steps, mean over seeds with a 95% bootstrap band;
+    `window` > 1 draws each run's trailing mean over that many episodes (eval.metrics.trailing_mean)."""
     curves = defaultdict(list)
     for run in runs:
         if "return" in run["metrics"]:
@@ -307,19 +309,23 @@ def plot_returns(runs, path: Path) -> bool:
     for index, ((task, preset, method), seeds) in enumerate(sorted(curves.items())):
         length = min(len(steps) for steps, _ in seeds)
         steps = np.array(seeds[0][0][:length], dtype=np.float64)
-        returns = np.array([r[:length] for _, r in seeds], dtype=np.float64)
+        returns = trailing_mean([r[:length] for _, r in seeds], window)
         # curves that coincide (all zeros, say) would hide each other: each method is shifted a little in steps
         shift = (index - (len(curves) - 1) / 2) * 0.01 * (steps[-1] if len(steps) else 0.0)
-        series.append((f"{method} ({task}, {preset}, {len(returns)} seeds)", steps + shift, returns))
-    _band_plot(series, path, "online environment steps", "episode return (steps with the ball below the line)",
-               "mean over seeds, 95% bootstrap CI")
+        series.append((f"{method} ({task}, {preset} preset, {len(returns)} seeds)", steps + shift, returns))
+    ylabel = "episode return (steps with the ball below the line)"
+    if window > 1:
+        ylabel = f"return, mean of the last {window} episodes"
+    _band_plot(series, path, "online environment steps", ylabel, "mean over seeds, 95% bootstrap CI",
+               marker_size=3 if window > 1 else None)
     return True
 
 
-def plot_success(runs, path: Path) -> bool:
+def plot_success(runs, path: Path, window: int = 1) -> bool:
     """Per method, the success rate over seeds per episode (an episode succeeds when it earns any reward),
     with a 95% bootstrap band; a run that a stopping rule ended counts as a success from then on (the
-    authors' Figure 7e padding), one that ran out of episodes is drawn to its last."""
+    authors' Figure 7e padding), one that ran out of episodes is drawn to its last. `window` > 1 draws
+    each run's trailing success rate over that many episodes (10: what the stopping rule reads)."""
     curves = defaultdict(list)
     for run in runs:
         if "success" in run["metrics"]:
@@ -332,8 +338,11 @@ def plot_success(runs, path: Path) -> bool:
         padded = np.array([np.r_[r["metrics"]["success"], [float(bool(r["metrics"].get("stopped")))] *
                                  (length - len(r["metrics"]["success"]))] for r in group], dtype=np.float64)
         x = np.arange(1, length + 1) + (index - (len(curves) - 1) / 2) * 0.08  # coinciding curves stay apart
-        series.append((f"{method} ({task}, {preset}, {len(group)} seeds)", x, padded))
-    _band_plot(series, path, "episode", "success rate over seeds (any reward in the episode)",
+        series.append((f"{method} ({task}, {preset} preset, {len(group)} seeds)", x, trailing_mean(padded, window)))
+    ylabel = "success rate over seeds (any reward in the episode)"
+    if window > 1:
+        ylabel = f"success rate of the last {window} episodes"
+    _band_plot(series, path, "episode", ylabel,
                "mean over seeds, 95% bootstrap CI; a run stopped by its rule counts as a success after",
                ylim=(-0.05, 1.05), marker_size=3)
     return True

@@ -62,6 +62,19 @@ def threshold_met(successes, window: int = 10, threshold: float = 0.7) -> bool:
     return len(successes) > window and float(np.mean([bool(s) for s in successes[-window:]])) > threshold
 
 
+def trailing_mean(values, window: int) -> np.ndarray:
+    """Per row of `values` [runs, episodes], the mean of the last `window` episodes up to each one (of
+    all episodes so far for the first window - 1): with window 10 on successes, the rate the authors'
+    stopping rule reads at every episode."""
+    if not isinstance(window, int) or window < 1:
+        raise ValueError(f"window must be a positive integer, got {window!r}")
+    values = np.asarray(values, dtype=np.float64)
+    sums = np.cumsum(values, axis=-1)
+    sums[..., window:] = sums[..., window:] - sums[..., :-window]
+    counts = np.minimum(np.arange(1, values.shape[-1] + 1), window)
+    return sums / counts
+
+
 def success_curves(runs, length: int, stopped=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(padded, unpadded, running) per episode index 1..length over runs of per-episode successes.
 

@@ -429,6 +429,19 @@ def _returns_figure(runs: list[dict], name: str) -> str:
     return f"![{name}: return curves](img/results/{path.name})"
 
 
+FAIR_WINDOW = 10  # the fair protocol's curves: each run's trailing mean over the stopping rule's window
+
+
+def _fair_figures(runs: list[dict], name: str) -> str:
+    """The fair protocol's success-rate and return curves over 200 episodes, each run smoothed by its
+    trailing mean over FAIR_WINDOW episodes (per-episode curves of 200 points are unreadable)."""
+    success, returns = FIGURES / f"{name}_success.png", FIGURES / f"{name}_returns.png"
+    leaderboard.plot_success(runs, success, window=FAIR_WINDOW)
+    leaderboard.plot_returns(runs, returns, window=FAIR_WINDOW)
+    return (f"![{name}: success rate, trailing {FAIR_WINDOW} episodes](img/results/{success.name}) "
+            f"![{name}: return curves, trailing {FAIR_WINDOW} episodes](img/results/{returns.name})")
+
+
 def arms_section() -> Section:
     lines = ["## Arm2D and Arm10 before 2026-12-19: reward-free exploration, then 20 episodes", "",
              "The arms' protocol until 2026-12-19 (runs of commit "
@@ -887,7 +900,7 @@ def online_arms_section() -> Section:
                          for m, g in sorted(by_method(runs).items(), key=lambda i: leaderboard._method_rank(i[0])))
         note = _records(name)[0].get("note")
         lines += [*_success_table(runs), "", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""),
-                  "", _returns_figure(runs, name), "", _provenance(name, runs), ""]
+                  "", _fair_figures(runs, name), "", _provenance(name, runs), ""]
         summary.append((name, experiment.claim, here, verdict))
     name = "arms_raw_inputs"
     lines += ["### The arms' abstraction on the authors' inputs", "", _command(name), "",

@@ -7,7 +7,7 @@ from rliable import metrics as rly_metrics
 from scipy import stats
 
 from eval.metrics import (bootstrap_mean_interval, diffusion_time, exact_diffusion_time, probability_of_improvement,
-                          summarize)
+                          summarize, trailing_mean)
 
 
 def test_diffusion_time_is_the_first_success_and_censors_at_the_cap():
@@ -120,3 +120,14 @@ def test_success_curves_pad_a_stopped_run_with_successes_and_say_how_many_run():
     assert np.isnan(unpadded[4]) and list(running) == [2, 2, 1, 1, 0]
     with pytest.raises(ValueError, match="needs runs and a positive length"):
         success_curves([], 5)
+
+
+def test_the_trailing_mean_is_the_rate_the_stopping_rule_reads():
+    """Each episode's mean over the last `window` (all so far before that), row by row."""
+    successes = [[1, 0, 0, 1, 1, 1], [0, 0, 0, 0, 0, 1]]
+    np.testing.assert_allclose(trailing_mean(successes, 3), [[1, 0.5, 1 / 3, 1 / 3, 2 / 3, 1],
+                                                             [0, 0, 0, 0, 0, 1 / 3]])
+    np.testing.assert_allclose(trailing_mean(successes, 1), successes)
+    assert trailing_mean([[1, 1]], 10).tolist() == [[1.0, 1.0]]  # a window longer than the run
+    with pytest.raises(ValueError, match="window must be a positive integer, got 0"):
+        trailing_mean(successes, 0)
