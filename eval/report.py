@@ -779,6 +779,12 @@ def _rewarded_online(group: list[dict] | None) -> str:
     return f"{rewarded} of {episodes} episodes rewarded, the threshold met on {met} of {len(group)} seeds"
 
 
+def _comparable(runs: list[dict]) -> bool:
+    """Whether DSAA and soft Q each have MIN_SEEDS_FOR_CI seeds: the fair protocol compares them from there."""
+    groups = by_method(runs)
+    return min(len(groups.get(m, [])) for m in ("dsaa", "soft_q")) >= MIN_SEEDS_FOR_CI
+
+
 def _fair_verdict(runs: list[dict], declared: int) -> str:
     """The fair protocol's verdict on DSAA against this project's soft Q (mean return, intervals): open while
     either has fewer seeds than declared, and then only "so far" from MIN_SEEDS_FOR_CI seeds on each side."""
@@ -791,7 +797,7 @@ def _fair_verdict(runs: list[dict], declared: int) -> str:
         return _arm_verdict(runs, "dsaa", "soft_q")
     run = (f"{counts['dsaa']} of {declared} seeds run" if counts["dsaa"] == counts["soft_q"] else
            f"DSAA {counts['dsaa']}, soft Q {counts['soft_q']} of {declared} seeds run")
-    if min(counts.values()) < MIN_SEEDS_FOR_CI:
+    if not _comparable(runs):
         return f"**open** ({run}): too few seeds to compare by intervals"
     return f"**open** ({run}): so far " + _arm_verdict(runs, "dsaa", "soft_q").replace("**", "")
 
@@ -802,10 +808,8 @@ def fair_result(name: str) -> tuple[list[dict], str, float | None]:
     once per render (the report's section and the README's table both show them). P is None while either
     method has fewer than MIN_SEEDS_FOR_CI seeds, the verdict's own rule for comparing at all."""
     runs = experiment_runs(name)
-    counts = {m: len(g) for m, g in by_method(runs).items()}
-    compared = min(counts.get("dsaa", 0), counts.get("soft_q", 0)) >= MIN_SEEDS_FOR_CI
     return (runs, _fair_verdict(runs, len(experiments.get(name).seeds)),
-            p_better(runs, "dsaa", "soft_q") if compared else None)
+            p_better(runs, "dsaa", "soft_q") if _comparable(runs) else None)
 
 
 def _one_action_block(summary: list) -> list[str]:
@@ -1080,9 +1084,10 @@ def readme_table() -> str:
         rows.append(f"| `{experiment.task}` | {experiment.protocol} | {dsaa['mean']:.2f} episodes | "
                     f"{ARM_NAMES[best['method']]} {best['mean']:.2f} | {p_better(runs, 'dsaa', best['method']):.2f} | "
                     f"{headline} |")
-        (paper if experiment.protocol == "paper" else fair_said).append(
-            (f"Table 1 on `{experiment.task}`" if experiment.protocol == "paper" else f"`{experiment.task}`",
-             headline))
+        if experiment.protocol == "paper":
+            paper.append((f"Table 1 on `{experiment.task}`", headline))
+        else:
+            fair_said.append((f"`{experiment.task}`", headline))
     for name in ("figure7e_easy", "figure7e_hard"):
         if not archived(name):
             continue
