@@ -113,6 +113,13 @@ FIGURE7E_METHODS = {m: Arm(m) for m in ("random", "soft_q_authors", "dsaa")}  # 
 PRETRAINED_PROTOCOL = "11bd2b3"
 BETA2 = ("dsaa.abstraction.beta=2",)  # the entropy weight 2 instead of the paper's 25 (section 4 of the report)
 WALK_ONLY = ("dsaa.walk.epsilon=1",)  # every online abstract action the lazy walk's, never the SMDP values'
+#: soft Q as the fair protocol first ran it (0.2.1-0.2.2: gamma 0.999, whose values diverge), kept beside the
+#: default where it ran
+SOFT_Q_DIVERGING = {"soft_q_gamma_0.999": Arm("soft_q", ("soft_q.learner.gamma=0.999",))}
+# that soft Q, and one change each to its learner that may keep its values bounded (eval.probe_soft_q: the
+# report's "Why soft Q loses the reward it found")
+SOFT_Q_VARIANTS = ("gamma_0.999:soft_q.learner.gamma=0.999;gamma_0.99:soft_q.learner.gamma=0.99;"
+                   "target_500:soft_q.learner.gamma=0.999+soft_q.learner.target_every=500")
 
 EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     RunExperiment("table1_grid_paper", "Table 1: DSAA 1.48, contrastive 5.37, eigenoptions 8.66, random 30.30 "
@@ -134,7 +141,8 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
                   "paper", "paper", FIGURE7E_METHODS),
     # the fair reward protocol: the same 200 online episodes for every method, every method learning from the
     # reward from its first step, no early stop (arm10_hard: not in the paper; the task's reference runs)
-    *(RunExperiment(f"reward_{task}", "Figure 7e: DSAA beats soft Q on the arms", task, "fair", "paper", ARM_METHODS)
+    *(RunExperiment(f"reward_{task}", "Figure 7e: DSAA beats soft Q on the arms", task, "fair", "paper",
+                    {**ARM_METHODS, **(SOFT_Q_DIVERGING if task == "arm2d_easy_code" else {})})
       for task in ("arm2d_easy", "arm2d_hard", "arm2d_easy_code", "arm2d_hard_code", "arm10_easy")),
     RunExperiment("reward_arm10_hard", "(returns on the 10-joint arm are not in the paper)", "arm10_hard", "fair",
                   "paper", ARM_METHODS),
@@ -173,6 +181,9 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
                                   ("--task", "fourrooms", "--steps", "50000", "--seeds", "5"))),
     ProbeExperiment("arms_one_action", "(not in the paper) what one action, held with the authors' 30% forced "
                     "random actions, reaches on their lines", "eval.probe_one_action"),
+    ProbeExperiment("soft_q_reward_loss", "(not in the paper) why soft Q, under the fair protocol, loses the reward "
+                    "it found", "eval.probe_soft_q",
+                    ("--seeds", "0,1", "--episodes", "60", "--variants", SOFT_Q_VARIANTS)),
     ReferenceData("authors_figure7e", "Figure 7e: DSAA converges on every seed of both Arm2D tasks, soft Q more "
                   "slowly", "amnonattali/dsaa saved_data/*.pickle"),
     LegacyArchive("legacy_offset_seeding", "The arm runs made before iterative DSAA's seeding fix (2026-12-17), "

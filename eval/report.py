@@ -34,6 +34,7 @@ README_BEGIN, README_END = "<!-- results table: rendered by `python -m eval.expe
 QUICKSTART_BEGIN, QUICKSTART_END = "<!-- main command's output: rendered by `python -m eval.experiments render` -->", \
     "<!-- end of the rendered output -->"
 ARM_NAMES = {"random": "random actions", "soft_q": "soft Q", "soft_q_authors": "soft Q (the authors' schedule)",
+             "soft_q_gamma_0.999": "soft Q, gamma 0.999 (diverging)",
              "dsaa": "DSAA", "dsaa_beta2": "DSAA, beta 2",
              "dsaa_walk_only": "DSAA, walk alone", "eigenoptions": "eigenoptions",
              "successor_options": "successor options", "contrastive": "contrastive"}
@@ -847,6 +848,204 @@ def _one_action_block(summary: list) -> list[str]:
     return lines
 
 
+def longest_streak(successes) -> tuple[int, int] | None:
+    """(first, last) episode index of the longest run of successive successes (the earliest of equals)."""
+    best, start = None, None
+    for index, ok in enumerate([*successes, False]):
+        if ok and start is None:
+            start = index
+        elif not ok and start is not None:
+            if best is None or index - start > best[1] - best[0] + 1:
+                best = (start, index - 1)
+            start = None
+    return best
+
+
+SOFT_Q_LOSS_PANELS = (("episode_return", None, "return"), ("start_value", "mean_value", "soft value V"),
+                      ("start_entropy", "mean_entropy", "policy entropy, nats"),
+                      ("replay_rewarded", None, "rewarded share of the replay"))
+
+
+def _soft_q_loss_figure(rows: list[dict], bound: float, label: str, path: Path) -> None:
+    """Per seed (columns), per episode: the return, V and the entropy at s0 (solid) and over the episode
+    (dashed) with V's bound (dotted), the replay's rewarded share; the longest rewarded streak shaded."""
+    from agents.common.plots import headless_pyplot
+
+    plt = headless_pyplot()
+    seeds = sorted({r["seed"] for r in rows})
+    fig, axes = plt.subplots(len(SOFT_Q_LOSS_PANELS), len(seeds), figsize=(4.2 * len(seeds), 7.5), sharex=True,
+                             squeeze=False)
+    for column, seed in enumerate(seeds):
+        mine = [r for r in rows if r["seed"] == seed]
+        x = np.array([r["episode"] + 1 for r in mine])
+        streak = longest_streak([r["success"] for r in mine])
+        for row, (key, mean_key, label) in enumerate(SOFT_Q_LOSS_PANELS):
+            ax = axes[row][column]
+            if streak:
+                ax.axvspan(streak[0] + 0.5, streak[1] + 1.5, color="tab:green", alpha=0.12, lw=0)
+            ax.plot(x, [r[key] for r in mine], marker=".", ms=3, lw=1, color="tab:blue",
+                    label="at the episode's first observation" if mean_key else None)
+            if mean_key:
+                ax.plot(x, [r[mean_key] for r in mine], ls="--", lw=1, color="tab:orange",
+                        label="mean over the episode")
+            if key == "start_value":
+                ax.axhline(bound, ls=":", lw=1, color="k", label="the largest value any policy can have")
+            if column == 0:
+                ax.set_ylabel(label, fontsize=8)
+            ax.tick_params(labelsize=7)
+        axes[0][column].set_title(f"soft Q ({label}), seed {seed} (shaded: longest rewarded streak)", fontsize=8)
+        axes[-1][column].set_xlabel("episode")
+    axes[1][0].legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def soft_q_loss_phases(rows: list[dict]) -> list[dict]:
+    """Per seed: the probe's numbers before the first reward (means), at the first and last episode of the
+    longest rewarded streak, at the episode after it, and over the episodes after it (means)."""
+    keys = ("episode_return", "start_value", "start_entropy", "mean_entropy", "td_loss", "replay_rewarded")
+    phases = []
+    for seed in sorted({r["seed"] for r in rows}):
+        mine = [r for r in rows if r["seed"] == seed]
+        streak = longest_streak([r["success"] for r in mine])
+        if streak is None:
+            continue
+        first = next(i for i, r in enumerate(mine) if r["success"])
+        parts = [("before the first reward", mine[:first]), ("first episode of the longest streak",
+                 [mine[streak[0]]]), ("last episode of the streak", [mine[streak[1]]]),
+                 ("the episode after it", mine[streak[1] + 1:streak[1] + 2]),
+                 ("every episode after it", mine[streak[1] + 1:])]
+        for phase, group in parts:
+            if not group:
+                continue
+            values = {k: float(np.mean([r[k] for r in group if r[k] is not None] or [np.nan])) for k in keys}
+            episodes = (f"{group[0]['episode'] + 1}" if len(group) == 1 else
+                        f"{group[0]['episode'] + 1}-{group[-1]['episode'] + 1}")
+            rewarded = sum(r["success"] for r in group)
+            phases.append({"seed": seed, "phase": phase, "episodes": episodes, "rewarded": rewarded,
+                           "n": len(group), **values})
+    return phases
+
+
+SOFT_Q_FIRST = "gamma_0.999"  # the probe's variant that is soft Q as the fair runs first ran it (their arm)
+DIVERGED = 2.0  # a mean V over the last 10 episodes above this many times the bound: values that diverged
+
+
+def _gamma(overrides: str) -> float | None:
+    """The discount a variant's overrides set (None: they leave it)."""
+    found = [o.split("=", 1)[1] for o in overrides.split() if o.startswith("soft_q.learner.gamma=")]
+    return float(found[-1]) if found else None
+
+
+def soft_q_variant_rows(tables: dict[str, list[dict]]) -> list[dict]:
+    """Per variant and seed of the probe: rewarded episodes, the longest streak, the last 10 episodes, their
+    mean V against the bound of the variant's config, and the first episode whose V passed DIVERGED bounds."""
+    from eval.presets import budget as budget_of
+    from eval.probe_soft_q import TASK, value_bound
+    from eval.runner import method_config
+
+    out = []
+    for variant in sorted(tables, key=lambda name: (name != SOFT_Q_FIRST, name)):
+        rows = tables[variant]
+        sets = rows[0]["overrides"].split()
+        bound = value_bound(method_config("soft_q", TASK, budget_of(TASK, "paper", "fair"), sets))
+        for seed in sorted({r["seed"] for r in rows}):
+            mine = [r for r in rows if r["seed"] == seed]
+            streak = longest_streak([r["success"] for r in mine])
+            out.append({"variant": variant, "overrides": " ".join(sets), "seed": seed, "episodes": len(mine),
+                        "rewarded": sum(r["success"] for r in mine),
+                        "streak": None if streak is None else streak[1] - streak[0] + 1,
+                        "last_10": sum(r["success"] for r in mine[-10:]),
+                        "late_value": float(np.mean([r["mean_value"] for r in mine[-10:]])), "bound": bound,
+                        "passed": next((r["episode"] + 1 for r in mine if r["mean_value"] > DIVERGED * bound),
+                                       None)})
+    return out
+
+
+def _soft_q_loss_verdict(phases: list[dict], variants: list[dict]) -> tuple[str, str]:
+    """What the probe found, and the verdict: whether soft Q as first run diverges and loses the reward, and
+    which variant keeps its values bounded and the reward on every seed."""
+    from agents.baselines.flat_soft_q import ARM_GAMMA
+
+    def of(name: str) -> list[dict]:
+        return [v for v in variants if v["variant"] == name]
+
+    def described(name: str) -> str:
+        mine = of(name)
+        return (f"`{name}`: mean V over the last 10 of {mine[0]['episodes']} episodes " +
+                ", ".join(f"{v['late_value'] / v['bound']:.2f}" for v in mine) + " times its bound, last 10 "
+                "episodes rewarded " + ", ".join(str(v["last_10"]) for v in mine))
+
+    names = [SOFT_Q_FIRST] + sorted({v["variant"] for v in variants} - {SOFT_Q_FIRST})
+    after = [p for p in phases if p["phase"] == "the episode after it"]
+    here = ("; ".join(described(name) for name in names) + " (seeds " +
+            ", ".join(str(v["seed"]) for v in of(SOFT_Q_FIRST)) + "); when the first's longest streak ended, its "
+            "replay held " + ", ".join(f"{p['replay_rewarded']:.0%}" for p in after) + " rewarded transitions")
+    if not all(v["passed"] is not None and v["last_10"] < 10 for v in of(SOFT_Q_FIRST)):
+        return here, "the probe does not show soft Q's values diverging on every seed as it loses the reward"
+    verdict = (f"soft Q with gamma 0.999 **diverges**: on every seed its values pass {DIVERGED:g} times the largest "
+               "any policy can have, and it loses the reward")
+    if any(p["replay_rewarded"] >= 0.5 for p in after):
+        verdict += " (on some seed with a replay still mostly rewarded: not the replay forgetting the reward)"
+    keeping = [name for name in names[1:] if all(v["passed"] is None and v["last_10"] == 10 for v in of(name))]
+    if not keeping:
+        return here, verdict + "; no variant probed keeps its values bounded and the reward on every seed"
+    default = [name for name in keeping if _gamma(of(name)[0]["overrides"]) == ARM_GAMMA]
+    return here, (verdict + "; " + ", ".join(f"`{name}`" for name in keeping) + " keeps its values bounded and the "
+                  "reward on every seed probed" + (f" (`{default[0]}` is the arms' soft Q since 0.2.3)" if default
+                                                    else ""))
+
+
+def _soft_q_loss_block(summary: list) -> list[str]:
+    """Soft Q's fair-protocol runs repeated through a learner that writes down what it held (eval.probe_soft_q)."""
+    name = "soft_q_reward_loss"
+    experiment = experiments.get(name)
+    lines = ["### Why soft Q loses the reward it found", "", _command(name), "",
+             "Under the fair protocol soft Q holds the ball below the line for whole episodes, many in a row, and "
+             "then earns nothing again. `eval.probe_soft_q` repeats the `soft_q` arm's runs above for their first "
+             "episodes (its config and seeds) through a learner that also writes down, per episode, its soft "
+             "value V(s0) and policy entropy at the first observation and over the episode, its TD loss, and the "
+             "share of its replay's transitions that carry reward; it draws no random number and changes no float "
+             "of the run. No policy's soft value can exceed (1 + alpha log 6) / (1 - gamma), the bound below: the "
+             "reward is at most 1 a step and the entropy bonus at most alpha log 6. The same probe runs variants "
+             "of the arm, one setting of the learner changed each.", ""]
+    if not archived(name):
+        summary.append((name, experiment.claim, "not run yet", "-"))
+        return lines + ["Not run yet: no archive.", ""]
+    tables = {record["name"].removeprefix("soft_q_episodes_"): record["rows"] for record in _records(name)[1]
+              if record["kind"] == "table"}
+    rows = tables[SOFT_Q_FIRST]
+    archived_returns = {r["seed"]: [e["episode_return"] for e in r["episodes"][0]]
+                        for r in experiment_runs("reward_arm2d_easy_code") if r["method"] == "soft_q_gamma_0.999"}
+    same = sum(r["episode_return"] == archived_returns[r["seed"]][r["episode"]] for r in rows
+               if r["seed"] in archived_returns)
+    lines += [f"`{SOFT_Q_FIRST}` is soft Q as the fair runs above first ran it (their arm `soft_q_gamma_0.999`); "
+              f"the repeat is those runs: the returns of {same} of its {len(rows)} episodes equal the archive's.", "",
+              "| seed | phase | episodes | rewarded | return | V(s0) | entropy at s0 | entropy, episode | TD loss | "
+              "rewarded share of the replay |", "|---|---|---|---|---|---|---|---|---|---|"]
+    phases = soft_q_loss_phases(rows)
+    for p in phases:
+        lines.append(f"| {p['seed']} | {p['phase']} | {p['episodes']} | {p['rewarded']} of {p['n']} | "
+                     f"{p['episode_return']:.0f} | {p['start_value']:.1f} | {p['start_entropy']:.2f} | "
+                     f"{p['mean_entropy']:.2f} | {p['td_loss']:.3g} | {p['replay_rewarded']:.2f} |")
+    variants = soft_q_variant_rows(tables)
+    path = FIGURES / f"{name}.png"
+    _soft_q_loss_figure(rows, next(v["bound"] for v in variants if v["variant"] == SOFT_Q_FIRST), SOFT_Q_FIRST,
+                        path)
+    lines += ["", f"![{name}: per episode, soft Q's return, V, entropy and replay](img/results/{path.name})", "",
+              "| variant | overrides | seed | rewarded episodes | longest streak | last 10 rewarded | mean V, last 10 "
+              f"episodes | bound | V passed {DIVERGED:g} bounds at episode |", "|---|---|---|---|---|---|---|---|---|"]
+    for v in variants:
+        lines.append(f"| `{v['variant']}` | {v['overrides']} | {v['seed']} | {v['rewarded']} of {v['episodes']} | "
+                     f"{v['streak'] or '-'} | {v['last_10']} | {v['late_value']:.0f} | {v['bound']:.0f} | "
+                     f"{v['passed'] or 'never'} |")
+    here, verdict = _soft_q_loss_verdict(phases, variants)
+    lines += ["", f"So {here}. Verdict: {verdict}.", "", _provenance(name), ""]
+    summary.append((name, experiment.claim, here, verdict))
+    return lines
+
+
 def online_arms_section() -> Section:
     """Figure 7e under the authors' protocol, the fair reward protocol, and the arms' abstraction inputs."""
     from suite.arm import AUTHORS_CODE_LINES
@@ -862,7 +1061,7 @@ def online_arms_section() -> Section:
              "episodes ran and the last 10 succeeded more than 70% of the time, at most 200 episodes (a run at the "
              "cap is censored: shown as >200), and compares DSAA with soft Q as the authors ran it (one update per "
              "5000-step episode, `soft_q_authors`); the fair protocol gives every method the same 200 episodes "
-             "(1M steps), no early stop, and this project's soft Q (discount 0.999, one update every 10 steps: "
+             "(1M steps), no early stop, and this project's soft Q (discount 0.99, one update every 10 steps: "
              "`agents/baselines/flat_soft_q.py` says why).", ""]
     summary = []
     for task in ("easy", "hard"):
@@ -906,6 +1105,7 @@ def online_arms_section() -> Section:
         lines += [*_success_table(runs), "", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""),
                   "", _fair_figures(runs, name), "", _provenance(name, runs), ""]
         summary.append((name, experiment.claim, here, verdict))
+    lines += _soft_q_loss_block(summary)
     name = "arms_raw_inputs"
     lines += ["### The arms' abstraction on the authors' inputs", "", _command(name), "",
               "The arms' N = 8 abstraction of 100k uniform steps with the paper's beta 25, phi on the raw observation "

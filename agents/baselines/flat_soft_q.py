@@ -1,7 +1,7 @@
 """Flat soft Q-learning (Haarnoja et al. 2017) on the task reward: the paper's Arm2D baseline.
 
 One `agents.common.soft_q_learner.SoftQLearner` over primitive actions, with the appendix's network sizes, a target
-network and, as this project runs it on the arms (`soft_q`), a discount of 0.999 and one update every 10
+network and, as this project runs it on the arms (`soft_q`), a discount of 0.99 and one update every 10
 environment steps (`SoftQAgentConfig.for_task`). It uses no reward-free
 data (pretraining is a no-op), so it sees only the online episodes; `shaped_reward` is the hook the
 contrastive method fills in.
@@ -56,12 +56,14 @@ class SoftQAgentConfig:
         return cls(learner=replace(SoftQConfig(), gamma=ARM_GAMMA), updates_per_step=0.1)
 
 
-#: the arms' flat discount. This project's choice, made from the task and not tuned by runs: the first reward
-#: comes at least 668 steps after the reset (the scripted sweep's, suite.scripted, the shortest seen), where the
-#: appendix's 0.95 leaves it a weight of 0.95^668 = 1e-15 and so no flat learner could credit it; 0.999 (a
-#: horizon of 1,000 of the episode's 5,000 steps) leaves 0.51. DSAA's options keep 0.95: their targets are
-#: abstract states a few hundred steps away, and its planner carries the reward between them.
-ARM_GAMMA = 0.999
+#: the arms' flat discount. The appendix's 0.95 cannot credit a first reward at least 668 steps after the
+#: reset (0.95^668 = 1e-15). 0.999 (versions 0.2.1 and 0.2.2) diverged under the fair protocol: its soft values
+#: rose past (1 + alpha log 6) / (1 - gamma), the largest any policy can have, its policy turned greedy on them
+#: and lost the reward; 0.99 kept its values near that bound and the reward (eval.probe_soft_q; the report's
+#: "Why soft Q loses the reward it found" has the numbers). The reward comes on every step below the line, so
+#: bootstrapping carries it back from the line whatever the reset's distance. DSAA's options keep 0.95: their
+#: targets are abstract states a few hundred steps away, and its planner carries the reward between them.
+ARM_GAMMA = 0.99
 
 
 def authors_config(task: str) -> SoftQAgentConfig:
@@ -77,6 +79,7 @@ def authors_config(task: str) -> SoftQAgentConfig:
 
 class SoftQAgent(Method):
     name = "soft_q"
+    learner_class = SoftQLearner  # eval.probe_soft_q swaps in a learner that logs what it holds
 
     def __init__(self, obs_space, n_actions: int, seed: int, config: SoftQAgentConfig | None = None):
         super().__init__(obs_space, n_actions, seed)
@@ -94,7 +97,7 @@ class SoftQAgent(Method):
 
     def solve(self, env, n_episodes: int, reset_options: dict | None, seed: int, stop=None) -> list[EpisodeRecord]:
         config = self.config
-        learner = SoftQLearner(self.obs_space, self.n_actions, config.learner, seed=seed)
+        learner = self.learner = self.learner_class(self.obs_space, self.n_actions, config.learner, seed=seed)
         forced = np.random.default_rng([seed, 1])  # the forced random actions' own stream (drawn only if used)
 
         def act(obs) -> int:

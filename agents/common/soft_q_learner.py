@@ -92,9 +92,12 @@ class SoftQLearner:
         self.updates = 0
 
     @torch.no_grad()
+    def q_values(self, obs) -> torch.Tensor:
+        """Q(obs, .) of one observation (what act() draws from; eval.probe_soft_q watches it)."""
+        return self.q(torch.as_tensor(np.asarray(obs))[None])[0]
+
     def act(self, obs) -> int:
-        q = self.q(torch.as_tensor(np.asarray(obs))[None])[0]
-        return sample_action(q, self.config.alpha, self.generator)
+        return sample_action(self.q_values(obs), self.config.alpha, self.generator)
 
     def observe(self, obs, action, reward, next_obs, terminal, updates: int = 1, discount: float | None = None) -> None:
         """Stores a transition and learns. `discount` is gamma^k for a k-step SMDP transition (default gamma)."""

@@ -163,3 +163,47 @@ def test_the_fair_verdict_stays_open_until_every_declared_seed_ran(monkeypatch):
     assert table[2].startswith("| soft Q | 0 | 0 of 1 | 0.00 [0.00, 0.00] |")
     # at episode 38 the last 10 hold 8 successes: above 0.7
     assert table[3] == "| DSAA | 0,1,2,5 | 4 of 4 | 1.00 [1.00, 1.00] | 38.00 [38.00, 38.00] | 4 of 4 |"
+
+
+def test_the_longest_streak_is_the_earliest_of_the_longest_runs_of_successes():
+    assert report.longest_streak([False, True, True, False, True, True, True, False]) == (4, 6)
+    assert report.longest_streak([True, True, False, True, True]) == (0, 1)  # equal lengths: the earliest
+    assert report.longest_streak([False, True]) == (1, 1)
+    assert report.longest_streak([False, False]) is None
+
+
+def test_the_soft_q_phases_split_each_seed_around_its_longest_streak():
+    def row(seed, episode, ok, value):
+        return {"seed": seed, "episode": episode, "success": ok, "episode_return": 10.0 * ok, "start_value": value,
+                "start_entropy": 1.0, "mean_entropy": 1.0, "td_loss": None if episode == 0 else 0.5,
+                "replay_rewarded": 0.1 * episode}
+    rows = [row(0, e, ok, float(e)) for e, ok in enumerate([False, False, True, True, True, False, False])]
+    rows.append(row(1, 0, False, 0.0))  # a seed never rewarded has no phases
+    phases = report.soft_q_loss_phases(rows)
+    assert [(p["phase"], p["episodes"], p["rewarded"], p["n"]) for p in phases] == [
+        ("before the first reward", "1-2", 0, 2), ("first episode of the longest streak", "3", 1, 1),
+        ("last episode of the streak", "5", 1, 1), ("the episode after it", "6", 0, 1),
+        ("every episode after it", "6-7", 0, 2)]
+    assert phases[0]["start_value"] == 0.5 and phases[0]["td_loss"] == 0.5  # a missing loss is left out
+    assert phases[-1]["replay_rewarded"] == pytest.approx(0.55)
+
+
+def test_the_soft_q_probe_verdict_is_a_rule_over_its_variants():
+    def rows(variant, sets, values, successes):
+        return [{"variant": variant, "overrides": sets, "seed": seed, "episode": e, "mean_value": value,
+                 "success": ok} for seed in (0, 1) for e, (value, ok) in enumerate(zip(values, successes))]
+    steps = 13
+    first = rows(report.SOFT_Q_FIRST, "soft_q.learner.gamma=0.999", [100.0 * 2 ** e for e in range(steps)],
+                 [True] * 3 + [False] * (steps - 3))  # 1179 is the bound: passed twice over at episode 6
+    kept = rows("gamma_0.99", "soft_q.learner.gamma=0.99", [110.0] * steps, [False] + [True] * (steps - 1))
+    variants = report.soft_q_variant_rows({"gamma_0.99": kept, report.SOFT_Q_FIRST: first})
+    assert [v["variant"] for v in variants] == [report.SOFT_Q_FIRST] * 2 + ["gamma_0.99"] * 2
+    assert variants[0]["passed"] == 6 and variants[0]["last_10"] == 0 and round(variants[0]["bound"]) == 1179
+    assert variants[2]["passed"] is None and variants[2]["last_10"] == 10 and variants[2]["streak"] == steps - 1
+    after = [{"phase": "the episode after it", "replay_rewarded": 0.9}]
+    _, verdict = report._soft_q_loss_verdict(after, variants)
+    assert "**diverges**" in verdict and "`gamma_0.99` keeps its values bounded" in verdict
+    assert "not the replay forgetting" in verdict
+    steady = report.soft_q_variant_rows({report.SOFT_Q_FIRST: rows(report.SOFT_Q_FIRST, "", [50.0] * steps,
+                                                                   [True] * steps)})
+    assert "does not show" in report._soft_q_loss_verdict(after, steady)[1]
