@@ -929,7 +929,13 @@ def soft_q_loss_phases(rows: list[dict]) -> list[dict]:
 
 
 SOFT_Q_FIRST = "gamma_0.999"  # the probe's variant that is soft Q as the fair runs first ran it (their arm)
-DIVERGED = 2.0  # a mean V over the last 10 episodes above this many times the bound: values that diverged
+DIVERGED = 2.0  # an episode's mean V above this many times the bound: values that diverged
+
+
+def soft_q_probe_tables() -> dict[str, list[dict]]:
+    """The archived soft Q probe's rows, by variant name."""
+    return {record["name"].removeprefix("soft_q_episodes_"): record["rows"]
+            for record in _records("soft_q_reward_loss")[1] if record["kind"] == "table"}
 
 
 def _gamma(overrides: str) -> float | None:
@@ -1013,8 +1019,7 @@ def _soft_q_loss_block(summary: list) -> list[str]:
     if not archived(name):
         summary.append((name, experiment.claim, "not run yet", "-"))
         return lines + ["Not run yet: no archive.", ""]
-    tables = {record["name"].removeprefix("soft_q_episodes_"): record["rows"] for record in _records(name)[1]
-              if record["kind"] == "table"}
+    tables = soft_q_probe_tables()
     rows = tables[SOFT_Q_FIRST]
     archived_returns = {r["seed"]: [e["episode_return"] for e in r["episodes"][0]]
                         for r in experiment_runs("reward_arm2d_easy_code") if r["method"] == "soft_q_gamma_0.999"}

@@ -213,9 +213,7 @@ def test_the_arms_soft_q_discount_is_the_one_the_probe_found_keeping_its_values_
     """ARM_GAMMA's comment: 0.999 diverged and lost the reward, 0.99 kept both (the archived probe)."""
     from agents.baselines.flat_soft_q import ARM_GAMMA
 
-    tables = {r["name"].removeprefix("soft_q_episodes_"): r["rows"] for r in report._records("soft_q_reward_loss")[1]
-              if r["kind"] == "table"}
-    variants = report.soft_q_variant_rows(tables)
+    variants = report.soft_q_variant_rows(report.soft_q_probe_tables())
     default = [v for v in variants if v["overrides"] == f"soft_q.learner.gamma={ARM_GAMMA}"]
     assert default and all(v["passed"] is None and v["last_10"] == 10 for v in default)
     assert all(v["passed"] is not None and v["last_10"] < 10 for v in variants if v["variant"] == report.SOFT_Q_FIRST)
