@@ -147,9 +147,10 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     RunExperiment("reward_arm10_hard", "(returns on the 10-joint arm are not in the paper)", "arm10_hard", "fair",
                   "paper", ARM_METHODS),
     # the Quickstart's main command, `python -m eval.run --task arm2d_hard`, as it runs (a test checks the specs
-    # are the command's): the README shows what it printed; a check of the pipeline, never a reference
-    RunExperiment("quickstart", "(not in the paper) the main command on its default, quick preset", "arm2d_hard",
-                  "fair", "quick", ARM_METHODS, (0, 1), reference=False),
+    # are the command's): the README shows what it printed; a check of the pipeline, never a reference. Its
+    # quick preset runs arm2d_hard on the authors' line (eval.presets.QUICK_TASKS)
+    RunExperiment("quickstart", "(not in the paper) the main command on its default, quick preset",
+                  "arm2d_hard_code", "fair", "quick", ARM_METHODS, (0, 1), reference=False),
     AbstractionExperiment("arms_raw_inputs", "Appendix A.3: the arms' N=8 abstraction with beta 25 (the authors' "
                           "inputs: raw degrees and coordinates)", {"arms_raw_inputs": FIVE}),
     # The arm runs of the protocol before 2026-12-19: reward-free exploration iterations, then 20 online episodes

@@ -56,6 +56,17 @@ def default_methods(task: str, protocol: str = "fair") -> tuple[str, ...]:
     return ("random", "soft_q", "dsaa")
 
 
+#: the quick preset runs the paper-text Arm2D tasks on the authors' lines (suite.arm.AUTHORS_CODE_LINES): at the
+#: text's lines a quick run's 20 episodes rarely reach the reward, so it showed no learning (the quickstart
+#: archive of 0.2.3 holds such a run); `eval.run` says which task ran. `--preset paper` runs the task as named.
+QUICK_TASKS = {"arm2d_easy": "arm2d_easy_code", "arm2d_hard": "arm2d_hard_code"}
+
+
+def task_run(task: str, preset: str) -> str:
+    """The task a run of `task` under `preset` uses: the quick preset's QUICK_TASKS, else `task` itself."""
+    return QUICK_TASKS.get(task, task) if preset == "quick" else task
+
+
 def budget(task: str, preset: str, protocol: str) -> Budget:
     if is_goal_task(task):
         if preset == "paper":

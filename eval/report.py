@@ -22,7 +22,8 @@ import numpy as np
 
 from eval import archive, experiments, leaderboard
 from eval.abstraction_sweep import GROUPS, summarize
-from eval.presets import AUTHORS_STOP, budget
+from eval.presets import AUTHORS_STOP, QUICK_TASKS, budget
+from suite.arm import AUTHORS_CODE_LINES, TASK_LINES
 
 ROOT = experiments.ROOT
 REPORT = ROOT / "docs" / "results.md"
@@ -1053,8 +1054,6 @@ def _soft_q_loss_block(summary: list) -> list[str]:
 
 def online_arms_section() -> Section:
     """Figure 7e under the authors' protocol, the fair reward protocol, and the arms' abstraction inputs."""
-    from suite.arm import AUTHORS_CODE_LINES
-
     lines = ["## The arms learning from the reward: Figure 7e's protocol and a fair one", "",
              "Since 2026-12-19 every method on the arms learns from the task reward from its first step, with no "
              "reward-free data: DSAA runs the authors' loop (`agents/dsaa/reward_agent.py`: iterations of 100k "
@@ -1350,7 +1349,12 @@ def quickstart_block() -> str:
     plan = budget(experiment.task, experiment.preset, experiment.protocol)
     picture = FIGURES / "quickstart_success.png"
     leaderboard.plot_success(runs, picture)
-    lines += ["", f"Seeds {_span(experiment.seeds)}, {plan.n_episodes} episodes of {plan.episode_steps} steps each, "
+    named = next(task for task, runs_as in QUICK_TASKS.items() if runs_as == experiment.task)
+    difficulty = named.rsplit("_", 1)[1]
+    lines += ["", f"`{named}` on the quick preset runs as `{experiment.task}`, the same arm with the authors' line "
+              f"(y < {AUTHORS_CODE_LINES[difficulty]:g}; the paper's text: y < {TASK_LINES[difficulty]:g}) so that "
+              "its episodes can show learning (the output says so). "
+              f"Seeds {_span(experiment.seeds)}, {plan.n_episodes} episodes of {plan.episode_steps} steps each, "
               f"{plan.training_scale:.0%} of every training budget (the online update rates in full): the quick "
               "preset checks the pipeline and is not a result (the report's runs are). Rendered by `python -m "
               f"eval.experiments render` from [`docs/archives/quickstart.jsonl.gz`](docs/archives/quickstart.jsonl.gz) "

@@ -18,7 +18,7 @@ from tqdm import tqdm
 import suite
 from agents.registry import METHODS, check_method
 from eval import leaderboard, overrides, sweep
-from eval.presets import PRESETS, PROTOCOLS, budget, default_methods, is_goal_task
+from eval.presets import PRESETS, PROTOCOLS, QUICK_EPISODES, budget, default_methods, is_goal_task, task_run
 from eval.runner import VIDEO_STEPS, make_specs
 from eval.store import ResultsStore, RunKey, StoreError
 
@@ -64,8 +64,8 @@ def parse_args(argv=None) -> argparse.Namespace:
                              "machine, whose store the leaderboard can pool (eval.leaderboard --runs A B)")
     parser.add_argument("--preset", default="quick", type=_choice(PRESETS, "preset"),
                         metavar="{" + ",".join(PRESETS) + "}",
-                        help="quick (default): small budgets, a check of the pipeline and not a result; paper: the "
-                             "paper's budgets (eval/presets.py)")
+                        help="quick (default): small budgets, a check of the pipeline and not a result (arm2d_easy "
+                             "and arm2d_hard on the authors' lines); paper: the paper's budgets (eval/presets.py)")
     parser.add_argument("--protocol", default="fair", type=_choice(PROTOCOLS, "protocol"),
                         metavar="{" + ",".join(PROTOCOLS) + "}",
                         help="fair (default): start-goal pairs from every cell and the preset's seeds; paper: the "
@@ -86,6 +86,7 @@ def parse_args(argv=None) -> argparse.Namespace:
                         help="change one setting of a method's config, e.g. dsaa.abstraction.beta=2 or "
                              "dsaa.walk.epsilon=1 (repeatable); a bad name lists the valid fields")
     args = parser.parse_args(argv)
+    args.named_task, args.task = args.task, task_run(args.task, args.preset)
     try:
         args.methods = tuple(check_method(m.strip()) for m in args.methods.split(",")) if args.methods else \
             default_methods(args.task, args.protocol)
@@ -101,6 +102,15 @@ def parse_args(argv=None) -> argparse.Namespace:
     if os.path.exists(args.out) and not os.path.isdir(args.out):
         parser.error(f"--out {args.out} is a file; it must be a directory")
     return args
+
+
+def _line(task: str) -> float:
+    """An arm task's line (the height the ball must go below)."""
+    env = suite.make(task)
+    try:
+        return env.unwrapped.task_line
+    finally:
+        env.close()
 
 
 def _seed_range(seeds: list[int]) -> str:
@@ -147,6 +157,10 @@ def main(argv=None) -> int:
     if args.preset == "quick":
         print("quick preset: small budgets and few seeds, a check of the pipeline and not a result; "
               "use --preset paper for the paper's budgets")
+    if args.task != args.named_task:
+        print(f"quick preset: {args.named_task} runs as {args.task}, the same arm with the authors' line (ball "
+              f"y < {_line(args.task):g}; the paper's text: y < {_line(args.named_task):g}), where "
+              f"{QUICK_EPISODES} quick episodes can show learning; --preset paper runs {args.named_task}")
     start = time.perf_counter()
     bar = tqdm(total=len(todo), desc="runs", unit="run", disable=None)
 

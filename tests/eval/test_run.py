@@ -51,6 +51,25 @@ def test_quick_preset_scales_every_training_budget():
     assert dsaa.walk.option_updates_per_step == scaled_config("dsaa", "arm2d_hard", 1.0).walk.option_updates_per_step
 
 
+def test_the_quick_preset_runs_arm2d_on_the_authors_lines_and_says_so(tmp_path, tiny_budget, capsys):
+    """Issue 44: at the paper's text lines 20 quick episodes rarely reach the reward, so the quick preset runs
+    arm2d_easy and arm2d_hard on the authors' lines; the paper preset and every other task run as named."""
+    def tasks(*argv):
+        return {spec["task"] for spec in eval_run.parse_args(["--no-video", *argv]).specs}
+
+    assert tasks("--task", "arm2d_hard") == {"arm2d_hard_code"}
+    assert tasks("--task", "arm2d_easy") == {"arm2d_easy_code"}
+    assert tasks("--task", "arm2d_hard", "--preset", "paper") == {"arm2d_hard"}
+    for task in ("arm2d_hard_code", "arm10_hard", "fourrooms_grid"):
+        assert tasks("--task", task) == {task}
+    argv = ["--task", "arm2d_hard", "--methods", "random", "--seeds", "1", "--workers", "1", "--no-video",
+            "--out", str(tmp_path)]
+    assert eval_run.main(argv) == 0
+    printed = capsys.readouterr().out
+    assert "arm2d_hard runs as arm2d_hard_code" in printed and "y < 11" in printed and "y < 9" in printed
+    assert "| arm2d_hard_code | fair | quick | random |" in printed
+
+
 @pytest.mark.parametrize("argv, message", [
     (["--task", "nope"], "valid tasks: fourrooms_grid"),
     (["--task", "fourrooms_grid", "--methods", "random,bogus"], "valid methods: random"),
