@@ -151,16 +151,16 @@ def main(argv=None) -> int:
             for s in specs}
     todo = [s for s in specs if not store.has(keys[id(s)])]
     kind = "goals" if is_goal_task(args.task) else "episodes"
+    if args.task != args.named_task:
+        print(f"quick preset: {args.named_task} runs as {args.task}, the same arm with the authors' line (ball "
+              f"y < {_line(args.task):g}; the paper's text: y < {_line(args.named_task):g}), where "
+              f"{QUICK_EPISODES} quick episodes can show learning; --preset paper runs {args.named_task}")
     print(f"{args.task}: {len(specs)} runs ({', '.join(args.methods)} x {n_seeds} seeds, {_seed_range(seeds)}), "
           f"preset {args.preset}, protocol {args.protocol}; {len(specs) - len(todo)} already in {store.path} "
           "(the same method, seed and config hash: skipped)")
     if args.preset == "quick":
         print("quick preset: small budgets and few seeds, a check of the pipeline and not a result; "
               "use --preset paper for the paper's budgets")
-    if args.task != args.named_task:
-        print(f"quick preset: {args.named_task} runs as {args.task}, the same arm with the authors' line (ball "
-              f"y < {_line(args.task):g}; the paper's text: y < {_line(args.named_task):g}), where "
-              f"{QUICK_EPISODES} quick episodes can show learning; --preset paper runs {args.named_task}")
     start = time.perf_counter()
     bar = tqdm(total=len(todo), desc="runs", unit="run", disable=None)
 

@@ -206,13 +206,13 @@ def test_a_run_records_the_commit_it_was_scheduled_at(tmp_path, monkeypatch):
 def test_eval_run_refuses_to_mix_two_configs_of_a_method_in_one_store(tmp_path, capsys):
     out = tmp_path / "runs"
     store = ResultsStore(out)
-    store.put(RunKey("arm2d_hard", "fair", "quick", "dsaa", 0, "0123456789ab"),
+    store.put(RunKey("arm10_hard", "fair", "quick", "dsaa", 0, "0123456789ab"),
               {"metrics": {}, "episodes": [], "config": {}, "provenance": {}, "wall_seconds": 1.0})
     store.close()
-    argv = ["--task", "arm2d_hard", "--methods", "dsaa", "--out", str(out), "--set", "dsaa.abstraction.beta=2"]
+    argv = ["--task", "arm10_hard", "--methods", "dsaa", "--out", str(out), "--set", "dsaa.abstraction.beta=2"]
     assert eval_run.main(argv) == 2
     err = capsys.readouterr().err
-    assert "already holds dsaa runs of arm2d_hard" in err and "0123456789ab" in err
+    assert "already holds dsaa runs of arm10_hard" in err and "0123456789ab" in err
     assert "set: dsaa.abstraction.beta=2" in err and "use another --out" in err
     assert len(ResultsStore(out).runs()) == 1  # nothing ran, nothing was written
 
