@@ -67,6 +67,15 @@ def task_run(task: str, preset: str) -> str:
     return QUICK_TASKS.get(task, task) if preset == "quick" else task
 
 
+def task_line(task: str) -> float:
+    """An arm task's line (the height the ball must go below), as its env sets it."""
+    env = suite.make(task)
+    try:
+        return env.unwrapped.task_line
+    finally:
+        env.close()
+
+
 def budget(task: str, preset: str, protocol: str) -> Budget:
     if is_goal_task(task):
         if preset == "paper":

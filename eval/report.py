@@ -22,8 +22,8 @@ import numpy as np
 
 from eval import archive, experiments, leaderboard
 from eval.abstraction_sweep import GROUPS, summarize
-from eval.presets import AUTHORS_STOP, QUICK_TASKS, budget
-from suite.arm import AUTHORS_CODE_LINES, TASK_LINES
+from eval.presets import AUTHORS_STOP, QUICK_TASKS, budget, task_line
+from suite.arm import AUTHORS_CODE_LINES
 
 ROOT = experiments.ROOT
 REPORT = ROOT / "docs" / "results.md"
@@ -1350,9 +1350,8 @@ def quickstart_block() -> str:
     picture = FIGURES / "quickstart_success.png"
     leaderboard.plot_success(runs, picture)
     named = next(task for task, runs_as in QUICK_TASKS.items() if runs_as == experiment.task)
-    difficulty = named.rsplit("_", 1)[1]
     lines += ["", f"`{named}` on the quick preset runs as `{experiment.task}`, the same arm with the authors' line "
-              f"(y < {AUTHORS_CODE_LINES[difficulty]:g}; the paper's text: y < {TASK_LINES[difficulty]:g}) so that "
+              f"(y < {task_line(experiment.task):g}; the paper's text: y < {task_line(named):g}) so that "
               "its episodes can show learning (the output says so). "
               f"Seeds {_span(experiment.seeds)}, {plan.n_episodes} episodes of {plan.episode_steps} steps each, "
               f"{plan.training_scale:.0%} of every training budget (the online update rates in full): the quick "

@@ -18,7 +18,8 @@ from tqdm import tqdm
 import suite
 from agents.registry import METHODS, check_method
 from eval import leaderboard, overrides, sweep
-from eval.presets import PRESETS, PROTOCOLS, QUICK_EPISODES, budget, default_methods, is_goal_task, task_run
+from eval.presets import (PRESETS, PROTOCOLS, QUICK_EPISODES, budget, default_methods, is_goal_task, task_line,
+                          task_run)
 from eval.runner import VIDEO_STEPS, make_specs
 from eval.store import ResultsStore, RunKey, StoreError
 
@@ -104,15 +105,6 @@ def parse_args(argv=None) -> argparse.Namespace:
     return args
 
 
-def _line(task: str) -> float:
-    """An arm task's line (the height the ball must go below)."""
-    env = suite.make(task)
-    try:
-        return env.unwrapped.task_line
-    finally:
-        env.close()
-
-
 def _seed_range(seeds: list[int]) -> str:
     return f"seed {seeds[0]}" if len(seeds) == 1 else f"seeds {seeds[0]}-{seeds[-1]}"
 
@@ -153,7 +145,7 @@ def main(argv=None) -> int:
     kind = "goals" if is_goal_task(args.task) else "episodes"
     if args.task != args.named_task:
         print(f"quick preset: {args.named_task} runs as {args.task}, the same arm with the authors' line (ball "
-              f"y < {_line(args.task):g}; the paper's text: y < {_line(args.named_task):g}), where "
+              f"y < {task_line(args.task):g}; the paper's text: y < {task_line(args.named_task):g}), where "
               f"{QUICK_EPISODES} quick episodes can show learning; --preset paper runs {args.named_task}")
     print(f"{args.task}: {len(specs)} runs ({', '.join(args.methods)} x {n_seeds} seeds, {_seed_range(seeds)}), "
           f"preset {args.preset}, protocol {args.protocol}; {len(specs) - len(todo)} already in {store.path} "
