@@ -116,6 +116,9 @@ WALK_ONLY = ("dsaa.walk.epsilon=1",)  # every online abstract action the lazy wa
 #: soft Q as the fair protocol first ran it (0.2.1-0.2.2: gamma 0.999, whose values diverge), kept beside the
 #: default where it ran
 SOFT_Q_DIVERGING = {"soft_q_gamma_0.999": Arm("soft_q", ("soft_q.learner.gamma=0.999",))}
+#: DSAA with the authors' one phi and psi trained on through every iteration (their experiments/dsaa.py), beside
+#: the default's new pair per retraining (the paper's Algorithm 1)
+DSAA_KEEPING = {"dsaa_keep_abstraction": Arm("dsaa", ("dsaa.walk.keep_abstraction=true",))}
 # that soft Q, and one change each to its learner that may keep its values bounded (eval.probe_soft_q: the
 # report's "Why soft Q loses the reward it found")
 SOFT_Q_VARIANTS = ("gamma_0.999:soft_q.learner.gamma=0.999;gamma_0.99:soft_q.learner.gamma=0.99;"
@@ -142,7 +145,7 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     # the fair reward protocol: the same 200 online episodes for every method, every method learning from the
     # reward from its first step, no early stop (arm10_hard: not in the paper; the task's reference runs)
     *(RunExperiment(f"reward_{task}", "Figure 7e: DSAA beats soft Q on the arms", task, "fair", "paper",
-                    {**ARM_METHODS, **(SOFT_Q_DIVERGING if task == "arm2d_easy_code" else {})})
+                    {**ARM_METHODS, **(SOFT_Q_DIVERGING | DSAA_KEEPING if task == "arm2d_easy_code" else {})})
       for task in ("arm2d_easy", "arm2d_hard", "arm2d_easy_code", "arm2d_hard_code", "arm10_easy")),
     RunExperiment("reward_arm10_hard", "(returns on the 10-joint arm are not in the paper)", "arm10_hard", "fair",
                   "paper", ARM_METHODS),

@@ -36,7 +36,7 @@ QUICKSTART_BEGIN, QUICKSTART_END = "<!-- main command's output: rendered by `pyt
     "<!-- end of the rendered output -->"
 ARM_NAMES = {"random": "random actions", "soft_q": "soft Q", "soft_q_authors": "soft Q (the authors' schedule)",
              "soft_q_gamma_0.999": "soft Q, gamma 0.999 (diverging)",
-             "dsaa": "DSAA", "dsaa_beta2": "DSAA, beta 2",
+             "dsaa": "DSAA", "dsaa_beta2": "DSAA, beta 2", "dsaa_keep_abstraction": "DSAA, abstraction kept",
              "dsaa_walk_only": "DSAA, walk alone", "eigenoptions": "eigenoptions",
              "successor_options": "successor options", "contrastive": "contrastive"}
 
@@ -781,6 +781,34 @@ def _rewarded_online(group: list[dict] | None) -> str:
     return f"{rewarded} of {episodes} episodes rewarded, the threshold met on {met} of {len(group)} seeds"
 
 
+#: fair-protocol variants of a method, each compared with it on the seeds both ran (same seed: the same first
+#: iteration and first retraining, so the two differ only from where the variant's change acts)
+PAIRED_VARIANTS = {"dsaa_keep_abstraction": ("dsaa", "its abstraction trained on through the iterations (the "
+                                                     "authors' loop) rather than anew at each (the default)")}
+
+
+def paired_rewarded(runs: list[dict], variant: str, base: str) -> list[tuple[int, int, int, int]]:
+    """(seed, the variant's episodes rewarded, the base's, episodes) on every seed both ran."""
+    groups = by_method(runs)
+    theirs = {r["seed"]: r for r in groups.get(base, [])}
+    return [(r["seed"], rewarded_episodes([r])[0], rewarded_episodes([theirs[r["seed"]]])[0],
+             rewarded_episodes([r])[1]) for r in groups.get(variant, []) if r["seed"] in theirs]
+
+
+def _paired_sentences(runs: list[dict]) -> list[str]:
+    """Per variant with runs: its episodes rewarded per seed against its base method's on the same seeds."""
+    sentences = []
+    for variant, (base, what) in PAIRED_VARIANTS.items():
+        pairs = paired_rewarded(runs, variant, base)
+        if pairs:
+            sentences.append(
+                f"{ARM_NAMES[variant]} ({what}), on the seeds both ran ({_span([p[0] for p in pairs])}): "
+                f"{sum(p[1] for p in pairs)} of {sum(p[3] for p in pairs)} episodes rewarded against "
+                f"{ARM_NAMES[base]}'s {sum(p[2] for p in pairs)} (per seed: " +
+                ", ".join(f"{p[1]} vs {p[2]}" for p in pairs) + ").")
+    return sentences
+
+
 def _comparable(runs: list[dict]) -> bool:
     """Whether DSAA and soft Q each have MIN_SEEDS_FOR_CI seeds: the fair protocol compares them from there."""
     groups = by_method(runs)
@@ -1058,7 +1086,9 @@ def online_arms_section() -> Section:
              "Since 2026-12-19 every method on the arms learns from the task reward from its first step, with no "
              "reward-free data: DSAA runs the authors' loop (`agents/dsaa/reward_agent.py`: iterations of 100k "
              "steps, the first of uniform random actions, the abstraction, graph and options retrained between "
-             "them on the latest 100k transitions with their reward; the options see 2 x 200 per rewarded step; "
+             "them on the latest 100k transitions with their reward (the options go on from their network, the "
+             "abstraction starts anew each time, where the authors' code trains one on: the arm "
+             "`dsaa_keep_abstraction` does that); the options see 2 x 200 per rewarded step; "
              "the self-loop is the option network's own head; while an episode has earned nothing it plans to the "
              "abstract action that collected the most reward; phi sees the raw observation). An episode succeeds "
              "when it earns any reward. The paper protocol (`--protocol paper`) stops a run once more than 10 "
@@ -1106,7 +1136,8 @@ def online_arms_section() -> Section:
         here = "; ".join(f"{ARM_NAMES[m]}: {_rewarded_online(g)}"
                          for m, g in sorted(by_method(runs).items(), key=lambda i: leaderboard._method_rank(i[0])))
         note = _records(name)[0].get("note")
-        lines += [*_success_table(runs), "", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""),
+        lines += [*_success_table(runs), "", " ".join([f"So {here}. Verdict: {verdict}.", *_paired_sentences(runs)])
+                  + (f" Note: {note}" if note else ""),
                   "", _fair_figures(runs, name), "", _provenance(name, runs), ""]
         summary.append((name, experiment.claim, here, verdict))
     lines += _soft_q_loss_block(summary)

@@ -200,6 +200,7 @@ class TrainResult:
     model: AbstractionModel
     history: list[dict] = field(default_factory=list)  # loss parts every `log_every` updates
     seconds: float = 0.0
+    optimizer: torch.optim.Optimizer | None = None  # its state, for a later call to go on from (`resume`)
 
 
 def train_abstraction(
@@ -211,22 +212,34 @@ def train_abstraction(
     seed: int,
     log_every: int = 100,
     progress=None,
+    resume: TrainResult | None = None,
 ) -> TrainResult:
-    """Trains M(phi, psi) on transitions; every random draw (init, batches, Gumbel noise) comes from `seed`."""
+    """Trains M(phi, psi) on transitions; every random draw (init, batches, Gumbel noise) comes from `seed`.
+
+    `resume`: an earlier call's result, whose model (trained in place) and Adam state go on learning from
+    these transitions, as the authors' iterative loop trains one phi and psi throughout (experiments/dsaa.py);
+    `seed` then draws only the batches and the Gumbel noise, and the model must have been made with `config`.
+    """
     if len(obs) != len(next_obs) or len(obs) != len(terminated) or len(obs) == 0:
         raise ValueError(
             f"need equally many obs, next_obs and terminated (non-empty), got {len(obs)}, {len(next_obs)}, "
             f"{len(terminated)}"
         )
-    with seeded(seed):  # initial weights from the seed, global generator left as it was
-        model = AbstractionModel(obs_space, config)
-    if config.centre_pixels:
-        model.phi.set_mean_image(obs)
+    if resume is None:
+        with seeded(seed):  # initial weights from the seed, global generator left as it was
+            model = AbstractionModel(obs_space, config)
+        if config.centre_pixels:
+            model.phi.set_mean_image(obs)
+        optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
+    else:
+        if resume.model.config != config or resume.optimizer is None:
+            raise ValueError(f"resume: the model to go on training was made with {resume.model.config}, not "
+                             f"{config}" if resume.model.config != config else "resume: the result has no optimizer")
+        model, optimizer = resume.model, resume.optimizer
     generator = torch.Generator().manual_seed(seed)
-    optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     obs_t, next_t = torch.as_tensor(obs), torch.as_tensor(next_obs)
     term_t = torch.as_tensor(terminated, dtype=torch.float32)
-    result = TrainResult(model)
+    result = TrainResult(model, optimizer=optimizer)
     start = time.perf_counter()
     # pixels: flush denormals, or the CNN's updates slow down as its small gradients drift below 1e-38
     # (see flush_denormals); the MLP runs keep the default, which the committed results were made with

@@ -96,6 +96,10 @@ class WalkConfig:
     replay_steps: int = field(default=100_000, metadata=OMIT)  # the latest transitions retrained on (authors: 100k)
     plan_to_reward: bool = field(default=False, metadata=OMIT)  # authors' `rewarding_options` planner
     self_loop: str = field(default="random", metadata=OMIT)  # "random" actions or the "option" network's own head
+    # each retraining goes on training phi and psi (and their Adam state) from where the last left them, as
+    # the authors' loop trains one pair throughout (their code); False: a new pair each time, the paper's
+    # Algorithm 1 ("Initialize models phi, psi") called once per iteration
+    keep_abstraction: bool = field(default=False, metadata=OMIT)
 
     def __post_init__(self):
         check_ranges(self, probability=("p_stay", "p_least_visited", "epsilon", "explore_p_least_visited"),

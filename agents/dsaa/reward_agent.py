@@ -7,7 +7,9 @@ experiments/dsaa.py, which made the paper's Figure 7e, with this project's piece
 - **Online iterations** (`WalkConfig.iteration_steps`, authors: 100k steps, 20 episodes). Without
   reward-free pretraining (the arms' protocols, `eval.presets`) the first iteration takes uniform random
   actions, as theirs does. After every iteration the abstraction, the graph and the options are retrained
-  on the latest `replay_steps` online transitions, with the task reward they earned (`retrain`).
+  on the latest `replay_steps` online transitions, with the task reward they earned (`retrain`): the
+  options go on from their network; the abstraction starts anew each time, or (`keep_abstraction`, the
+  authors' code) goes on from where the last retraining left it.
 - **Choosing** (`choose`). While the episode has earned nothing and some (abstract state, abstract
   action) pair has collected reward in this iteration, go for the pair that collected most: plan to its
   state on the graph, then run its action (`plan_to_reward`: the authors' `rewarding_options`, which
@@ -32,12 +34,13 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+import torch
 
 from agents.base import EpisodeRecord, run_episodes
 from agents.common.explore import TransitionDataset
 from agents.common.replay import ReplayBuffer
 from agents.dsaa.abstract_options import Options
-from agents.dsaa.abstraction import balance, train_abstraction
+from agents.dsaa.abstraction import TrainResult, balance, train_abstraction
 from agents.dsaa.agent import DSAA, DSAAConfig, iteration_seeds
 from agents.dsaa.graph import AbstractGraph
 
@@ -57,6 +60,7 @@ class DSAARewardAgent(DSAA):
         self.retrained_at = 0  # online_steps at the last retraining
         self.history: list[dict] = []  # one entry per retraining
         self._update_credit = 0.0  # fractional option updates carried from one abstract action to the next
+        self._abstraction_training = None  # the last retraining's model and optimizer (walk.keep_abstraction)
 
     def _pretrained(self, states: np.ndarray) -> None:
         self.visits += np.bincount(states, minlength=len(self.visits))
@@ -190,18 +194,30 @@ class DSAARewardAgent(DSAA):
                                   terminated=np.asarray(terminated, bool))
 
     # -- online iterations -----------------------------------------------------------
+    def _resumed_abstraction(self) -> TrainResult | None:
+        """What a retraining goes on from with `walk.keep_abstraction`: the last retraining's model and Adam
+        state, else a pretrained or loaded abstraction with a new Adam; None: train a new one."""
+        if not self.config.walk.keep_abstraction or self.abstraction is None:
+            return None
+        if self._abstraction_training is None or self._abstraction_training.model is not self.abstraction:
+            optimizer = torch.optim.Adam(self.abstraction.parameters(), lr=self.config.abstraction.lr)
+            self._abstraction_training = TrainResult(self.abstraction, optimizer=optimizer)
+        return self._abstraction_training
+
     def retrain(self) -> dict:
         """Retrains the abstraction, the graph and the options on the latest online transitions, the
-        options keeping their networks (the authors' loop); the SMDP values, visit counts and rewarded
-        pairs start afresh, as their indices now name other abstract states."""
+        options keeping their networks (the authors' loop); the abstraction anew or, with
+        `walk.keep_abstraction` (the authors' loop), from where the last retraining left it. The SMDP values,
+        visit counts and rewarded pairs start afresh, as the authors' do: an abstract state's index may now
+        name another region."""
         start = time.perf_counter()
         data = self.replay.contents()
         iteration = len(self.history) + 1
         agent_seed, _ = iteration_seeds(self.seed, iteration)
         config = self.config
         result = train_abstraction(data["obs"], data["next_obs"], data["terminated"], self.obs_space,
-                                   config.abstraction, seed=agent_seed)
-        self.abstraction = result.model
+                                   config.abstraction, seed=agent_seed, resume=self._resumed_abstraction())
+        self.abstraction, self._abstraction_training = result.model, result
         n = config.abstraction.n_states
         states, next_states = self.abstraction.assign(data["obs"]), self.abstraction.assign(data["next_obs"])
         self.graph = AbstractGraph.from_transitions(states, next_states, n)

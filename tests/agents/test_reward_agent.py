@@ -18,7 +18,7 @@ from agents.baselines.flat_soft_q import SoftQAgent, authors_config
 from agents.common.smdp import OptionRun
 from agents.common.soft_q_learner import SoftQConfig, SoftQLearner
 from agents.dsaa.abstract_options import OptionConfig, option_loss
-from agents.dsaa.abstraction import AbstractionConfig
+from agents.dsaa.abstraction import AbstractionConfig, train_abstraction
 from agents.dsaa.agent import DSAAConfig, WalkConfig
 from agents.dsaa.graph import AbstractGraph
 from agents.dsaa.reward_agent import DSAARewardAgent
@@ -61,6 +61,37 @@ def test_the_first_iteration_is_uniform_and_the_options_replay_keeps_its_task_re
     np.testing.assert_array_equal(stored["reward"][:400], (stored["next_obs"][:400, -1] < line).astype(np.float32))
     assert stored["reward"].sum() > 0
     assert agent.options.config.rewarded and agent.options.updates >= agent.config.options.n_updates
+
+
+@pytest.mark.parametrize("keep", [False, True])
+def test_a_retraining_goes_on_from_the_last_abstraction_only_when_asked(keep):
+    """The authors' loop trains one phi and psi through every iteration (experiments/dsaa.py); the paper's
+    Algorithm 1 initializes them each call. `walk.keep_abstraction` picks the first: the same model, its
+    Adam state counting every iteration's updates; else each retraining builds a new one."""
+    env = suite.make("arm2d_easy", max_episode_steps=200, terminate_on_success=False)
+    config = _online_config(200)
+    config = replace(config, walk=replace(config.walk, keep_abstraction=keep))
+    agent = DSAARewardAgent(env.observation_space, int(env.action_space.n), seed=0, config=config)
+    agent.solve(env, 2, None, seed=0)
+    first = agent.abstraction
+    first_weights = [p.detach().clone() for p in first.parameters()]
+    agent.solve(env, 1, None, seed=1)  # the second retraining
+    assert len(agent.history) == 2 and (agent.abstraction is first) == keep
+    adam_steps = {int(state["step"]) for state in agent._abstraction_training.optimizer.state.values()}
+    assert adam_steps == {2 * config.abstraction.n_updates if keep else config.abstraction.n_updates}
+    if keep:  # trained on: its weights moved from the first retraining's
+        assert any(not torch.equal(a, b) for a, b in zip(first_weights, first.parameters()))
+
+
+def test_resuming_an_abstraction_needs_the_config_it_was_made_with():
+    obs = np.random.default_rng(0).uniform(-1, 1, (16, 3)).astype(np.float32)
+    space = spaces.Box(-1, 1, (3,), np.float32)
+    config = AbstractionConfig(n_states=2, batch_size=4, n_updates=3)
+    first = train_abstraction(obs, obs, np.zeros(16), space, config, seed=0)
+    again = train_abstraction(obs, obs, np.zeros(16), space, config, seed=1, resume=first)
+    assert again.model is first.model and again.optimizer is first.optimizer
+    with pytest.raises(ValueError, match="resume: the model to go on training was made with"):
+        train_abstraction(obs, obs, np.zeros(16), space, replace(config, n_states=3), seed=1, resume=first)
 
 
 def test_the_task_reward_outweighs_reaching_a_target_in_every_head():

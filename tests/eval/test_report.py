@@ -165,6 +165,13 @@ def test_the_fair_verdict_stays_open_until_every_declared_seed_ran(monkeypatch):
     assert table[3] == "| DSAA | 0,1,2,5 | 4 of 4 | 1.00 [1.00, 1.00] | 38.00 [38.00, 38.00] | 4 of 4 |"
 
 
+def test_a_variant_is_counted_against_its_method_on_the_seeds_both_ran():
+    base = [_arm_run("dsaa", s, [1.0, 0.0, 0.0]) for s in (0, 1, 2)]
+    variant = [_arm_run("dsaa_keep_abstraction", s, [1.0, 2.0, 0.0]) for s in (1, 2, 7)]
+    assert report.paired_rewarded(base + variant, "dsaa_keep_abstraction", "dsaa") == [(1, 2, 1, 3), (2, 2, 1, 3)]
+    assert report.paired_rewarded(base, "dsaa_keep_abstraction", "dsaa") == []
+
+
 def test_the_longest_streak_is_the_earliest_of_the_longest_runs_of_successes():
     assert report.longest_streak([False, True, True, False, True, True, True, False]) == (4, 6)
     assert report.longest_streak([True, True, False, True, True]) == (0, 1)  # equal lengths: the earliest
