@@ -809,6 +809,35 @@ def _paired_sentences(runs: list[dict]) -> list[str]:
     return sentences
 
 
+def retraining_states(runs: list[dict], method: str) -> list[list[int]]:
+    """Per retraining of an online DSAA arm (iteration 1 on uniform actions' data, then on its own), the
+    abstract states its abstraction used on the data it was trained on, one entry per seed that got there."""
+    per_iteration: dict[int, list[int]] = defaultdict(list)
+    for run in by_method(runs).get(method, []):
+        for entry in run["provenance"].get("pretrain", {}).get("online_iterations", []):
+            per_iteration[entry["iteration"]].append(entry["states_used"])
+    return [per_iteration[i] for i in sorted(per_iteration)]
+
+
+def _retraining_table(runs: list[dict]) -> list[str]:
+    """DSAA's abstraction after each retraining: the states it used (of N), over the seeds of each arm."""
+    arms = [m for m in by_method(runs) if retraining_states(runs, m)]
+    if not arms:
+        return []
+    n_states = by_method(runs)[arms[0]][0]["config"]["abstraction"]["n_states"]
+    lines = [f"Abstract states used (of {n_states}) by the abstraction of each retraining, on the 100k transitions it "
+             "was trained on: median [min, max] over seeds, and the seeds at 1 state (collapsed). Retraining 1 "
+             "learns from the first iteration's uniform random actions, every later one from the agent's own "
+             "behaviour.", "", "| method | " + " | ".join(
+                 str(i + 1) for i in range(max(len(retraining_states(runs, m)) for m in arms))) + " |",
+             "|---|" + "---|" * max(len(retraining_states(runs, m)) for m in arms)]
+    for method in arms:
+        cells = [f"{np.median(v):g} [{min(v)}, {max(v)}], {sum(x == 1 for x in v)} of {len(v)}"
+                 for v in retraining_states(runs, method)]
+        lines.append(f"| {ARM_NAMES[method]} | " + " | ".join(cells) + " |")
+    return lines
+
+
 def _comparable(runs: list[dict]) -> bool:
     """Whether DSAA and soft Q each have MIN_SEEDS_FOR_CI seeds: the fair protocol compares them from there."""
     groups = by_method(runs)
@@ -1136,7 +1165,9 @@ def online_arms_section() -> Section:
         here = "; ".join(f"{ARM_NAMES[m]}: {_rewarded_online(g)}"
                          for m, g in sorted(by_method(runs).items(), key=lambda i: leaderboard._method_rank(i[0])))
         note = _records(name)[0].get("note")
-        lines += [*_success_table(runs), "", " ".join([f"So {here}. Verdict: {verdict}.", *_paired_sentences(runs)])
+        retrainings = _retraining_table([r for r in runs if r["method"].startswith("dsaa")])
+        lines += [*_success_table(runs), "", *(retrainings + [""] if retrainings else []),
+                  " ".join([f"So {here}. Verdict: {verdict}.", *_paired_sentences(runs)])
                   + (f" Note: {note}" if note else ""),
                   "", _fair_figures(runs, name), "", _provenance(name, runs), ""]
         summary.append((name, experiment.claim, here, verdict))

@@ -172,6 +172,18 @@ def test_a_variant_is_counted_against_its_method_on_the_seeds_both_ran():
     assert report.paired_rewarded(base, "dsaa_keep_abstraction", "dsaa") == []
 
 
+def test_the_retraining_table_counts_each_retrainings_states_over_the_seeds_that_got_there():
+    def run(seed, used):
+        iterations = [{"iteration": i + 1, "states_used": n} for i, n in enumerate(used)]
+        return {**_arm_run("dsaa", seed, [0.0]), "config": {"abstraction": {"n_states": 8}},
+                "provenance": {"pretrain": {"online_iterations": iterations}}}
+
+    runs = [run(0, [8, 1, 3]), run(1, [6, 2]), _arm_run("soft_q", 0, [0.0])]
+    assert report.retraining_states(runs, "dsaa") == [[8, 6], [1, 2], [3]]
+    assert report.retraining_states(runs, "soft_q") == []
+    assert report._retraining_table(runs)[-1] == "| DSAA | 7 [6, 8], 0 of 2 | 1.5 [1, 2], 1 of 2 | 3 [3, 3], 0 of 1 |"
+
+
 def test_the_longest_streak_is_the_earliest_of_the_longest_runs_of_successes():
     assert report.longest_streak([False, True, True, False, True, True, True, False]) == (4, 6)
     assert report.longest_streak([True, True, False, True, True]) == (0, 1)  # equal lengths: the earliest
