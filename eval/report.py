@@ -171,8 +171,14 @@ def _provenance(name: str, runs=None) -> str:
 
 
 def _cpu_models(runs: list[dict]) -> list[str]:
-    """The CPU models the runs recorded (a run that recorded none is left out)."""
-    return sorted({(r["provenance"].get("cpu") or {}).get("model") for r in runs} - {None})
+    """The CPU models the runs recorded, each with the vector instructions torch used on it where recorded
+    (runs repeat bit for bit only on the same kind; a run that recorded no CPU is left out)."""
+    kinds = set()
+    for run in runs:
+        cpu = run["provenance"].get("cpu") or {}
+        if cpu.get("model"):
+            kinds.add(cpu["model"] + (f" ({cpu['torch_capability']})" if cpu.get("torch_capability") else ""))
+    return sorted(kinds)
 
 
 def _headline(verdict: str) -> str:
@@ -781,10 +787,10 @@ def _rewarded_online(group: list[dict] | None) -> str:
     return f"{rewarded} of {episodes} episodes rewarded, the threshold met on {met} of {len(group)} seeds"
 
 
-#: fair-protocol variants of a method, each compared with it on the seeds both ran (same seed: the same first
-#: iteration and first retraining, so the two differ only from where the variant's change acts)
-PAIRED_VARIANTS = {"dsaa_keep_abstraction": ("dsaa", "its abstraction trained on through the iterations (the "
-                                                     "authors' loop) rather than anew at each (the default)")}
+#: fair-protocol variants of a method, each compared with it on the seeds both ran (same seed and CPU kind: the
+#: same first iteration and first retraining, so the two differ only from where the variant's change acts)
+PAIRED_VARIANTS = {"dsaa_keep_abstraction": ("dsaa", "its abstraction trained on through the iterations, as "
+                                                     "the authors' loop does, rather than anew at each")}
 
 
 def paired_rewarded(runs: list[dict], variant: str, base: str) -> list[tuple[int, int, int, int]]:
