@@ -827,19 +827,20 @@ def retraining_states(runs: list[dict], method: str) -> list[list[int]]:
 
 def _retraining_table(runs: list[dict]) -> list[str]:
     """DSAA's abstraction after each retraining: the states it used (of N), over the seeds of each arm."""
-    arms = [m for m in by_method(runs) if retraining_states(runs, m)]
+    groups = by_method(runs)
+    states = {m: retraining_states(runs, m) for m in groups}
+    arms = [m for m in groups if states[m]]
     if not arms:
         return []
-    n_states = by_method(runs)[arms[0]][0]["config"]["abstraction"]["n_states"]
+    n_states = groups[arms[0]][0]["config"]["abstraction"]["n_states"]
+    columns = max(len(states[m]) for m in arms)
     lines = [f"Abstract states used (of {n_states}) by the abstraction of each retraining, on the 100k transitions it "
              "was trained on: median [min, max] over seeds, and the seeds at 1 state (collapsed). Retraining 1 "
              "learns from the first iteration's uniform random actions, every later one from the agent's own "
-             "behaviour.", "", "| method | " + " | ".join(
-                 str(i + 1) for i in range(max(len(retraining_states(runs, m)) for m in arms))) + " |",
-             "|---|" + "---|" * max(len(retraining_states(runs, m)) for m in arms)]
+             "behaviour.", "", "| method | " + " | ".join(str(i + 1) for i in range(columns)) + " |",
+             "|---|" + "---|" * columns]
     for method in arms:
-        cells = [f"{np.median(v):g} [{min(v)}, {max(v)}], {sum(x == 1 for x in v)} of {len(v)}"
-                 for v in retraining_states(runs, method)]
+        cells = [f"{np.median(v):g} [{min(v)}, {max(v)}], {sum(x == 1 for x in v)} of {len(v)}" for v in states[method]]
         lines.append(f"| {ARM_NAMES[method]} | " + " | ".join(cells) + " |")
     return lines
 

@@ -232,9 +232,10 @@ def train_abstraction(
             model.phi.set_mean_image(obs)
         optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     else:
-        if resume.model.config != config or resume.optimizer is None:
-            raise ValueError(f"resume: the model to go on training was made with {resume.model.config}, not "
-                             f"{config}" if resume.model.config != config else "resume: the result has no optimizer")
+        if resume.model.config != config:
+            raise ValueError(f"resume: the model to go on training was made with {resume.model.config}, not {config}")
+        if resume.optimizer is None:
+            raise ValueError("resume: the result has no optimizer")
         model, optimizer = resume.model, resume.optimizer
     generator = torch.Generator().manual_seed(seed)
     obs_t, next_t = torch.as_tensor(obs), torch.as_tensor(next_obs)
