@@ -119,6 +119,12 @@ SOFT_Q_DIVERGING = {"soft_q_gamma_0.999": Arm("soft_q", ("soft_q.learner.gamma=0
 #: DSAA with the authors' one phi and psi trained on through every iteration (their experiments/dsaa.py), beside
 #: the default's new pair per retraining (the paper's Algorithm 1)
 DSAA_KEEPING = {"dsaa_keep_abstraction": Arm("dsaa", ("dsaa.walk.keep_abstraction=true",))}
+#: DSAA with its options' discount 0.99, the one the fair protocol gives soft Q, rather than the authors' 0.95
+#: (an option's return stops where the abstract state changes: with one or two abstract states, 0.95 credits a
+#: reward about 100 steps back, the defect soft Q's 0.95 had)
+DSAA_OPTIONS_GAMMA = {"dsaa_options_gamma_0.99": Arm("dsaa", ("dsaa.options.soft_q.gamma=0.99",))}
+#: the variants run beside the fair protocol's methods on arm2d_easy_code, where they are compared
+EASY_CODE_VARIANTS = SOFT_Q_DIVERGING | DSAA_KEEPING | DSAA_OPTIONS_GAMMA
 # that soft Q, and one change each to its learner that may keep its values bounded (eval.probe_soft_q: the
 # report's "Why soft Q loses the reward it found")
 SOFT_Q_VARIANTS = ("gamma_0.999:soft_q.learner.gamma=0.999;gamma_0.99:soft_q.learner.gamma=0.99;"
@@ -145,7 +151,7 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     # the fair reward protocol: the same 200 online episodes for every method, every method learning from the
     # reward from its first step, no early stop (arm10_hard: not in the paper; the task's reference runs)
     *(RunExperiment(f"reward_{task}", "Figure 7e: DSAA beats soft Q on the arms", task, "fair", "paper",
-                    {**ARM_METHODS, **(SOFT_Q_DIVERGING | DSAA_KEEPING if task == "arm2d_easy_code" else {})})
+                    {**ARM_METHODS, **(EASY_CODE_VARIANTS if task == "arm2d_easy_code" else {})})
       for task in ("arm2d_easy", "arm2d_hard", "arm2d_easy_code", "arm2d_hard_code", "arm10_easy")),
     RunExperiment("reward_arm10_hard", "(returns on the 10-joint arm are not in the paper)", "arm10_hard", "fair",
                   "paper", ARM_METHODS),

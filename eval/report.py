@@ -37,6 +37,7 @@ QUICKSTART_BEGIN, QUICKSTART_END = "<!-- main command's output: rendered by `pyt
 ARM_NAMES = {"random": "random actions", "soft_q": "soft Q", "soft_q_authors": "soft Q (the authors' schedule)",
              "soft_q_gamma_0.999": "soft Q, gamma 0.999 (diverging)",
              "dsaa": "DSAA", "dsaa_beta2": "DSAA, beta 2", "dsaa_keep_abstraction": "DSAA, abstraction kept",
+             "dsaa_options_gamma_0.99": "DSAA, options' gamma 0.99",
              "dsaa_walk_only": "DSAA, walk alone", "eigenoptions": "eigenoptions",
              "successor_options": "successor options", "contrastive": "contrastive"}
 
@@ -790,7 +791,9 @@ def _rewarded_online(group: list[dict] | None) -> str:
 #: fair-protocol variants of a method, each compared with it on the seeds both ran (same seed and CPU kind: the
 #: same first iteration and first retraining, so the two differ only from where the variant's change acts)
 PAIRED_VARIANTS = {"dsaa_keep_abstraction": ("dsaa", "its abstraction trained on through the iterations, as "
-                                                     "the authors' loop does, rather than anew at each")}
+                                                     "the authors' loop does, rather than anew at each"),
+                   "dsaa_options_gamma_0.99": ("dsaa", "its options discounting by 0.99, soft Q's discount, rather "
+                                                       "than the authors' 0.95")}
 
 
 def paired_rewarded(runs: list[dict], variant: str, base: str) -> list[tuple[int, int, int, int]]:
