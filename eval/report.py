@@ -848,6 +848,52 @@ def _retraining_table(runs: list[dict]) -> list[str]:
     return lines
 
 
+def iteration_episodes(runs: list[dict]) -> int:
+    """Episodes per online DSAA iteration in these runs (its `walk.iteration_steps` over the episode length)."""
+    for run in runs:
+        steps = run["config"].get("walk", {}).get("iteration_steps")
+        if steps:
+            return int(steps * len(run["metrics"]["return"]) // run["metrics"]["online_steps"])
+    raise ValueError("no online DSAA run among these runs: no iteration length to block the episodes by")
+
+
+def block_rewarded(runs: list[dict], method: str, block: int) -> list[list[int]]:
+    """Per seed of `method`, its episodes that earned reward in each consecutive block of `block` episodes."""
+    return [[int(np.sum(np.asarray(r["metrics"]["return"][i:i + block]) > 0))
+             for i in range(0, len(r["metrics"]["return"]), block)] for r in by_method(runs).get(method, [])]
+
+
+def after_good_block(blocks: list[list[int]], block: int) -> list[int]:
+    """The episodes rewarded in the block after every block where at least half the episodes earned reward."""
+    return [seed[i + 1] for seed in blocks for i in range(len(seed) - 1) if 2 * seed[i] >= block]
+
+
+def _iteration_table(runs: list[dict]) -> list[str]:
+    """Episodes rewarded per DSAA iteration (the same blocks of episodes for every method), and what follows a
+    block in which at least half of them earned reward."""
+    if not any(r["method"].startswith("dsaa") for r in runs):
+        return []
+    block = iteration_episodes(runs)
+    groups = by_method(runs)
+    arms = sorted(groups, key=leaderboard._method_rank)
+    blocks = {m: block_rewarded(runs, m, block) for m in arms}
+    columns = max(len(seed) for m in arms for seed in blocks[m])
+    lines = [f"Episodes that earned reward in each block of {block} (one DSAA iteration, between two of its "
+             "retrainings; the same blocks for every method): median [min, max] over seeds.", "",
+             "| method | " + " | ".join(f"{i * block + 1}-{(i + 1) * block}" for i in range(columns)) + " |",
+             "|---|" + "---|" * columns]
+    for method in arms:
+        per_block = list(zip(*blocks[method]))
+        lines.append(f"| {ARM_NAMES[method]} | " + " | ".join(
+            f"{np.median(v):g} [{min(v)}, {max(v)}]" for v in per_block) + " |")
+    after = {m: after_good_block(blocks[m], block) for m in arms}
+    told = [f"{ARM_NAMES[m]} a median {np.median(v):g} ({len(v)} such blocks)" for m, v in after.items() if v]
+    if told:
+        lines += ["", f"In the block after one where at least {(block + 1) // 2} of {block} episodes earned reward: "
+                  + "; ".join(told) + "."]
+    return lines
+
+
 def _comparable(runs: list[dict]) -> bool:
     """Whether DSAA and soft Q each have MIN_SEEDS_FOR_CI seeds: the fair protocol compares them from there."""
     groups = by_method(runs)
@@ -1176,7 +1222,9 @@ def online_arms_section() -> Section:
                          for m, g in sorted(by_method(runs).items(), key=lambda i: leaderboard._method_rank(i[0])))
         note = _records(name)[0].get("note")
         retrainings = _retraining_table([r for r in runs if r["method"].startswith("dsaa")])
-        lines += [*_success_table(runs), "", *(retrainings + [""] if retrainings else []),
+        per_iteration = _iteration_table(runs)
+        lines += [*_success_table(runs), "", *(per_iteration + [""] if per_iteration else []),
+                  *(retrainings + [""] if retrainings else []),
                   " ".join([f"So {here}. Verdict: {verdict}.", *_paired_sentences(runs)])
                   + (f" Note: {note}" if note else ""),
                   "", _fair_figures(runs, name), "", _provenance(name, runs), ""]

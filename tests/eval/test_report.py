@@ -184,6 +184,28 @@ def test_the_retraining_table_counts_each_retrainings_states_over_the_seeds_that
     assert report._retraining_table(runs)[-1] == "| DSAA | 7 [6, 8], 0 of 2 | 1.5 [1, 2], 1 of 2 | 3 [3, 3], 0 of 1 |"
 
 
+def test_episodes_are_blocked_by_dsaas_iteration_and_a_good_block_is_followed_up():
+    def run(method, seed, returns, walk=None):
+        return {**_arm_run(method, seed, returns), "config": {"walk": walk} if walk else {},
+                "metrics": {"return": returns, "online_steps": 10 * len(returns)}}
+
+    # iterations of 30 steps, episodes of 10 steps: blocks of 3 episodes, the last one short
+    dsaa = run("dsaa", 0, [0.0, 5.0, 1.0, 0.0, 0.0, 0.0, 2.0], {"iteration_steps": 30})
+    soft_q = run("soft_q", 0, [1.0, 1.0, 0.0, 1.0, 1.0, 1.0, 0.0])
+    assert report.iteration_episodes([soft_q, dsaa]) == 3
+    assert report.block_rewarded([dsaa, soft_q], "dsaa", 3) == [[2, 0, 1]]
+    assert report.block_rewarded([dsaa, soft_q], "soft_q", 3) == [[2, 3, 0]]
+    # a block counts as good from half its episodes up (2 of 3 here); the last block has no block after it
+    assert report.after_good_block([[2, 0, 1], [2, 3, 0], [1, 2, 2]], 3) == [0, 3, 0, 2]
+    with pytest.raises(ValueError, match="no online DSAA run"):
+        report.iteration_episodes([soft_q])
+    lines = report._iteration_table([dsaa, soft_q])
+    assert lines[2] == "| method | 1-3 | 4-6 | 7-9 |"
+    assert "| DSAA | 2 [2, 2] | 0 [0, 0] | 1 [1, 1] |" in lines
+    assert lines[-1] == ("In the block after one where at least 2 of 3 episodes earned reward: soft Q a median "
+                         "1.5 (2 such blocks); DSAA a median 0 (1 such blocks).")
+
+
 def test_the_longest_streak_is_the_earliest_of_the_longest_runs_of_successes():
     assert report.longest_streak([False, True, True, False, True, True, True, False]) == (4, 6)
     assert report.longest_streak([True, True, False, True, True]) == (0, 1)  # equal lengths: the earliest
