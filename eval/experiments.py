@@ -123,8 +123,11 @@ DSAA_KEEPING = {"dsaa_keep_abstraction": Arm("dsaa", ("dsaa.walk.keep_abstractio
 #: (an option's return stops where the abstract state changes: with one or two abstract states, 0.95 credits a
 #: reward about 100 steps back, the defect soft Q's 0.95 had)
 DSAA_OPTIONS_GAMMA = {"dsaa_options_gamma_0.99": Arm("dsaa", ("dsaa.options.soft_q.gamma=0.99",))}
+#: DSAA whose planner heads for the abstract action that earned an episode's first reward, rather than the one
+#: that collected the most reward (the authors': mostly reward collected after the ball was already pushed)
+DSAA_FIRST_CREDIT = {"dsaa_first_reward_credit": Arm("dsaa", ("dsaa.walk.reward_credit=first",))}
 #: the variants run beside the fair protocol's methods on arm2d_easy_code, where they are compared
-EASY_CODE_VARIANTS = SOFT_Q_DIVERGING | DSAA_KEEPING | DSAA_OPTIONS_GAMMA
+EASY_CODE_VARIANTS = SOFT_Q_DIVERGING | DSAA_KEEPING | DSAA_OPTIONS_GAMMA | DSAA_FIRST_CREDIT
 # that soft Q, and one change each to its learner that may keep its values bounded (eval.probe_soft_q: the
 # report's "Why soft Q loses the reward it found")
 SOFT_Q_VARIANTS = ("gamma_0.999:soft_q.learner.gamma=0.999;gamma_0.99:soft_q.learner.gamma=0.99;"

@@ -38,6 +38,7 @@ ARM_NAMES = {"random": "random actions", "soft_q": "soft Q", "soft_q_authors": "
              "soft_q_gamma_0.999": "soft Q, gamma 0.999 (diverging)",
              "dsaa": "DSAA", "dsaa_beta2": "DSAA, beta 2", "dsaa_keep_abstraction": "DSAA, abstraction kept",
              "dsaa_options_gamma_0.99": "DSAA, options' gamma 0.99",
+             "dsaa_first_reward_credit": "DSAA, first reward credited",
              "dsaa_walk_only": "DSAA, walk alone", "eigenoptions": "eigenoptions",
              "successor_options": "successor options", "contrastive": "contrastive"}
 
@@ -793,7 +794,10 @@ def _rewarded_online(group: list[dict] | None) -> str:
 PAIRED_VARIANTS = {"dsaa_keep_abstraction": ("dsaa", "its abstraction trained on through the iterations, as "
                                                      "the authors' loop does, rather than anew at each"),
                    "dsaa_options_gamma_0.99": ("dsaa", "its options discounting by 0.99, soft Q's discount, rather "
-                                                       "than the authors' 0.95")}
+                                                       "than the authors' 0.95"),
+                   "dsaa_first_reward_credit": ("dsaa", "its planner heading for the abstract action that earned "
+                                                        "an episode's first reward, rather than for the one that "
+                                                        "collected the most")}
 
 
 def paired_rewarded(runs: list[dict], variant: str, base: str) -> list[tuple[int, int, int, int]]:

@@ -76,6 +76,7 @@ class DSAAConfig:
 
 OMIT = {"omit_at_default": True}
 SELF_LOOPS = ("random", "option")
+REWARD_CREDITS = ("all", "first")
 
 
 @dataclass(frozen=True)
@@ -100,12 +101,17 @@ class WalkConfig:
     # the authors' loop trains one pair throughout (their code); False: a new pair each time, the paper's
     # Algorithm 1 ("Initialize models phi, psi") called once per iteration
     keep_abstraction: bool = field(default=False, metadata=OMIT)
+    # what the planner to the reward (plan_to_reward) counts for an abstract action: "all" the task reward it
+    # collected (the authors' `rewarding_options`, also after the episode's first reward, while the ball
+    # already sits below the line), "first" only the reward of the abstract action that earned an episode's first
+    reward_credit: str = field(default="all", metadata=OMIT)
 
     def __post_init__(self):
         check_ranges(self, probability=("p_stay", "p_least_visited", "epsilon", "explore_p_least_visited"),
                      step_size=("smdp_lr",), discount=("smdp_gamma",), count=("explore_steps", "replay_steps"),
                      non_negative=("option_updates_per_step",), non_negative_count=("iteration_steps",))
         check_one_of(self, "self_loop", SELF_LOOPS)
+        check_one_of(self, "reward_credit", REWARD_CREDITS)
         # the lazy walk draws one number: stay, else the least visited neighbour, else a random one
         check_sum_at_most_one(self, "p_stay", "p_least_visited")
         check_sum_at_most_one(self, "p_stay", "explore_p_least_visited")

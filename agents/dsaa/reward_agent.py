@@ -13,7 +13,8 @@ experiments/dsaa.py, which made the paper's Figure 7e, with this project's piece
 - **Choosing** (`choose`). While the episode has earned nothing and some (abstract state, abstract
   action) pair has collected reward in this iteration, go for the pair that collected most: plan to its
   state on the graph, then run its action (`plan_to_reward`: the authors' `rewarding_options`, which
-  their comment calls a heuristic replacement for an abstract policy). Otherwise SMDP Q-learning's
+  their comment calls a heuristic replacement for an abstract policy; `reward_credit` says which reward
+  counts). Otherwise SMDP Q-learning's
   greedy choice, with the authors' lazy random walk (stay 25%, least-visited neighbour 25%, random
   neighbour 50%) with probability epsilon and wherever the values still tie; the authors' loop has the
   walk alone there. The SMDP target discounts by gamma^k for a k-step abstract action.
@@ -117,6 +118,13 @@ class DSAARewardAgent(DSAA):
         path = self.graph.plan(state, source)
         return None if path is None else path[1]
 
+    def credit(self, state: int, target: int, reward: float, earned: float) -> None:
+        """Files the task reward an abstract action collected, `earned` being the episode's before it, for the
+        planner (`toward_reward`): all of it (the authors' code) or, with `walk.reward_credit="first"`, only
+        where it brought the episode's first reward."""
+        if self.config.walk.reward_credit == "all" or earned <= 0:
+            self.rewarding[state, target] += reward
+
     def smdp_update(self, state: int, target: int, run, next_state: int) -> None:
         walk = self.config.walk
         future = 0.0 if run.terminated else float(np.max(self.q[next_state, self.choices(next_state)]))
@@ -163,7 +171,7 @@ class DSAARewardAgent(DSAA):
             run = self.run_abstract_action(env, obs, info, state, target)
             next_state = self.assign(run.obs)
             self.smdp_update(state, target, run, next_state)
-            self.rewarding[state, target] += sum(run.rewards)
+            self.credit(state, target, sum(run.rewards), earned=total)
             self._learn(run)
             self.visits[next_state] += 1
             if target != state:

@@ -140,6 +140,23 @@ def test_the_planner_heads_for_the_most_rewarded_abstract_action_until_the_episo
     assert off.choose(2) == 2
 
 
+@pytest.mark.parametrize("credit", ["all", "first"])
+def test_the_planner_counts_the_reward_after_an_episodes_first_only_when_asked(credit):
+    """The authors' planner sums every reward an abstract action collected, also once the episode has earned
+    (the ball already below the line): its most rewarded pair may then be one that ran afterwards, not the one
+    that earned the first reward. `reward_credit="first"` counts only the latter."""
+    agent = _agent_on_a_star_graph(epsilon=0.0)
+    agent.config = replace(agent.config, walk=replace(agent.config.walk, reward_credit=credit))
+    agent.credit(1, 0, 0.0, earned=0.0)  # no reward yet
+    agent.credit(0, 2, 3.0, earned=0.0)  # the episode's first reward: the push
+    agent.credit(2, 2, 90.0, earned=3.0)  # staying inside 2 with the ball below the line
+    expected = {"all": (3.0, 90.0, (2, 2)), "first": (3.0, 0.0, (0, 2))}[credit]
+    assert (agent.rewarding[0, 2], agent.rewarding[2, 2]) == expected[:2]
+    assert agent.choose(1) == 0 and agent.choose(expected[2][0]) == expected[2][1]
+    with pytest.raises(ValueError, match="reward_credit must be one of all, first, got 'last'"):
+        WalkConfig(reward_credit="last")
+
+
 def test_the_self_loop_is_driven_by_the_option_network_in_the_authors_setting():
     """Before the fix the self-loop was uniform random for up to 100 steps; the authors use the option
     network's own head."""
