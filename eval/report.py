@@ -832,6 +832,16 @@ def retraining_states(runs: list[dict], method: str) -> list[list[int]]:
     return [per_iteration[i] for i in sorted(per_iteration)]
 
 
+def _spread(values) -> str:
+    """Median [min, max] of a few per-seed counts, as the per-iteration tables show them."""
+    return f"{np.median(values):g} [{min(values)}, {max(values)}]"
+
+
+def _method_header(columns: list[str]) -> list[str]:
+    """The header rows of a table with a row per method and these columns."""
+    return ["| method | " + " | ".join(columns) + " |", "|---|" + "---|" * len(columns)]
+
+
 def _retraining_table(runs: list[dict]) -> list[str]:
     """DSAA's abstraction after each retraining: the states it used (of N), over the seeds of each arm."""
     groups = by_method(runs)
@@ -844,10 +854,9 @@ def _retraining_table(runs: list[dict]) -> list[str]:
     lines = [f"Abstract states used (of {n_states}) by the abstraction of each retraining, on the 100k transitions it "
              "was trained on: median [min, max] over seeds, and the seeds at 1 state (collapsed). Retraining 1 "
              "learns from the first iteration's uniform random actions, every later one from the agent's own "
-             "behaviour.", "", "| method | " + " | ".join(str(i + 1) for i in range(columns)) + " |",
-             "|---|" + "---|" * columns]
+             "behaviour.", "", *_method_header([str(i + 1) for i in range(columns)])]
     for method in arms:
-        cells = [f"{np.median(v):g} [{min(v)}, {max(v)}], {sum(x == 1 for x in v)} of {len(v)}" for v in states[method]]
+        cells = [f"{_spread(v)}, {sum(x == 1 for x in v)} of {len(v)}" for v in states[method]]
         lines.append(f"| {ARM_NAMES[method]} | " + " | ".join(cells) + " |")
     return lines
 
@@ -884,12 +893,9 @@ def _iteration_table(runs: list[dict]) -> list[str]:
     columns = max(len(seed) for m in arms for seed in blocks[m])
     lines = [f"Episodes that earned reward in each block of {block} (one DSAA iteration, between two of its "
              "retrainings; the same blocks for every method): median [min, max] over seeds.", "",
-             "| method | " + " | ".join(f"{i * block + 1}-{(i + 1) * block}" for i in range(columns)) + " |",
-             "|---|" + "---|" * columns]
+             *_method_header([f"{i * block + 1}-{(i + 1) * block}" for i in range(columns)])]
     for method in arms:
-        per_block = list(zip(*blocks[method]))
-        lines.append(f"| {ARM_NAMES[method]} | " + " | ".join(
-            f"{np.median(v):g} [{min(v)}, {max(v)}]" for v in per_block) + " |")
+        lines.append(f"| {ARM_NAMES[method]} | " + " | ".join(_spread(v) for v in zip(*blocks[method])) + " |")
     after = {m: after_good_block(blocks[m], block) for m in arms}
     told = [f"{ARM_NAMES[m]} a median {np.median(v):g} ({len(v)} such blocks)" for m, v in after.items() if v]
     if told:

@@ -14,10 +14,10 @@ experiments/dsaa.py, which made the paper's Figure 7e, with this project's piece
   action) pair has collected reward in this iteration, go for the pair that collected most: plan to its
   state on the graph, then run its action (`plan_to_reward`: the authors' `rewarding_options`, which
   their comment calls a heuristic replacement for an abstract policy; `reward_credit` says which reward
-  counts). Otherwise SMDP Q-learning's
-  greedy choice, with the authors' lazy random walk (stay 25%, least-visited neighbour 25%, random
-  neighbour 50%) with probability epsilon and wherever the values still tie; the authors' loop has the
-  walk alone there. The SMDP target discounts by gamma^k for a k-step abstract action.
+  counts). Otherwise SMDP Q-learning's greedy choice, with the authors' lazy random walk (stay 25%,
+  least-visited neighbour 25%, random neighbour 50%) with probability epsilon and wherever the values
+  still tie; the authors' loop has the walk alone there. The SMDP target discounts by gamma^k for a
+  k-step abstract action.
 - **The options** keep training online (`option_updates_per_step`, authors: one update every 10
   steps) on the transitions they collect, every head seeing the task reward x `task_reward_scale`
   (authors: 2 x 200 per rewarded step, so that it outweighs the 200 of reaching a target); the self-loop
