@@ -86,15 +86,19 @@ def by_method(runs: list[dict]) -> dict[str, list[dict]]:
     return groups
 
 
+def rewarded(run: dict) -> np.ndarray:
+    """Per online episode of `run`, whether it earned any reward: the authors' success (`episode_reward > 0`)."""
+    return np.asarray(run["metrics"]["return"], dtype=float) > 0
+
+
 def seeds_rewarded(runs: list[dict]) -> list[int]:
     """The seeds whose run earned a reward in any online episode (counted from the returns)."""
-    return sorted(run["seed"] for run in runs if any(value > 0 for value in run["metrics"]["return"]))
+    return sorted(run["seed"] for run in runs if rewarded(run).any())
 
 
 def rewarded_episodes(runs: list[dict]) -> tuple[int, int]:
     """(episodes with any reward, episodes) over the runs."""
-    returns = [value for run in runs for value in run["metrics"]["return"]]
-    return sum(value > 0 for value in returns), len(returns)
+    return sum(int(rewarded(run).sum()) for run in runs), sum(rewarded(run).size for run in runs)
 
 
 def threshold_met(runs: list[dict]) -> int:
@@ -430,7 +434,7 @@ def _arm_verdict(runs: list[dict], focus: str, other: str) -> str:
 
 def _kept(runs: list[dict]) -> int:
     """Runs whose last 5 episodes are all rewarded: a found reward kept."""
-    return sum(all(value > 0 for value in run["metrics"]["return"][-5:]) for run in runs)
+    return sum(bool(rewarded(run)[-5:].all()) for run in runs)
 
 
 def _returns_figure(runs: list[dict], name: str) -> str:
@@ -872,8 +876,8 @@ def iteration_episodes(runs: list[dict]) -> int:
 
 def block_rewarded(runs: list[dict], method: str, block: int) -> list[list[int]]:
     """Per seed of `method`, its episodes that earned reward in each consecutive block of `block` episodes."""
-    return [[int(np.sum(np.asarray(r["metrics"]["return"][i:i + block]) > 0))
-             for i in range(0, len(r["metrics"]["return"]), block)] for r in by_method(runs).get(method, [])]
+    return [[int(flags[i:i + block].sum()) for i in range(0, flags.size, block)]
+            for flags in map(rewarded, by_method(runs).get(method, []))]
 
 
 def after_good_block(blocks: list[list[int]], block: int) -> list[int]:
