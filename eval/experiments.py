@@ -149,8 +149,10 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     # Figure 7e as the authors ran it: their lines, their stopping rule, their soft Q beside DSAA
     RunExperiment("figure7e_easy", "Figure 7e: DSAA converges on every seed, soft Q more slowly", "arm2d_easy_code",
                   "paper", "paper", FIGURE7E_METHODS),
+    # on the hard line, beside DSAA (which met the rule on 6 of 10 seeds): the authors' one abstraction trained on
+    # through the iterations, their code's choice, which the fair protocol found steadier (report, section 6)
     RunExperiment("figure7e_hard", "Figure 7e: DSAA converges on every seed, soft Q more slowly", "arm2d_hard_code",
-                  "paper", "paper", FIGURE7E_METHODS),
+                  "paper", "paper", FIGURE7E_METHODS | DSAA_KEEPING),
     # the fair reward protocol: the same 200 online episodes for every method, every method learning from the
     # reward from its first step, no early stop (arm10_hard: not in the paper; the task's reference runs)
     *(RunExperiment(f"reward_{task}", "Figure 7e: DSAA beats soft Q on the arms", task, "fair", "paper",

@@ -793,8 +793,8 @@ def _rewarded_online(group: list[dict] | None) -> str:
     return f"{rewarded} of {episodes} episodes rewarded, the threshold met on {met} of {len(group)} seeds"
 
 
-#: fair-protocol variants of a method, each compared with it on the seeds both ran (same seed and CPU kind: the
-#: same first iteration and first retraining, so the two differ only from where the variant's change acts)
+#: variants of a method, each compared with it on the seeds both ran (same seed and CPU kind: the same first
+#: iteration and first retraining, so the two differ only from where the variant's change acts)
 PAIRED_VARIANTS = {"dsaa_keep_abstraction": ("dsaa", "its abstraction trained on through the iterations, as "
                                                      "the authors' loop does, rather than anew at each"),
                    "dsaa_options_gamma_0.99": ("dsaa", "its options discounting by 0.99, soft Q's discount, rather "
@@ -823,6 +823,29 @@ def _paired_sentences(runs: list[dict]) -> list[str]:
                 f"{sum(p[1] for p in pairs)} of {sum(p[3] for p in pairs)} episodes rewarded against "
                 f"{ARM_NAMES[base]}'s {sum(p[2] for p in pairs)} (per seed: " +
                 ", ".join(f"{p[1]} vs {p[2]}" for p in pairs) + ").")
+    return sentences
+
+
+def paired_threshold(runs: list[dict], variant: str, base: str) -> list[tuple[int, str, str]]:
+    """(seed, the variant's episodes to the threshold, the base's) on every seed both ran, censored runs as
+    ">episodes" (the paper protocol's stopping rule)."""
+    theirs = {r["seed"]: r for r in by_method(runs).get(base, [])}
+    return [(r["seed"], _episodes_cell(r), _episodes_cell(theirs[r["seed"]])) for r in by_method(runs).get(variant, [])
+            if r["seed"] in theirs]
+
+
+def _paired_threshold_sentences(runs: list[dict]) -> list[str]:
+    """Per variant with runs: its episodes to the threshold per seed against its base method's."""
+    sentences = []
+    for variant, (base, what) in PAIRED_VARIANTS.items():
+        pairs = paired_threshold(runs, variant, base)
+        if pairs:
+            mine = sum(not p[1].startswith(">") for p in pairs)
+            theirs = sum(not p[2].startswith(">") for p in pairs)
+            sentences.append(
+                f"{ARM_NAMES[variant]} ({what}), on the seeds both ran ({_span([p[0] for p in pairs])}): at the "
+                f"threshold on {mine} of {len(pairs)} against {ARM_NAMES[base]}'s {theirs}; episodes to it per seed "
+                "(variant vs base): " + ", ".join(f"{p[1]} vs {p[2]}" for p in pairs) + ".")
     return sentences
 
 
@@ -1213,9 +1236,14 @@ def online_arms_section() -> Section:
             run_seeds = f"Seeds run: {_span(experiment.seeds)}, every method"
         else:  # the methods ran different seeds so far: the table's seeds column says which
             run_seeds = f"Seeds run: per method in the table's seeds column, of the declared {_span(experiment.seeds)}"
+        unrun = [ARM_NAMES[arm] for arm in experiment.arms if arm not in per_method]
+        if unrun:  # a declared arm with no runs yet
+            names = ", ".join(unrun)
+            run_seeds = (run_seeds.replace("every method", f"every method but {names} (not run yet)")
+                         if "every method" in run_seeds else f"{run_seeds}; not run yet: {names}")
         note = _records(name)[0].get("note")
-        lines += [*table, "", f"{run_seeds}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "",
-                  _provenance(name, runs), ""]
+        lines += [*table, "", " ".join([f"{run_seeds}. Verdict: {verdict}.", *_paired_threshold_sentences(runs)]) +
+                  (f" Note: {note}" if note else ""), "", _provenance(name, runs), ""]
         summary.append((name, experiment.claim, _dsaa_at_threshold(stats), verdict))
     lines += ["The figure of the previous section draws these runs' padded curves (dashed) on the authors' axes.",
               ""]
