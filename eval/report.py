@@ -757,6 +757,17 @@ def _figure7e_verdict(stats: dict, authors: list[int], declared: int = 10) -> st
     return ("**reproduced**: " if dsaa_part else "**not reproduced**: ") + "; ".join(parts)
 
 
+def _authors_under_cap(name: str) -> str:
+    """How many of the authors' own DSAA runs on this experiment's line met their rule within its cap."""
+    experiment = experiments.get(name)
+    cap = budget(experiment.task, experiment.preset, experiment.protocol).n_episodes
+    theirs = authors_dsaa_counts(name.split("_")[1])
+    within = sum(count <= cap for count in theirs)
+    return (f"Within this cap of {cap} episodes the authors' own DSAA met the rule on {within} of their "
+            f"{len(theirs)} seeds" + (f" (their longest took {max(theirs)}: their runs went on past it)."
+                                  if max(theirs) > cap else "."))
+
+
 def authors_dsaa_counts(task: str) -> list[int]:
     """The episodes the authors' DSAA seeds took to their threshold on `task` ("easy" or "hard")."""
     return [c for c, ok in (episodes_from(s) for s in authors_runs()[("dsaa", task)]) if ok]
@@ -1242,7 +1253,8 @@ def online_arms_section() -> Section:
             run_seeds = (run_seeds.replace("every method", f"every method but {names} (not run yet)")
                          if "every method" in run_seeds else f"{run_seeds}; not run yet: {names}")
         note = _records(name)[0].get("note")
-        lines += [*table, "", " ".join([f"{run_seeds}. Verdict: {verdict}.", *_paired_threshold_sentences(runs)]) +
+        lines += [*table, "", " ".join([f"{run_seeds}. Verdict: {verdict}.", _authors_under_cap(name),
+                                        *_paired_threshold_sentences(runs)]) +
                   (f" Note: {note}" if note else ""), "", _provenance(name, runs), ""]
         summary.append((name, experiment.claim, _dsaa_at_threshold(stats), verdict))
     lines += ["The figure of the previous section draws these runs' padded curves (dashed) on the authors' axes.",

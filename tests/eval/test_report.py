@@ -269,3 +269,11 @@ def test_the_arms_soft_q_discount_is_the_one_the_probe_found_keeping_its_values_
     default = [v for v in variants if v["overrides"] == f"soft_q.learner.gamma={ARM_GAMMA}"]
     assert default and all(v["passed"] is None and v["last_10"] == 10 for v in default)
     assert all(v["passed"] is not None and v["last_10"] < 10 for v in variants if v["variant"] == report.SOFT_Q_FIRST)
+
+
+def test_the_authors_runs_are_counted_within_the_paper_protocols_cap(monkeypatch):
+    monkeypatch.setattr(report, "authors_dsaa_counts", lambda task: [30, 200, 201, 250] if task == "hard" else [40])
+    assert report._authors_under_cap("figure7e_hard") == ("Within this cap of 200 episodes the authors' own DSAA met "
+                                                          "the rule on 2 of their 4 seeds (their longest took 250: "
+                                                          "their runs went on past it).")
+    assert report._authors_under_cap("figure7e_easy").endswith("on 1 of their 1 seeds.")
