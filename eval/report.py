@@ -98,7 +98,8 @@ def seeds_rewarded(runs: list[dict]) -> list[int]:
 
 def rewarded_episodes(runs: list[dict]) -> tuple[int, int]:
     """(episodes with any reward, episodes) over the runs."""
-    return sum(int(rewarded(run).sum()) for run in runs), sum(rewarded(run).size for run in runs)
+    flags = [rewarded(run) for run in runs]
+    return sum(int(f.sum()) for f in flags), sum(f.size for f in flags)
 
 
 def threshold_met(runs: list[dict]) -> int:
@@ -815,12 +816,20 @@ PAIRED_VARIANTS = {"dsaa_keep_abstraction": ("dsaa", "its abstraction trained on
                                                         "collected the most")}
 
 
-def paired_rewarded(runs: list[dict], variant: str, base: str) -> list[tuple[int, int, int, int]]:
-    """(seed, the variant's episodes rewarded, the base's, episodes) on every seed both ran."""
+def _paired_runs(runs: list[dict], variant: str, base: str) -> list[tuple[dict, dict]]:
+    """(the variant's run, the base's run) on every seed both ran, by seed."""
     groups = by_method(runs)
     theirs = {r["seed"]: r for r in groups.get(base, [])}
-    return [(r["seed"], rewarded_episodes([r])[0], rewarded_episodes([theirs[r["seed"]]])[0],
-             rewarded_episodes([r])[1]) for r in groups.get(variant, []) if r["seed"] in theirs]
+    return [(r, theirs[r["seed"]]) for r in groups.get(variant, []) if r["seed"] in theirs]
+
+
+def paired_rewarded(runs: list[dict], variant: str, base: str) -> list[tuple[int, int, int, int]]:
+    """(seed, the variant's episodes rewarded, the base's, episodes) on every seed both ran."""
+    pairs = []
+    for mine, theirs in _paired_runs(runs, variant, base):
+        (earned, episodes), (base_earned, _) = rewarded_episodes([mine]), rewarded_episodes([theirs])
+        pairs.append((mine["seed"], earned, base_earned, episodes))
+    return pairs
 
 
 def _paired_sentences(runs: list[dict]) -> list[str]:
@@ -837,26 +846,18 @@ def _paired_sentences(runs: list[dict]) -> list[str]:
     return sentences
 
 
-def paired_threshold(runs: list[dict], variant: str, base: str) -> list[tuple[int, str, str]]:
-    """(seed, the variant's episodes to the threshold, the base's) on every seed both ran, censored runs as
-    ">episodes" (the paper protocol's stopping rule)."""
-    theirs = {r["seed"]: r for r in by_method(runs).get(base, [])}
-    return [(r["seed"], _episodes_cell(r), _episodes_cell(theirs[r["seed"]])) for r in by_method(runs).get(variant, [])
-            if r["seed"] in theirs]
-
-
 def _paired_threshold_sentences(runs: list[dict]) -> list[str]:
     """Per variant with runs: its episodes to the threshold per seed against its base method's."""
     sentences = []
     for variant, (base, what) in PAIRED_VARIANTS.items():
-        pairs = paired_threshold(runs, variant, base)
+        pairs = _paired_runs(runs, variant, base)
         if pairs:
-            mine = sum(not p[1].startswith(">") for p in pairs)
-            theirs = sum(not p[2].startswith(">") for p in pairs)
+            mine, theirs = zip(*pairs)
             sentences.append(
-                f"{ARM_NAMES[variant]} ({what}), on the seeds both ran ({_span([p[0] for p in pairs])}): at the "
-                f"threshold on {mine} of {len(pairs)} against {ARM_NAMES[base]}'s {theirs}; episodes to it per seed "
-                "(variant vs base): " + ", ".join(f"{p[1]} vs {p[2]}" for p in pairs) + ".")
+                f"{ARM_NAMES[variant]} ({what}), on the seeds both ran ({_span([r['seed'] for r in mine])}): at the "
+                f"threshold on {threshold_met(mine)} of {len(pairs)} against {ARM_NAMES[base]}'s "
+                f"{threshold_met(theirs)}; episodes to it per seed (variant vs base): " +
+                ", ".join(f"{_episodes_cell(a)} vs {_episodes_cell(b)}" for a, b in pairs) + ".")
     return sentences
 
 
@@ -1243,15 +1244,13 @@ def online_arms_section() -> Section:
         runs = experiment_runs(name)
         table, stats, verdict = figure7e_result(name)
         per_method = {method: {r["seed"] for r in group} for method, group in by_method(runs).items()}
+        unrun = ", ".join(ARM_NAMES[arm] for arm in experiment.arms if arm not in per_method)  # declared, no runs
         if all(seeds == set(experiment.seeds) for seeds in per_method.values()):
-            run_seeds = f"Seeds run: {_span(experiment.seeds)}, every method"
+            run_seeds = f"Seeds run: {_span(experiment.seeds)}, every method" + (
+                f" but {unrun} (not run yet)" if unrun else "")
         else:  # the methods ran different seeds so far: the table's seeds column says which
-            run_seeds = f"Seeds run: per method in the table's seeds column, of the declared {_span(experiment.seeds)}"
-        unrun = [ARM_NAMES[arm] for arm in experiment.arms if arm not in per_method]
-        if unrun:  # a declared arm with no runs yet
-            names = ", ".join(unrun)
-            run_seeds = (run_seeds.replace("every method", f"every method but {names} (not run yet)")
-                         if "every method" in run_seeds else f"{run_seeds}; not run yet: {names}")
+            run_seeds = (f"Seeds run: per method in the table's seeds column, of the declared {_span(experiment.seeds)}"
+                         + (f"; not run yet: {unrun}" if unrun else ""))
         note = _records(name)[0].get("note")
         lines += [*table, "", " ".join([f"{run_seeds}. Verdict: {verdict}.", _authors_under_cap(name),
                                         *_paired_threshold_sentences(runs)]) +

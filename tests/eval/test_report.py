@@ -175,8 +175,9 @@ def test_a_variant_is_counted_against_its_method_on_the_seeds_both_ran():
 def test_a_paper_protocol_variant_is_paired_by_episodes_to_the_threshold():
     base = [_paper_run("dsaa", 1, [False] * 200), _paper_run("dsaa", 3, [False] * 30 + [True] * 10)]
     variant = [_paper_run("dsaa_keep_abstraction", s, [False] * 40 + [True] * 10) for s in (1, 3, 4)]
-    assert report.paired_threshold(base + variant, "dsaa_keep_abstraction", "dsaa") == [(1, "48", ">200"),
-                                                                                       (3, "48", "38")]
+    pairs = report._paired_runs(base + variant, "dsaa_keep_abstraction", "dsaa")
+    assert [(mine["seed"], report._episodes_cell(mine), report._episodes_cell(theirs)) for mine, theirs in pairs] == [
+        (1, "48", ">200"), (3, "48", "38")]
     sentence, = report._paired_threshold_sentences(base + variant)
     assert "(1,3): at the threshold on 2 of 2 against DSAA's 1; " in sentence and sentence.endswith(
         "48 vs >200, 48 vs 38.")
