@@ -35,6 +35,9 @@ class Budget:
     # the success rate of the last 10 is above this; n_episodes is then the cap. None: every episode runs.
     # (Added after results were stored: a budget without it hashes as before, eval.runner.config_json.)
     stop_threshold: float | None = field(default=None, metadata={"omit_at_default": True})
+    # quick on the arms: the fraction of the online update rates (soft Q's updates per step, DSAA's options'
+    # online updates per step), which `training_scale` leaves alone (an added field, like stop_threshold)
+    online_update_scale: float = field(default=1.0, metadata={"omit_at_default": True})
 
     @property
     def online_steps(self) -> int:
@@ -91,9 +94,11 @@ def budget(task: str, preset: str, protocol: str) -> Budget:
         # protocol stops a run by the authors' rule (success rate of the last 10 episodes above 0.7), so
         # 200 is its cap; the fair protocol runs every episode, no early stop.
         return Budget(0, 10, 1, 200, 5000, stop_threshold=AUTHORS_STOP if protocol == "paper" else None)
-    # quick: 2 seeds of 20 episodes on a 10% training schedule, DSAA retraining every 5 episodes
-    # (QUICK_ITERATION_STEPS); a pipeline check, not a result (eval.run says so)
-    return Budget(0, 2, 1, QUICK_EPISODES, 5000, training_scale=0.1,
+    # quick: 2 seeds of 20 episodes on a 10% training schedule and half the online update rates, DSAA
+    # retraining every 5 episodes (QUICK_ITERATION_STEPS); a pipeline check, not a result (eval.run says so).
+    # The online updates are most of an arm run's time: at the methods' own rates the main command took over
+    # its 10 minutes on the slower of this VM's two CPU kinds (docs/performance.md, 2026-12-23)
+    return Budget(0, 2, 1, QUICK_EPISODES, 5000, training_scale=0.1, online_update_scale=QUICK_ONLINE_UPDATES,
                   stop_threshold=AUTHORS_STOP if protocol == "paper" else None)
 
 
@@ -101,24 +106,28 @@ def budget(task: str, preset: str, protocol: str) -> Budget:
 AUTHORS_STOP = 0.7
 QUICK_EPISODES = 20
 QUICK_ITERATION_STEPS = 25_000
+QUICK_ONLINE_UPDATES = 0.5  # the quick arms' fraction of the online update rates (Budget.online_update_scale)
+ONLINE_RATES = ("updates_per_step", "option_updates_per_step")  # the config fields online_update_scale scales
 
 #: the arms' budget before 2026-12-19: 10 iterations of 100k reward-free exploration steps, then 20
 #: online episodes; the legacy arm archives were made with it (eval/check_iterations.py retrains them)
 PRETRAINED_ARMS = Budget(100_000, 10, 1, 20, 5000, exploration_iterations=10)
 
 
-def scaled_config(name: str, task: str, scale: float):
+def scaled_config(name: str, task: str, scale: float, online_scale: float = 1.0):
     """The method's default config with every training-update count multiplied by `scale` (and DSAA's
-    online iterations shortened to QUICK_ITERATION_STEPS, so that a quick run retrains more than once).
-    Online update rates are not scaled: soft Q's updates per step and DSAA's options' stay as they are (an
-    online learner at a tenth of its rate found no reward in the quick preset's episodes on the arms; at its
-    own it learns within them on some seeds: the README's quickstart table shows which)."""
-    return scaled(default_config(name, task), scale)
+    online iterations shortened to QUICK_ITERATION_STEPS, so that a quick run retrains more than once), and
+    its online update rates (soft Q's updates per step, DSAA's options' online updates per step) multiplied
+    by `online_scale`. The quick arms halve those rates rather than cut them to `scale`: an online learner at
+    a tenth of its rate found no reward in the quick preset's episodes on the arms; at half it still learns
+    within them on some seeds (the README's quickstart table shows which)."""
+    return scaled(default_config(name, task), scale, online_scale)
 
 
-def scaled(config, scale: float):
-    """`config` (a config dataclass or None) with its training-update counts scaled (see scaled_config)."""
-    if config is None or scale == 1.0:
+def scaled(config, scale: float, online_scale: float = 1.0):
+    """`config` (a config dataclass or None) with its training-update counts and online update rates scaled
+    (see scaled_config)."""
+    if config is None or (scale == 1.0 and online_scale == 1.0):
         return config
 
     def shrink(obj):
@@ -126,9 +135,11 @@ def scaled(config, scale: float):
         for key, value in asdict(obj).items():
             field_value = getattr(obj, key)
             if key in ("n_updates", "sf_updates") and isinstance(value, int):
-                changes[key] = max(50, int(value * scale))
-            elif key == "iteration_steps" and value:
+                changes[key] = max(50, int(value * scale)) if scale != 1.0 else value
+            elif key == "iteration_steps" and value and scale != 1.0:
                 changes[key] = min(value, QUICK_ITERATION_STEPS)
+            elif key in ONLINE_RATES:
+                changes[key] = value * online_scale
             elif hasattr(field_value, "__dataclass_fields__"):
                 changes[key] = shrink(field_value)
         return replace(obj, **changes)

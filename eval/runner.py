@@ -68,7 +68,7 @@ def config_hash(payload: dict) -> str:
 
 def method_config(method: str, task: str, budget: Budget, overrides: list[str]):
     """The method's config for a run: the paper's defaults, scaled by the preset, then `--set` overrides."""
-    config = scaled_config(method, task, budget.training_scale)
+    config = scaled_config(method, task, budget.training_scale, budget.online_update_scale)
     return apply_all(config, [parse_override(text, (method,)) for text in overrides], method)
 
 

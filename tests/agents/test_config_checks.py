@@ -37,8 +37,9 @@ def test_every_default_config_is_in_range_and_checked(method):
         config = default_config(method, task)
         if config is None:  # random has nothing to configure
             continue
-        for preset in PRESETS:  # and as each preset scales its training updates
-            scaled_config(method, task, budget(task, preset, "fair").training_scale)
+        for preset in PRESETS:  # and as each preset scales its training updates and online update rates
+            plan = budget(task, preset, "fair")
+            scaled_config(method, task, plan.training_scale, plan.online_update_scale)
         for part in _nested(config):
             if any(not is_dataclass(getattr(part, field.name)) for field in fields(part)):
                 assert "__post_init__" in vars(type(part)), type(part).__name__

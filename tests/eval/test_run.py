@@ -16,6 +16,7 @@ import torch
 import eval.run as eval_run
 from eval import leaderboard, runner
 from eval.presets import Budget, budget, goal_tasks, scaled_config
+from eval.runner import config_json, method_config
 from eval.store import ResultsStore, RunKey
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -45,10 +46,29 @@ def test_quick_preset_scales_every_training_budget():
     assert quick.options.n_updates == int(full.options.n_updates * 0.3)
     eigen = scaled_config("eigenoptions", "fourrooms", 0.5)
     assert eigen.laplacian.n_updates == 1500 and eigen.agent.feature_options.n_updates == 1000
-    # online update rates are not training budgets: the quick arms keep soft Q's and DSAA's options' own
+    # online update rates are not training budgets: `training_scale` leaves soft Q's and DSAA's options' alone
     soft_q, dsaa = scaled_config("soft_q", "arm2d_hard", 0.1), scaled_config("dsaa", "arm2d_hard", 0.1)
     assert soft_q.updates_per_step == scaled_config("soft_q", "arm2d_hard", 1.0).updates_per_step == 0.1
     assert dsaa.walk.option_updates_per_step == scaled_config("dsaa", "arm2d_hard", 1.0).walk.option_updates_per_step
+
+
+def test_the_quick_arms_halve_the_online_update_rates_and_nothing_else():
+    """Issue 44: the online updates are most of a quick arm run's time; the quick preset halves their rates
+    (Budget.online_update_scale), on every arm, and leaves FourRooms' quick runs and the paper preset alone."""
+    def run_config(method, task, preset):
+        return method_config(method, task, budget(task, preset, "fair"), [])
+
+    for task in ("arm2d_hard_code", "arm10_easy"):
+        quick, paper = run_config("soft_q", task, "quick"), run_config("soft_q", task, "paper")
+        assert quick.updates_per_step == paper.updates_per_step / 2 == 0.05
+        assert quick.learner == paper.learner  # the learner itself (batch, gamma, lr) is the paper preset's
+        quick, paper = run_config("dsaa", task, "quick"), run_config("dsaa", task, "paper")
+        assert quick.walk.option_updates_per_step == paper.walk.option_updates_per_step / 2
+        assert quick.abstraction.n_updates == paper.abstraction.n_updates // 10  # training_scale as before
+    assert budget("fourrooms_grid", "quick", "fair").online_update_scale == 1.0
+    # a budget at the default scale hashes as before the field existed (the stored paper runs resume)
+    assert "online_update_scale" not in config_json(budget("arm2d_hard", "paper", "fair"))
+    assert config_json(budget("arm2d_hard", "quick", "fair"))["online_update_scale"] == 0.5
 
 
 def test_the_quick_preset_runs_arm2d_on_the_authors_lines_and_says_so(tmp_path, tiny_budget, capsys):
