@@ -151,7 +151,7 @@ def test_a_bad_override_is_a_clear_error_before_any_run(text, message, capsys):
     assert message in err and f"--set {text!r}: " in err  # every error quotes the override as it was typed
 
 
-QUICK_ARM_HASH = "457ce93bdc0e"
+QUICK_ARM_HASH = "bec889f3b40d"
 
 
 def test_a_field_added_at_its_default_keeps_the_config_hashes_of_stored_runs(tmp_path):
@@ -162,7 +162,9 @@ def test_a_field_added_at_its_default_keeps_the_config_hashes_of_stored_runs(tmp
     (agents.dsaa.agent.iteration_seeds); its hash was 8771d3a17895. Non-iterative runs' hashes did not move.
     Changed on purpose on 2026-12-19: the arms' protocol (online from the first step, the authors' loop;
     eval.presets) and DSAA's arm defaults; the arm hashes were e3cf0b7740d3 (paper) and 806c677d71af (quick).
-    FourRooms' did not move: the new fields are left out of a default config's hash."""
+    FourRooms' did not move: the new fields are left out of a default config's hash.
+    Changed on purpose on 2026-12-24: the quick arms halve the online update rates (Budget.online_update_scale,
+    0.2.5); the quick arm hash was 457ce93bdc0e. The paper presets' did not move."""
     from eval import overrides, runner
 
     before = {("fourrooms_grid", "paper"): "c9e6b0fdab3a", ("arm2d_hard", "paper"): "1f702e9314f2",
