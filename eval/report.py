@@ -953,14 +953,16 @@ def _fair_verdict(runs: list[dict], declared: int) -> str:
     """The fair protocol's verdict on DSAA against this project's soft Q (mean return, intervals): open while
     either has fewer seeds than declared, and then only "so far" from MIN_SEEDS_FOR_CI seeds on each side."""
     groups = by_method(runs)
-    missing = [ARM_NAMES[m] for m in ("dsaa", "soft_q") if m not in groups]
-    if missing:
-        return f"**open** (0 of {declared} seeds run): {' and '.join(missing)} not run yet"
-    counts = {m: len(groups[m]) for m in ("dsaa", "soft_q")}
-    if min(counts.values()) >= declared:
-        return _arm_verdict(runs, "dsaa", "soft_q")
+    counts = {m: len(groups.get(m, [])) for m in ("dsaa", "soft_q")}
+    # the compared methods' seeds, named where they differ (random's, run first and cheapest, are not counted)
     run = (f"{counts['dsaa']} of {declared} seeds run" if counts["dsaa"] == counts["soft_q"] else
            f"DSAA {counts['dsaa']}, soft Q {counts['soft_q']} of {declared} seeds run")
+    missing = [ARM_NAMES[m] for m in ("dsaa", "soft_q") if not counts[m]]
+    if missing:
+        seeds = f"0 of {declared} seeds of DSAA and soft Q run" if len(missing) == 2 else run
+        return f"**open** ({seeds}): {' and '.join(missing)} not run yet"
+    if min(counts.values()) >= declared:
+        return _arm_verdict(runs, "dsaa", "soft_q")
     if not _comparable(runs):
         return f"**open** ({run}): too few seeds to compare by intervals"
     return f"**open** ({run}): so far " + _arm_verdict(runs, "dsaa", "soft_q").replace("**", "")

@@ -152,7 +152,11 @@ def test_the_fair_verdict_stays_open_until_every_declared_seed_ran(monkeypatch):
         "**open** (1 of 10 seeds run): too few seeds to compare by intervals"
     assert report._fair_verdict(ahead[:4] + behind[:3], 10).startswith(
         "**open** (DSAA 4, soft Q 3 of 10 seeds run): so far DSAA better than soft Q (P = 1.00")
-    assert report._fair_verdict(ahead[:2], 10) == "**open** (0 of 10 seeds run): soft Q not run yet"
+    assert report._fair_verdict(ahead[:2], 10) == "**open** (DSAA 2, soft Q 0 of 10 seeds run): soft Q not run yet"
+    # with neither compared method run, the count says whose seeds it counts (random's may all be there)
+    floor = [_arm_run("random", s, [0.0, 0.0]) for s in range(10)]
+    assert report._fair_verdict(floor, 10) == \
+        "**open** (0 of 10 seeds of DSAA and soft Q run): DSAA and soft Q not run yet"
     assert report._fair_verdict(ahead + behind, 10).startswith("DSAA **better** than soft Q")
     # the README's P(DSAA better) follows the same rule: none below MIN_SEEDS_FOR_CI seeds on either side
     for runs, expected in ((ahead[:4] + behind[:2], None), (ahead[:3] + behind[:3], 1.0)):
