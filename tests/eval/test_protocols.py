@@ -25,11 +25,13 @@ def test_every_method_gets_the_same_online_budget_on_the_arms(task):
 
 
 def test_a_budget_without_a_stopping_rule_hashes_as_before(tmp_path):
-    """stop_threshold is left out of the hash while None: FourRooms' stored runs still resume."""
+    """stop_threshold (while None) and online_update_scale (while 1), fields added after runs were stored, are
+    left out of the hash: FourRooms' stored runs still resume."""
     spec, = runner.make_specs("fourrooms_grid", ["random"], [0], "fair", "paper", budget("fourrooms_grid", "paper",
                               "fair"), str(tmp_path), False)
-    assert "stop_threshold" in spec["budget"] and spec["config_hash"] == runner.config_hash(
-        {"budget": {k: v for k, v in spec["budget"].items() if k != "stop_threshold"}, "config": spec["config"],
+    added = ("stop_threshold", "online_update_scale")
+    assert all(k in spec["budget"] for k in added) and spec["config_hash"] == runner.config_hash(
+        {"budget": {k: v for k, v in spec["budget"].items() if k not in added}, "config": spec["config"],
          "tasks": spec["tasks"]})
 
 
