@@ -3,13 +3,15 @@ reward run records, and the video of a run that a rule may end early."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 import suite
 from agents.base import EpisodeRecord, Method
 from eval import runner
-from eval.presets import AUTHORS_STOP, QUICK_EPISODES, budget
+from eval.presets import AUTHORS_STOP, QUICK_EPISODES, Budget, budget
 from eval.video import LastEpisodeRecorder
 
 
@@ -24,14 +26,21 @@ def test_every_method_gets_the_same_online_budget_on_the_arms(task):
     assert (quick.reward_free_steps, quick.n_episodes, quick.stop_threshold) == (0, QUICK_EPISODES, None)
 
 
-def test_a_budget_without_a_stopping_rule_hashes_as_before(tmp_path):
-    """stop_threshold (while None) and online_update_scale (while 1), fields added after runs were stored, are
-    left out of the hash: FourRooms' stored runs still resume."""
+# The Budget fields FourRooms' stored runs were hashed with. A field added since must be left out of the hash
+# at its default (metadata omit_at_default), or every stored run would stop resuming.
+STORED_BUDGET_FIELDS = ("reward_free_steps", "n_seeds", "n_tasks", "n_episodes", "episode_steps", "training_scale",
+                        "exploration_iterations")
+
+
+def test_a_budget_at_its_added_fields_defaults_hashes_as_before(tmp_path):
+    """Fields added after runs were stored (stop_threshold while None, online_update_scale while 1, and any
+    later one) are left out of the hash: FourRooms' stored runs still resume."""
     spec, = runner.make_specs("fourrooms_grid", ["random"], [0], "fair", "paper", budget("fourrooms_grid", "paper",
                               "fair"), str(tmp_path), False)
-    added = ("stop_threshold", "online_update_scale")
-    assert all(k in spec["budget"] for k in added) and spec["config_hash"] == runner.config_hash(
-        {"budget": {k: v for k, v in spec["budget"].items() if k not in added}, "config": spec["config"],
+    added = [f.name for f in dataclasses.fields(Budget) if f.name not in STORED_BUDGET_FIELDS]
+    assert {"stop_threshold", "online_update_scale"} <= set(added) and all(k in spec["budget"] for k in added)
+    assert spec["config_hash"] == runner.config_hash(
+        {"budget": {k: spec["budget"][k] for k in STORED_BUDGET_FIELDS}, "config": spec["config"],
          "tasks": spec["tasks"]})
 
 
