@@ -1496,7 +1496,7 @@ def readme_table() -> str:
               "Arms (the authors' lines and stopping rule): seeds whose last 10 episodes succeeded more than 70% "
               "of the time within 200 episodes of 5000 steps; P(DSAA better): needing fewer episodes." +
               (f" Arms, fair: 200 episodes for every method, no early stop; P(DSAA better): a higher mean return, "
-               f"from {MIN_SEEDS_FOR_CI} seeds a method." if fair else "") +
+               f"compared once DSAA and soft Q each have {MIN_SEEDS_FOR_CI} seeds or more." if fair else "") +
               " Details, commands and seeds: [docs/results.md](docs/results.md).", "", README_END]
     return "\n".join(lines)
 
