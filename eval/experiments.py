@@ -126,8 +126,13 @@ DSAA_OPTIONS_GAMMA = {"dsaa_options_gamma_0.99": Arm("dsaa", ("dsaa.options.soft
 #: DSAA whose planner heads for the abstract action that earned an episode's first reward, rather than the one
 #: that collected the most reward (the authors': mostly reward collected after the ball was already pushed)
 DSAA_FIRST_CREDIT = {"dsaa_first_reward_credit": Arm("dsaa", ("dsaa.walk.reward_credit=first",))}
+#: DSAA whose options see the task reward x 1 per rewarded step (the paper's text) rather than the authors' x 400.
+#: What it tests: with x 400 every head's targets reach thousands below the line, and the squared TD errors of
+#: one rewarded episode's online updates may undo what the options learned elsewhere (their failing seeds spend
+#: most episodes in options that reach no target)
+DSAA_REWARD_X1 = {"dsaa_task_reward_x1": Arm("dsaa", ("dsaa.options.task_reward_scale=1",))}
 #: the variants run beside the fair protocol's methods on arm2d_easy_code, where they are compared
-EASY_CODE_VARIANTS = SOFT_Q_DIVERGING | DSAA_KEEPING | DSAA_OPTIONS_GAMMA | DSAA_FIRST_CREDIT
+EASY_CODE_VARIANTS = SOFT_Q_DIVERGING | DSAA_KEEPING | DSAA_OPTIONS_GAMMA | DSAA_FIRST_CREDIT | DSAA_REWARD_X1
 # that soft Q, and one change each to its learner that may keep its values bounded (eval.probe_soft_q: the
 # report's "Why soft Q loses the reward it found")
 SOFT_Q_VARIANTS = ("gamma_0.999:soft_q.learner.gamma=0.999;gamma_0.99:soft_q.learner.gamma=0.99;"
@@ -152,7 +157,7 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     # on the hard line, beside DSAA (which met the rule on 6 of 10 seeds): the authors' one abstraction trained on
     # through the iterations, their code's choice, which the fair protocol found steadier (report, section 6)
     RunExperiment("figure7e_hard", "Figure 7e: DSAA converges on every seed, soft Q more slowly", "arm2d_hard_code",
-                  "paper", "paper", FIGURE7E_METHODS | DSAA_KEEPING),
+                  "paper", "paper", FIGURE7E_METHODS | DSAA_KEEPING | DSAA_REWARD_X1),
     # the fair reward protocol: the same 200 online episodes for every method, every method learning from the
     # reward from its first step, no early stop (arm10_hard: not in the paper; the task's reference runs)
     *(RunExperiment(f"reward_{task}", "Figure 7e: DSAA beats soft Q on the arms", task, "fair", "paper",

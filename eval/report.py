@@ -39,6 +39,7 @@ ARM_NAMES = {"random": "random actions", "soft_q": "soft Q", "soft_q_authors": "
              "dsaa": "DSAA", "dsaa_beta2": "DSAA, beta 2", "dsaa_keep_abstraction": "DSAA, abstraction kept",
              "dsaa_options_gamma_0.99": "DSAA, options' gamma 0.99",
              "dsaa_first_reward_credit": "DSAA, first reward credited",
+             "dsaa_task_reward_x1": "DSAA, options' task reward x 1",
              "dsaa_walk_only": "DSAA, walk alone", "eigenoptions": "eigenoptions",
              "successor_options": "successor options", "contrastive": "contrastive"}
 
@@ -813,7 +814,9 @@ PAIRED_VARIANTS = {"dsaa_keep_abstraction": ("dsaa", "its abstraction trained on
                                                        "than the authors' 0.95"),
                    "dsaa_first_reward_credit": ("dsaa", "its planner heading for the abstract action that earned "
                                                         "an episode's first reward, rather than for the one that "
-                                                        "collected the most")}
+                                                        "collected the most"),
+                   "dsaa_task_reward_x1": ("dsaa", "its options seeing the task reward x 1 per rewarded step, "
+                                                   "the paper's text, rather than the authors' x 400")}
 
 
 def _paired_runs(runs: list[dict], variant: str, base: str) -> list[tuple[dict, dict]]:
@@ -859,6 +862,34 @@ def _paired_threshold_sentences(runs: list[dict]) -> list[str]:
                 f"{threshold_met(theirs)}; episodes to it per seed (variant vs base): " +
                 ", ".join(f"{_episodes_cell(a)} vs {_episodes_cell(b)}" for a, b in pairs) + ".")
     return sentences
+
+
+STALLED_REACH = 0.1  # an episode stalls where it earns nothing and at most this share of its options reach their target
+
+
+def stalled_episodes(run: dict) -> tuple[int, int]:
+    """(episodes that stalled, episodes that ran options) of one run: those after the first iteration's uniform
+    actions (an episode with abstract actions but no option run has nothing to stall on)."""
+    ran = [e for e in run["episodes"][0] if e.get("options_run", 0) > 0]
+    stalled = [e for e in ran if e["episode_return"] <= 0 and e["option_successes"] <= STALLED_REACH * e["options_run"]]
+    return len(stalled), len(ran)
+
+
+def _stalled_sentences(runs: list[dict], method: str = "dsaa") -> list[str]:
+    """Where the method's episodes go, in one sentence: how many stalled, on its seeds that missed the threshold
+    and on those that met it (none for a method that ran no options, or no run)."""
+    group = by_method(runs).get(method, [])
+    counts = {run["seed"]: stalled_episodes(run) for run in group}
+    if not group or not sum(ran for _, ran in counts.values()):
+        return []
+    parts = []
+    for label, met in (("missed", False), ("met", True)):
+        seeds = [r["seed"] for r in group if bool(r["metrics"]["threshold_met"]) == met]
+        if seeds:
+            stalled, ran = (sum(counts[s][i] for s in seeds) for i in (0, 1))
+            parts.append(f"{stalled} of {ran} on the seeds that {label} the threshold ({_span(seeds)})")
+    return [f"Episodes of {ARM_NAMES[method]} that stalled (no reward, at most {STALLED_REACH:.0%} of their options "
+            f"reaching their target), of those that ran options: " + "; ".join(parts) + "."]
 
 
 def retraining_states(runs: list[dict], method: str) -> list[list[int]]:
@@ -1255,7 +1286,7 @@ def online_arms_section() -> Section:
                          + (f"; not run yet: {unrun}" if unrun else ""))
         note = _records(name)[0].get("note")
         lines += [*table, "", " ".join([f"{run_seeds}. Verdict: {verdict}.", _authors_under_cap(name),
-                                        *_paired_threshold_sentences(runs)]) +
+                                        *_paired_threshold_sentences(runs), *_stalled_sentences(runs)]) +
                   (f" Note: {note}" if note else ""), "", _provenance(name, runs), ""]
         summary.append((name, experiment.claim, _dsaa_at_threshold(stats), verdict))
     lines += ["The figure of the previous section draws these runs' padded curves (dashed) on the authors' axes.",
@@ -1280,7 +1311,7 @@ def online_arms_section() -> Section:
         per_iteration = _iteration_table(runs)
         lines += [*_success_table(runs), "", *(per_iteration + [""] if per_iteration else []),
                   *(retrainings + [""] if retrainings else []),
-                  " ".join([f"So {here}. Verdict: {verdict}.", *_paired_sentences(runs)])
+                  " ".join([f"So {here}. Verdict: {verdict}.", *_paired_sentences(runs), *_stalled_sentences(runs)])
                   + (f" Note: {note}" if note else ""),
                   "", _fair_figures(runs, name), "", _provenance(name, runs), ""]
         summary.append((name, experiment.claim, here, verdict))

@@ -95,6 +95,22 @@ def _paper_run(method, seed, successes):
                         "final_success_rate": sum(successes[-10:]) / 10, "stopped": met}}
 
 
+def test_an_episode_stalls_where_it_earns_nothing_and_its_options_rarely_reach_their_target():
+    def episode(reward, reached, run):
+        return {"episode_return": reward, "option_successes": reached, "options_run": run}
+
+    uniform, stalled, rewarded, moving = episode(0.0, 0, 0), episode(0.0, 5, 50), episode(9.0, 0, 50), episode(0, 6, 50)
+    missed, met = _paper_run("dsaa", 1, [False] * 12), _paper_run("dsaa", 2, [False] * 2 + [True] * 10)
+    missed["episodes"] = [[uniform, stalled, stalled, moving]]
+    met["episodes"] = [[uniform, rewarded, stalled]]
+    assert report.stalled_episodes(missed) == (2, 3) and report.stalled_episodes(met) == (1, 2)
+    sentence, = report._stalled_sentences([missed, met, _paper_run("random", 1, [False] * 12)])
+    assert sentence.endswith("of those that ran options: 2 of 3 on the seeds that missed the threshold (1); "
+                             "1 of 2 on the seeds that met the threshold (2).")
+    met["episodes"] = [[uniform]]
+    assert report._stalled_sentences([met]) == []  # no option ran: nothing to say
+
+
 def test_the_figure7e_table_and_verdict_are_rules_over_the_runs():
     """Episodes to the threshold per seed (censored as >N), their median, and the target as a rule: 9 of 10
     seeds at the threshold within the authors' range, soft Q slower with the CIs apart; open with fewer."""
