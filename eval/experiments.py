@@ -128,8 +128,8 @@ DSAA_OPTIONS_GAMMA = {"dsaa_options_gamma_0.99": Arm("dsaa", ("dsaa.options.soft
 DSAA_FIRST_CREDIT = {"dsaa_first_reward_credit": Arm("dsaa", ("dsaa.walk.reward_credit=first",))}
 #: DSAA whose options see the task reward x 1 per rewarded step (the paper's text) rather than the authors' x 400.
 #: What it tests: with x 400 every head's targets reach thousands below the line, and the squared TD errors of
-#: one rewarded episode's online updates may undo what the options learned elsewhere (their failing seeds spend
-#: most episodes in options that reach no target)
+#: one rewarded episode's online updates may undo what the options learned elsewhere (the report counts, per
+#: experiment, DSAA's episodes that stalled with options reaching no target)
 DSAA_REWARD_X1 = {"dsaa_task_reward_x1": Arm("dsaa", ("dsaa.options.task_reward_scale=1",))}
 #: the variants run beside the fair protocol's methods on arm2d_easy_code, where they are compared
 EASY_CODE_VARIANTS = SOFT_Q_DIVERGING | DSAA_KEEPING | DSAA_OPTIONS_GAMMA | DSAA_FIRST_CREDIT | DSAA_REWARD_X1
