@@ -137,6 +137,11 @@ EASY_CODE_VARIANTS = SOFT_Q_DIVERGING | DSAA_KEEPING | DSAA_OPTIONS_GAMMA | DSAA
 # report's "Why soft Q loses the reward it found")
 SOFT_Q_VARIANTS = ("gamma_0.999:soft_q.learner.gamma=0.999;gamma_0.99:soft_q.learner.gamma=0.99;"
                    "target_500:soft_q.learner.gamma=0.999+soft_q.learner.target_every=500")
+# DSAA's options as the arms run them (the task reward x 400 in every head, the authors') and with the paper's
+# x 1, measured from fixed starting points through the first two iterations with options (eval.probe_options:
+# the report's "Why DSAA's options stop reaching their targets"). Seeds 0 and 3: the archived runs (AVX512) whose
+# episodes stalled most within those iterations
+OPTION_VARIANTS = "x400;x1:dsaa.options.task_reward_scale=1"
 
 EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     RunExperiment("table1_grid_paper", "Table 1: DSAA 1.48, contrastive 5.37, eigenoptions 8.66, random 30.30 "
@@ -204,6 +209,9 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     ProbeExperiment("soft_q_reward_loss", "(not in the paper) why soft Q, under the fair protocol, loses the reward "
                     "it found", "eval.probe_soft_q",
                     ("--seeds", "0,1", "--episodes", "60", "--variants", SOFT_Q_VARIANTS)),
+    ProbeExperiment("option_reach", "(not in the paper) why DSAA, under the fair protocol, stalls after it found "
+                    "the reward", "eval.probe_options",
+                    ("--seeds", "0,3", "--episodes", "60", "--starts", "40", "--variants", OPTION_VARIANTS)),
     ReferenceData("authors_figure7e", "Figure 7e: DSAA converges on every seed of both Arm2D tasks, soft Q more "
                   "slowly", "amnonattali/dsaa saved_data/*.pickle"),
     LegacyArchive("legacy_offset_seeding", "The arm runs made before iterative DSAA's seeding fix (2026-12-17), "

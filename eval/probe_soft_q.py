@@ -36,10 +36,9 @@ import numpy as np
 import torch
 
 import suite
-from agents import registry
 from agents.baselines.flat_soft_q import SoftQAgent
 from agents.common.soft_q_learner import SoftQLearner, soft_policy, soft_value
-from eval import overrides
+from eval import probe_cli
 
 TASK = "arm2d_easy_code"  # the task whose fair-protocol soft Q runs are archived (reward_arm2d_easy_code)
 
@@ -133,20 +132,6 @@ def value_bound(config) -> float:
     return (1 + learner.alpha * float(np.log(6))) / (1 - learner.gamma)
 
 
-def parse_variants(text: str) -> dict[str, tuple[str, ...]]:
-    """'as_run;gamma_0.99:soft_q.learner.gamma=0.99' -> {'as_run': (), 'gamma_0.99': ('soft_q.learner...',)}:
-    variants separated by ';', a name and its `--set` overrides by ':', overrides by '+'."""
-    variants = {}
-    for part in filter(None, (p.strip() for p in text.split(";"))):
-        name, _, sets = part.partition(":")
-        if not name.replace("_", "").replace(".", "").isalnum() or name in variants:
-            raise ValueError(f"--variants: bad or repeated variant name {name!r} in {text!r} (letters, digits, _ .)")
-        variants[name] = tuple(filter(None, (o.strip() for o in sets.split("+"))))
-    if not variants:
-        raise ValueError(f"--variants: no variant in {text!r}")
-    return variants
-
-
 def changes(rows: list[dict]) -> list[dict]:
     """The rows where a seed's success differs from its episode before (and each seed's first row)."""
     return [row for i, row in enumerate(rows)
@@ -166,29 +151,14 @@ def markdown(rows: list[dict]) -> str:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m eval.probe_soft_q", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--seeds", default="0,1", help="comma-separated seeds of the soft_q arm (default 0,1)")
     parser.add_argument("--episodes", type=int, default=60,
                         help="the first episodes of each run to repeat (default 60; the fair protocol runs 200)")
-    parser.add_argument("--variants", default="as_run",
-                        help="NAME[:SET+SET...];... : the arm as run, and variants of it by eval.run's --set "
-                             "overrides, e.g. 'as_run;gamma_0.99:soft_q.learner.gamma=0.99' (default as_run)")
-    parser.add_argument("--out", required=True, help="folder for soft_q_episodes_VARIANT.json")
+    probe_cli.add_arm_arguments(parser, "soft_q", "0,1", "as_run;gamma_0.99:soft_q.learner.gamma=0.99",
+                                "soft_q_episodes_VARIANT.json")
     args = parser.parse_args(argv)
-    try:
-        seeds = [int(s) for s in args.seeds.split(",") if s.strip()]
-    except ValueError:
-        parser.error(f"--seeds: comma-separated non-negative integers, got {args.seeds!r}")
-    if not seeds or min(seeds) < 0:
-        parser.error(f"--seeds: comma-separated non-negative integers, got {args.seeds!r}")
     if args.episodes < 1:
         parser.error(f"--episodes must be a positive integer, got {args.episodes}")
-    try:
-        variants = parse_variants(args.variants)
-        for sets in variants.values():  # every override checked before the first run starts
-            for text in sets:
-                overrides.apply(registry.default_config("soft_q", TASK), overrides.parse(text, ("soft_q",)))
-    except ValueError as error:
-        parser.error(str(error))
+    seeds, variants = probe_cli.parse_arm_arguments(parser, args, "soft_q", TASK)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     for name, sets in variants.items():

@@ -1247,6 +1247,128 @@ def _soft_q_loss_block(summary: list) -> list[str]:
     return lines
 
 
+OPTIONS_AS_RUN = "x400"  # the option probe's variant that is the dsaa arm as the fair runs ran it
+
+
+def option_reach_rows() -> dict[tuple[str, int], list[dict]]:
+    """The archived option probe's rows, by (variant, seed), in the order measured."""
+    groups: dict[tuple[str, int], list[dict]] = defaultdict(list)
+    for record in _records("option_reach")[1]:
+        if record["kind"] == "table":
+            for row in record["rows"]:
+                groups[(row["variant"], row["seed"])].append(row)
+    return dict(sorted(groups.items(), key=lambda item: (item[0][0] != OPTIONS_AS_RUN, item[0])))
+
+
+def option_reach_summary(groups: dict[tuple[str, int], list[dict]]) -> list[dict]:
+    """Per variant and seed: options reaching their target from the probe's starts after the first
+    retraining and after the last episode probed, the fewest after any episode, the episodes rewarded, and
+    whether the options lost half their reach within an iteration (after some episode fewer than half as
+    many reached their target as after the retraining before it)."""
+    out = []
+    for (variant, seed), rows in groups.items():
+        episodes = [r for r in rows if r["after"] == "episode"]
+        degraded, retrained = False, None
+        for row in rows:
+            if row["after"] == "retraining":
+                retrained = row["reached"]
+            elif retrained is not None and row["reached"] < retrained / 2:
+                degraded = True
+        out.append({"variant": variant, "overrides": rows[0]["overrides"], "seed": seed,
+                    "first": rows[0]["reached"], "last": rows[-1]["reached"],
+                    "fewest": min((r["reached"] for r in episodes), default=None), "starts": rows[0]["starts"],
+                    "mean": float(np.mean([r["reached"] for r in episodes])) if episodes else None,
+                    "episodes": len(episodes), "rewarded": sum(bool(r["success"]) for r in episodes),
+                    "last_episode": rows[-1]["episode"] + 1,  # counted from 1, as the report counts episodes
+                    "degraded": degraded})
+    return out
+
+
+def _option_reach_verdict(summary: list[dict]) -> str:
+    """Whether the options lose half their reach in the probed episodes, by variant: the arm as run against
+    the others."""
+    as_run = [s for s in summary if s["variant"] == OPTIONS_AS_RUN]
+    others = [s for s in summary if s["variant"] != OPTIONS_AS_RUN]
+    if not any(s["degraded"] for s in summary):
+        return ("no measurable difference: no variant's options lose half their reach from the starts within an "
+                "iteration")
+    if as_run and all(s["degraded"] for s in as_run) and not any(s["degraded"] for s in others):
+        return (f"with the authors' task reward x 400 (`{OPTIONS_AS_RUN}`) the options' online learning **undoes "
+                "them** on every seed probed (after some episode fewer than half as many reach their target as "
+                "after the retraining before it), with " + ", ".join(sorted({f"`{s['variant']}`" for s in others}))
+                + " on none")
+    return "mixed: the options lose half their reach within an iteration on " + ", ".join(
+        f"`{s['variant']}` seed {s['seed']}" for s in summary if s["degraded"])
+
+
+def _option_reward_contrast(summary: list[dict]) -> list[str]:
+    """For each variant beside the arm as run, on the seeds both ran: whether its options reach their target
+    more often on every seed and yet earn reward in fewer episodes (or the other way round)."""
+    as_run = {s["seed"]: s for s in summary if s["variant"] == OPTIONS_AS_RUN}
+    out = []
+    for variant in dict.fromkeys(s["variant"] for s in summary if s["variant"] != OPTIONS_AS_RUN):
+        pairs = [(s, as_run[s["seed"]]) for s in summary if s["variant"] == variant and s["seed"] in as_run]
+        if not pairs:
+            continue
+        if all(v["mean"] > b["mean"] and v["rewarded"] < b["rewarded"] for v, b in pairs):
+            out.append(f"with `{variant}` the options reach their target more often on every seed probed and yet "
+                       "earn reward in fewer episodes: reaching their targets more often does not bring the reward "
+                       f"back more often, and `{OPTIONS_AS_RUN}`'s reward comes with options that mostly miss theirs")
+        elif all(v["mean"] > b["mean"] and v["rewarded"] > b["rewarded"] for v, b in pairs):
+            out.append(f"with `{variant}` the options reach their target more often and earn reward in more "
+                       "episodes on every seed probed")
+    return out
+
+
+def _option_reach_block(summary: list) -> list[str]:
+    """DSAA's fair-protocol runs repeated through an agent that measures its options (eval.probe_options)."""
+    name = "option_reach"
+    experiment = experiments.get(name)
+    lines = ["### DSAA's options after it found the reward: reaching their targets, and the reward", "",
+             _command(name), "",
+             "Under the fair protocol many of DSAA's episodes stall after it found the reward (the stalled counts "
+             "above). `eval.probe_options` repeats the `dsaa` arm's runs of `reward_arm2d_easy_code` for their "
+             "first episodes (the first 20 of uniform random actions, then the first with options), with its "
+             "config and seeds, through an agent that also measures its options after every retraining and after "
+             "every episode: from fixed starting points (the arm's start, then up to 300 uniform random steps, the "
+             "same points at every measurement and in every variant) it runs the option to one of the start's "
+             "neighbours on the graph and counts those that reach it. The measurement has an env and a random "
+             "stream of its own, so the run is the arm's run. The same probe runs the arm with the options' task "
+             "reward x 1, the paper's text (the arm `dsaa_task_reward_x1`), instead of the authors' x 400.", ""]
+    if not archived(name):
+        summary.append((name, experiment.claim, "not run yet", "-"))
+        return lines + ["Not run yet: no archive.", ""]
+    groups = option_reach_rows()
+    archived_returns = {r["seed"]: [e["episode_return"] for e in r["episodes"][0]]
+                        for r in experiment_runs("reward_arm2d_easy_code") if r["method"] == "dsaa"}
+    repeated = [r for (variant, _), rows in groups.items() if variant == OPTIONS_AS_RUN for r in rows
+                if r["after"] == "episode" and r["seed"] in archived_returns]
+    same = sum(r["episode_return"] == archived_returns[r["seed"]][r["episode"]] for r in repeated)
+    lines += [f"`{OPTIONS_AS_RUN}` is the arm `dsaa` as the fair runs above ran it: the returns of {same} of its "
+              f"{len(repeated)} probed episodes with options equal the archive's (a run repeats bit for bit only on "
+              "the CPU kind that made it).", "",
+              "| variant | seed | returns of the episodes with options | options reaching their target from the "
+              "starts, after each retraining [in brackets] and each episode |", "|---|---|---|---|"]
+    for (variant, seed), rows in groups.items():
+        returns = ", ".join(f"{r['episode_return']:.0f}" for r in rows if r["after"] == "episode")
+        reached = ", ".join(f"[{r['reached']}]" if r["after"] == "retraining" else str(r["reached"]) for r in rows)
+        lines.append(f"| `{variant}` | {seed} | {returns} | {reached} (of {rows[0]['starts']}) |")
+    results = option_reach_summary(groups)
+    here = "; ".join(
+        f"`{variant}`: of up to {max(s['starts'] for s in results)} starts, a mean "
+        + ", ".join(f"{s['mean']:.1f}" for s in results if s["variant"] == variant)
+        + " reached their target after an episode (after the first retraining "
+        + ", ".join(str(s["first"]) for s in results if s["variant"] == variant) + "), and "
+        + ", ".join(f"{s['rewarded']} of {s['episodes']}" for s in results if s["variant"] == variant)
+        + " episodes with options earned reward" for variant in dict.fromkeys(s["variant"] for s in results))
+    here += " (seeds " + ", ".join(str(s["seed"]) for s in results if s["variant"] == results[0]["variant"]) + ")"
+    verdict = "; ".join([_option_reach_verdict(results), *_option_reward_contrast(results)])
+    note = _records(name)[0].get("note")
+    lines += ["", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "", _provenance(name), ""]
+    summary.append((name, experiment.claim, here, verdict))
+    return lines
+
+
 def online_arms_section() -> Section:
     """Figure 7e under the authors' protocol, the fair reward protocol, and the arms' abstraction inputs."""
     lines = ["## The arms learning from the reward: Figure 7e's protocol and a fair one", "",
@@ -1316,6 +1438,7 @@ def online_arms_section() -> Section:
                   "", _fair_figures(runs, name), "", _provenance(name, runs), ""]
         summary.append((name, experiment.claim, here, verdict))
     lines += _soft_q_loss_block(summary)
+    lines += _option_reach_block(summary)
     name = "arms_raw_inputs"
     lines += ["### The arms' abstraction on the authors' inputs", "", _command(name), "",
               "The arms' N = 8 abstraction of 100k uniform steps with the paper's beta 25, phi on the raw observation "

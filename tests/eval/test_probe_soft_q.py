@@ -9,6 +9,7 @@ import torch
 
 from agents.baselines.flat_soft_q import SoftQAgent, SoftQAgentConfig
 from agents.common.soft_q_learner import SoftQConfig
+from eval import probe_cli
 from eval import probe_soft_q as probe
 
 SMALL = SoftQAgentConfig(learner=SoftQConfig(hidden=(16,), batch_size=8, buffer_size=25, learning_starts=8,
@@ -74,11 +75,11 @@ def test_the_value_bound_is_the_discounted_sum_of_the_largest_reward_and_entropy
 
 
 def test_variants_are_named_override_lists():
-    assert probe.parse_variants("as_run;gamma_0.99:soft_q.learner.gamma=0.99+soft_q.learner.lr=0.01") == {
+    assert probe_cli.parse_variants("as_run;gamma_0.99:soft_q.learner.gamma=0.99+soft_q.learner.lr=0.01") == {
         "as_run": (), "gamma_0.99": ("soft_q.learner.gamma=0.99", "soft_q.learner.lr=0.01")}
     for bad in ("", "a;a", "x y:soft_q.learner.gamma=0.9"):
         with pytest.raises(ValueError, match="--variants"):
-            probe.parse_variants(bad)
+            probe_cli.parse_variants(bad)
 
 
 @pytest.mark.parametrize("argv, message", [

@@ -111,6 +111,48 @@ def test_an_episode_stalls_where_it_earns_nothing_and_its_options_rarely_reach_t
     assert report._stalled_sentences([met]) == []  # no option ran: nothing to say
 
 
+
+def test_the_option_probe_verdict_asks_whether_the_options_lose_half_their_reach():
+    def rows(variant, seed, reached, successes):
+        first = {"variant": variant, "overrides": "", "seed": seed, "after": "retraining", "episode": 20,
+                 "success": None, "reached": reached[0], "starts": 60}
+        return [first] + [{**first, "after": "episode", "episode": 20 + i, "success": ok, "reached": r}
+                          for i, (r, ok) in enumerate(zip(reached[1:], successes))]
+
+    groups = {("x400", 0): rows("x400", 0, [53, 25, 5], [True, False]),
+              ("x400", 1): rows("x400", 1, [40, 30, 19], [False, True]),
+              ("x1", 0): rows("x1", 0, [40, 51, 55], [True, True]),
+              ("x1", 1): rows("x1", 1, [30, 16, 15], [False, False])}
+    summary = report.option_reach_summary(groups)
+    assert [(s["first"], s["last"], s["fewest"], s["rewarded"], s["last_episode"], s["degraded"]) for s in summary] \
+        == [(53, 5, 5, 1, 22, True), (40, 19, 19, 1, 22, True), (40, 55, 51, 2, 22, False),
+            (30, 15, 15, 0, 22, False)]  # 15 is half of 30: not fewer than half
+    assert [s["mean"] for s in summary] == [15, 24.5, 53, 15.5]  # over the measurements after an episode
+    # a second retraining resets what the episodes after it are held against
+    retrained = rows("x1", 2, [40, 30, 10], [False, False])
+    retrained[2] = {**retrained[2], "after": "retraining"}
+    assert not report.option_reach_summary({("x1", 2): retrained + rows("x1", 2, [10, 6], [False])[1:]})[0][
+        "degraded"]
+    assert report._option_reach_verdict(summary).startswith("with the authors' task reward x 400 (`x400`) the "
+                                                             "options' online learning **undoes them**")
+    groups[("x1", 1)] = rows("x1", 1, [30, 16, 14], [False, False])
+    assert report._option_reach_verdict(report.option_reach_summary(groups)) == (
+        "mixed: the options lose half their reach within an iteration on `x400` seed 0, `x400` seed 1, `x1` seed 1")
+    assert report._option_reward_contrast(summary) == []  # x1 reaches more on seed 0 only: no rule for every seed
+
+    def result(variant, seed, mean, rewarded):
+        return {"variant": variant, "seed": seed, "mean": mean, "rewarded": rewarded}
+
+    as_run = [result("x400", 0, 6.8, 17), result("x400", 3, 12.2, 21)]
+    contrast, = report._option_reward_contrast(as_run + [result("x1", 0, 23.6, 8), result("x1", 3, 28.0, 3)])
+    assert contrast.startswith("with `x1` the options reach their target more often on every seed probed and yet "
+                               "earn reward in fewer episodes")
+    contrast, = report._option_reward_contrast(as_run + [result("x1", 0, 23.6, 18), result("x1", 3, 28.0, 22)])
+    assert contrast.endswith("reach their target more often and earn reward in more episodes on every seed probed")
+    assert report._option_reward_contrast(as_run + [result("x1", 5, 23.6, 8)]) == []  # no seed in common
+    steady = {key: rows(*key, [40, 40, 40], [False, False]) for key in groups}
+    assert report._option_reach_verdict(report.option_reach_summary(steady)).startswith("no measurable difference")
+
 def test_the_figure7e_table_and_verdict_are_rules_over_the_runs():
     """Episodes to the threshold per seed (censored as >N), their median, and the target as a rule: 9 of 10
     seeds at the threshold within the authors' range, soft Q slower with the CIs apart; open with fewer."""
