@@ -139,7 +139,7 @@ SOFT_Q_VARIANTS = ("gamma_0.999:soft_q.learner.gamma=0.999;gamma_0.99:soft_q.lea
                    "target_500:soft_q.learner.gamma=0.999+soft_q.learner.target_every=500")
 # DSAA's options as the arms run them (the task reward x 400 in every head, the authors') and with the paper's
 # x 1, measured from fixed starting points through the first two iterations with options (eval.probe_options:
-# the report's "Why DSAA's options stop reaching their targets"). Seeds 0 and 3: the archived runs (AVX512) whose
+# the report's "DSAA's options after it found the reward"). Seeds 0 and 3: the archived runs (AVX512) whose
 # episodes stalled most within those iterations
 OPTION_VARIANTS = "x400;x1:dsaa.options.task_reward_scale=1"
 

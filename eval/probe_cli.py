@@ -1,12 +1,25 @@
-"""The command line of the probes that repeat an arm's runs (eval.probe_soft_q, eval.probe_options): the
-arm's seeds, its variants by eval.run's `--set` overrides, and the output folder."""
+"""What the probes that repeat an arm's runs of `reward_arm2d_easy_code` share (eval.probe_soft_q,
+eval.probe_options): the arm's run as the experiment makes it, and the command line: the arm's seeds, its
+variants by eval.run's `--set` overrides, and the output folder."""
 
 from __future__ import annotations
 
 import argparse
 
+import suite
 from agents import registry
 from eval import overrides
+
+TASK = "arm2d_easy_code"  # the task whose fair-protocol runs the probes repeat (reward_arm2d_easy_code)
+
+
+def arm_run(method: str, sets: tuple[str, ...], seed: int):
+    """(spec, env) of the `method` arm of reward_TASK on `seed`, changed by the `--set` overrides `sets`: its
+    eval.runner spec (config, budget) and an env as the experiment makes it."""
+    from eval.experiments import EXPERIMENTS, Arm, arm_spec
+
+    spec = arm_spec(EXPERIMENTS[f"reward_{TASK}"], Arm(method, tuple(sets)), [seed], "unused")[0]
+    return spec, suite.make(TASK, max_episode_steps=spec["budget"]["episode_steps"], terminate_on_success=False)
 
 
 def parse_variants(text: str) -> dict[str, tuple[str, ...]]:

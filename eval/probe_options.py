@@ -41,7 +41,7 @@ import suite
 from agents.dsaa.reward_agent import DSAARewardAgent
 from eval import probe_cli
 
-TASK = "arm2d_easy_code"  # the task whose fair-protocol DSAA runs are archived (reward_arm2d_easy_code)
+TASK = probe_cli.TASK  # the task whose fair-protocol DSAA runs are archived (reward_arm2d_easy_code)
 STARTS = 40
 WARMUP_STEPS = 300  # the most uniform random steps from the reset to a starting point
 
@@ -95,14 +95,11 @@ class WatchedDSAA(DSAARewardAgent):
 def probe(seeds, episodes: int, sets: tuple[str, ...] = (), starts: int = STARTS) -> list[dict]:
     """The dsaa arm of reward_TASK, seed by seed, with its config and env as the experiment runs them
     (`sets`: eval.run's `--set dsaa.FIELD=VALUE` overrides, for a variant of it)."""
-    from eval.experiments import EXPERIMENTS, Arm, arm_spec
     from eval.runner import one_thread
 
-    experiment = EXPERIMENTS[f"reward_{TASK}"]
     rows = []
     for seed in seeds:
-        spec = arm_spec(experiment, Arm("dsaa", tuple(sets)), [seed], "unused")[0]
-        env = suite.make(TASK, max_episode_steps=spec["budget"]["episode_steps"], terminate_on_success=False)
+        spec, env = probe_cli.arm_run("dsaa", sets, seed)
         agent = WatchedDSAA(env.observation_space, int(env.action_space.n), seed, spec["method_config"],
                             starts=starts)
         with one_thread():

@@ -35,12 +35,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
-import suite
 from agents.baselines.flat_soft_q import SoftQAgent
 from agents.common.soft_q_learner import SoftQLearner, soft_policy, soft_value
 from eval import probe_cli
 
-TASK = "arm2d_easy_code"  # the task whose fair-protocol soft Q runs are archived (reward_arm2d_easy_code)
+TASK = probe_cli.TASK  # the task whose fair-protocol soft Q runs are archived (reward_arm2d_easy_code)
 
 
 class WatchedLearner(SoftQLearner):
@@ -111,13 +110,9 @@ def watch(env, config, seed: int, episodes: int) -> tuple[list, WatchedSoftQ]:
 def probe(seeds, episodes: int, sets: tuple[str, ...] = ()) -> list[dict]:
     """The soft_q arm of reward_TASK, seed by seed, with its config and env as the experiment runs them
     (`sets`: eval.run's `--set soft_q.FIELD=VALUE` overrides, for a variant of it)."""
-    from eval.experiments import EXPERIMENTS, Arm, arm_spec
-
-    experiment = EXPERIMENTS[f"reward_{TASK}"]
     rows = []
     for seed in seeds:
-        spec = arm_spec(experiment, Arm("soft_q", tuple(sets)), [seed], "unused")[0]
-        env = suite.make(TASK, max_episode_steps=spec["budget"]["episode_steps"], terminate_on_success=False)
+        spec, env = probe_cli.arm_run("soft_q", sets, seed)
         records, agent = watch(env, spec["method_config"], seed, episodes)
         for index, (record, numbers) in enumerate(zip(records, agent.rows, strict=True)):
             rows.append({"seed": seed, "episode": index, "episode_return": record.episode_return,

@@ -1128,6 +1128,16 @@ SOFT_Q_FIRST = "gamma_0.999"  # the probe's variant that is soft Q as the fair r
 DIVERGED = 2.0  # an episode's mean V above this many times the bound: values that diverged
 
 
+def _matching_archived_returns(rows: list[dict], arm: str) -> tuple[int, int]:
+    """A probe's repeat of `arm` of reward_arm2d_easy_code against its archived runs: of the rows (seed,
+    episode, episode_return) whose seed is archived, how many have the archived run's return, and how many
+    there are."""
+    archived_returns = {r["seed"]: [e["episode_return"] for e in r["episodes"][0]]
+                        for r in experiment_runs("reward_arm2d_easy_code") if r["method"] == arm}
+    compared = [r for r in rows if r["seed"] in archived_returns]
+    return sum(r["episode_return"] == archived_returns[r["seed"]][r["episode"]] for r in compared), len(compared)
+
+
 def soft_q_probe_tables() -> dict[str, list[dict]]:
     """The archived soft Q probe's rows, by variant name."""
     return {record["name"].removeprefix("soft_q_episodes_"): record["rows"]
@@ -1217,10 +1227,7 @@ def _soft_q_loss_block(summary: list) -> list[str]:
         return lines + ["Not run yet: no archive.", ""]
     tables = soft_q_probe_tables()
     rows = tables[SOFT_Q_FIRST]
-    archived_returns = {r["seed"]: [e["episode_return"] for e in r["episodes"][0]]
-                        for r in experiment_runs("reward_arm2d_easy_code") if r["method"] == "soft_q_gamma_0.999"}
-    same = sum(r["episode_return"] == archived_returns[r["seed"]][r["episode"]] for r in rows
-               if r["seed"] in archived_returns)
+    same, _ = _matching_archived_returns(rows, "soft_q_gamma_0.999")
     lines += [f"`{SOFT_Q_FIRST}` is soft Q as the fair runs above first ran it (their arm `soft_q_gamma_0.999`); "
               f"the repeat is those runs: the returns of {same} of its {len(rows)} episodes equal the archive's.", "",
               "| seed | phase | episodes | rewarded | return | V(s0) | entropy at s0 | entropy, episode | TD loss | "
@@ -1339,13 +1346,11 @@ def _option_reach_block(summary: list) -> list[str]:
         summary.append((name, experiment.claim, "not run yet", "-"))
         return lines + ["Not run yet: no archive.", ""]
     groups = option_reach_rows()
-    archived_returns = {r["seed"]: [e["episode_return"] for e in r["episodes"][0]]
-                        for r in experiment_runs("reward_arm2d_easy_code") if r["method"] == "dsaa"}
-    repeated = [r for (variant, _), rows in groups.items() if variant == OPTIONS_AS_RUN for r in rows
-                if r["after"] == "episode" and r["seed"] in archived_returns]
-    same = sum(r["episode_return"] == archived_returns[r["seed"]][r["episode"]] for r in repeated)
+    same, compared = _matching_archived_returns([r for (variant, _), rows in groups.items()
+                                                 if variant == OPTIONS_AS_RUN for r in rows if r["after"] == "episode"],
+                                                "dsaa")
     lines += [f"`{OPTIONS_AS_RUN}` is the arm `dsaa` as the fair runs above ran it: the returns of {same} of its "
-              f"{len(repeated)} probed episodes with options equal the archive's (a run repeats bit for bit only on "
+              f"{compared} probed episodes with options equal the archive's (a run repeats bit for bit only on "
               "the CPU kind that made it).", "",
               "| variant | seed | returns of the episodes with options | options reaching their target from the "
               "starts, after each retraining [in brackets] and each episode |", "|---|---|---|---|"]
