@@ -69,6 +69,12 @@ class Method(abc.ABC):
         return None
 
 
+def succeeded(record: EpisodeRecord) -> bool:
+    """An episode succeeded where it reached its goal or earned any reward (the authors' criterion on the arms),
+    also where the ball was back above the line at its last step (info["success"] there is that step's only)."""
+    return bool(record.success or record.episode_return > 0)
+
+
 def run_episodes(env, n_episodes: int, reset_options: dict | None, seed: int,
                  episode: Callable[[object, dict], EpisodeRecord],
                  stop: Callable[[list[EpisodeRecord]], bool] | None = None) -> list[EpisodeRecord]:
@@ -76,8 +82,7 @@ def run_episodes(env, n_episodes: int, reset_options: dict | None, seed: int,
     or until `stop(records)` holds after an episode.
 
     `episode` plays one episode to its end and returns its record; this fills in the running env_steps
-    and the success: an episode that earned reward succeeded, also where the ball was back above the
-    line at its last step (info["success"] there is the state of that step only).
+    and the success (`succeeded`).
     """
     records: list[EpisodeRecord] = []
     steps = 0
@@ -86,7 +91,7 @@ def run_episodes(env, n_episodes: int, reset_options: dict | None, seed: int,
         record = episode(obs, info)
         steps += record.length
         record.env_steps = steps
-        record.success = bool(record.success or record.episode_return > 0)
+        record.success = succeeded(record)
         records.append(record)
         if stop is not None and stop(records):
             break

@@ -142,6 +142,11 @@ SOFT_Q_VARIANTS = ("gamma_0.999:soft_q.learner.gamma=0.999;gamma_0.99:soft_q.lea
 # the report's "DSAA's options after it found the reward"). Seeds 0 and 3: the archived runs (AVX512) whose
 # episodes stalled most within those iterations
 OPTION_VARIANTS = "x400;x1:dsaa.options.task_reward_scale=1"
+# DSAA's planner as figure7e_hard runs it (its pair the one that collected the most reward in the iteration,
+# the authors') and heading for the pair that earned an episode's first reward (the arm `dsaa_first_reward_credit`),
+# written down per episode (eval.probe_planner: the report's "DSAA's planner after it found the reward"). Seeds 3
+# and 9: two archived runs (AVX512) that missed the threshold
+PLANNER_VARIANTS = "as_run;first:dsaa.walk.reward_credit=first"
 
 EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     RunExperiment("table1_grid_paper", "Table 1: DSAA 1.48, contrastive 5.37, eigenoptions 8.66, random 30.30 "
@@ -159,8 +164,10 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     # Figure 7e as the authors ran it: their lines, their stopping rule, their soft Q beside DSAA
     RunExperiment("figure7e_easy", "Figure 7e: DSAA converges on every seed, soft Q more slowly", "arm2d_easy_code",
                   "paper", "paper", FIGURE7E_METHODS),
-    # on the hard line, beside DSAA (which met the rule on 6 of 10 seeds): the authors' one abstraction trained on
-    # through the iterations, their code's choice, which the fair protocol found steadier (report, section 6)
+    # on the hard line, where DSAA misses the target on some seeds, variants beside it that may keep a found
+    # reward: the authors' one abstraction trained on through the iterations, the paper's task reward x 1 in
+    # the options (each comment above says what it tests). The authors' graph (walk.graph_edges="observed") is
+    # not among them: the planner probe (planner_route) found a path to the rewarded pair's source every time
     RunExperiment("figure7e_hard", "Figure 7e: DSAA converges on every seed, soft Q more slowly", "arm2d_hard_code",
                   "paper", "paper", FIGURE7E_METHODS | DSAA_KEEPING | DSAA_REWARD_X1),
     # the fair reward protocol: the same 200 online episodes for every method, every method learning from the
@@ -212,6 +219,10 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     ProbeExperiment("option_reach", "(not in the paper) why DSAA, under the fair protocol, stalls after it found "
                     "the reward", "eval.probe_options",
                     ("--seeds", "0,3", "--episodes", "60", "--starts", "40", "--variants", OPTION_VARIANTS)),
+    ProbeExperiment("planner_route", "(not in the paper) why DSAA, under the paper protocol on the authors' hard "
+                    "line, does not keep the reward it found", "eval.probe_planner",
+                    ("--experiment", "figure7e_hard", "--seeds", "3,9", "--episodes", "80",
+                     "--variants", PLANNER_VARIANTS)),
     ReferenceData("authors_figure7e", "Figure 7e: DSAA converges on every seed of both Arm2D tasks, soft Q more "
                   "slowly", "amnonattali/dsaa saved_data/*.pickle"),
     LegacyArchive("legacy_offset_seeding", "The arm runs made before iterative DSAA's seeding fix (2026-12-17), "

@@ -1,6 +1,6 @@
-"""What the probes that repeat an arm's runs of `reward_arm2d_easy_code` share (eval.probe_soft_q,
-eval.probe_options): the arm's run as the experiment makes it, and the command line: the arm's seeds, its
-variants by eval.run's `--set` overrides, and the output folder."""
+"""What the probes that repeat an arm's runs share (eval.probe_soft_q, eval.probe_options, which repeat
+`reward_arm2d_easy_code`'s, and eval.probe_planner): the arm's run as the experiment makes it, and the command
+line: the arm's seeds, its variants by eval.run's `--set` overrides, and the output folder."""
 
 from __future__ import annotations
 
@@ -13,13 +13,15 @@ from eval import overrides
 TASK = "arm2d_easy_code"  # the task whose fair-protocol runs the probes repeat (reward_arm2d_easy_code)
 
 
-def arm_run(method: str, sets: tuple[str, ...], seed: int):
-    """(spec, env) of the `method` arm of reward_TASK on `seed`, changed by the `--set` overrides `sets`: its
-    eval.runner spec (config, budget) and an env as the experiment makes it."""
+def arm_run(method: str, sets: tuple[str, ...], seed: int, experiment: str = f"reward_{TASK}"):
+    """(spec, env) of the `method` arm of `experiment` (default reward_TASK) on `seed`, changed by the `--set`
+    overrides `sets`: its eval.runner spec (config, budget) and an env as the experiment makes it."""
     from eval.experiments import EXPERIMENTS, Arm, arm_spec
 
-    spec = arm_spec(EXPERIMENTS[f"reward_{TASK}"], Arm(method, tuple(sets)), [seed], "unused")[0]
-    return spec, suite.make(TASK, max_episode_steps=spec["budget"]["episode_steps"], terminate_on_success=False)
+    declared = EXPERIMENTS[experiment]
+    spec = arm_spec(declared, Arm(method, tuple(sets)), [seed], "unused")[0]
+    return spec, suite.make(declared.task, max_episode_steps=spec["budget"]["episode_steps"],
+                            terminate_on_success=False)
 
 
 def parse_variants(text: str) -> dict[str, tuple[str, ...]]:

@@ -38,6 +38,7 @@ from pathlib import Path
 import numpy as np
 
 import suite
+from agents.base import succeeded
 from agents.dsaa.reward_agent import DSAARewardAgent
 from eval import probe_cli
 
@@ -66,7 +67,7 @@ class WatchedDSAA(DSAARewardAgent):
         record = super()._episode(env, obs, info)
         if self.abstraction is not None:  # an episode of abstract actions (a retraining, if due, came first)
             self.rows.append({"after": "episode", "episode": self._episodes, "episode_return": record.episode_return,
-                              "success": record.success, "options_run": record.options_run,
+                              "success": succeeded(record), "options_run": record.options_run,
                               "option_successes": record.option_successes, **self.reach()})
         self._episodes += 1
         return record

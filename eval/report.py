@@ -1128,13 +1128,14 @@ SOFT_Q_FIRST = "gamma_0.999"  # the probe's variant that is soft Q as the fair r
 DIVERGED = 2.0  # an episode's mean V above this many times the bound: values that diverged
 
 
-def _matching_archived_returns(rows: list[dict], arm: str) -> tuple[int, int]:
-    """A probe's repeat of `arm` of reward_arm2d_easy_code against its archived runs: of the rows (seed,
-    episode, episode_return) whose seed is archived, how many have the archived run's return, and how many
-    there are."""
+def _matching_archived_returns(rows: list[dict], arm: str, experiment: str = "reward_arm2d_easy_code"
+                               ) -> tuple[int, int]:
+    """A probe's repeat of `arm` of `experiment` against its archived runs: of the rows (seed, episode,
+    episode_return) whose seed and episode are archived, how many have the archived run's return, and how
+    many there are."""
     archived_returns = {r["seed"]: [e["episode_return"] for e in r["episodes"][0]]
-                        for r in experiment_runs("reward_arm2d_easy_code") if r["method"] == arm}
-    compared = [r for r in rows if r["seed"] in archived_returns]
+                        for r in experiment_runs(experiment) if r["method"] == arm}
+    compared = [r for r in rows if r["seed"] in archived_returns and r["episode"] < len(archived_returns[r["seed"]])]
     return sum(r["episode_return"] == archived_returns[r["seed"]][r["episode"]] for r in compared), len(compared)
 
 
@@ -1257,14 +1258,19 @@ def _soft_q_loss_block(summary: list) -> list[str]:
 OPTIONS_AS_RUN = "x400"  # the option probe's variant that is the dsaa arm as the fair runs ran it
 
 
-def option_reach_rows() -> dict[tuple[str, int], list[dict]]:
-    """The archived option probe's rows, by (variant, seed), in the order measured."""
+def _probe_rows(name: str, as_run: str) -> dict[tuple[str, int], list[dict]]:
+    """An archived probe's rows, by (variant, seed), in the order measured; the `as_run` variant first."""
     groups: dict[tuple[str, int], list[dict]] = defaultdict(list)
-    for record in _records("option_reach")[1]:
+    for record in _records(name)[1]:
         if record["kind"] == "table":
             for row in record["rows"]:
                 groups[(row["variant"], row["seed"])].append(row)
-    return dict(sorted(groups.items(), key=lambda item: (item[0][0] != OPTIONS_AS_RUN, item[0])))
+    return dict(sorted(groups.items(), key=lambda item: (item[0][0] != as_run, item[0])))
+
+
+def option_reach_rows() -> dict[tuple[str, int], list[dict]]:
+    """The archived option probe's rows, by (variant, seed), in the order measured."""
+    return _probe_rows("option_reach", OPTIONS_AS_RUN)
 
 
 def option_reach_summary(groups: dict[tuple[str, int], list[dict]]) -> list[dict]:
@@ -1285,7 +1291,8 @@ def option_reach_summary(groups: dict[tuple[str, int], list[dict]]) -> list[dict
                     "first": rows[0]["reached"], "last": rows[-1]["reached"],
                     "fewest": min((r["reached"] for r in episodes), default=None), "starts": rows[0]["starts"],
                     "mean": float(np.mean([r["reached"] for r in episodes])) if episodes else None,
-                    "episodes": len(episodes), "rewarded": sum(bool(r["success"]) for r in episodes),
+                    # any reward: the archived rows' "success" is info["success"] at the last step (fixed since)
+                    "episodes": len(episodes), "rewarded": sum(r["episode_return"] > 0 for r in episodes),
                     "last_episode": rows[-1]["episode"] + 1,  # counted from 1, as the report counts episodes
                     "degraded": degraded})
     return out
@@ -1374,6 +1381,134 @@ def _option_reach_block(summary: list) -> list[str]:
     return lines
 
 
+PLANNER_AS_RUN = "as_run"  # the planner probe's variant that is the dsaa arm as its experiment ran it
+
+
+def planner_route_rows() -> dict[tuple[str, int], list[dict]]:
+    """The archived planner probe's rows, by (variant, seed), in episode order."""
+    return _probe_rows("planner_route", PLANNER_AS_RUN)
+
+
+def planner_route_summary(rows: list[dict]) -> dict:
+    """What the planner did over `rows` (episodes with options): the episodes it planned in (some pair
+    rewarded in the iteration when the episode began) and those of them rewarded; of the planned episodes that
+    earned nothing, those that never reached the pair's source and those that ran the pair's action there
+    without reward; the planned episodes whose pair is a self-loop; its route options and their reach, its
+    no-path choices, the pair's runs and their pay; and, over all `rows`, which choice earned each rewarded
+    episode's first reward (an episode not planned in: the walk's)."""
+    planned = [r for r in rows if r["planning"]]
+    failed = [r for r in planned if not r["episode_return"] > 0]
+    return {"episodes": len(rows), "rewarded": sum(r["episode_return"] > 0 for r in rows),
+            "planned": len(planned), "planned_rewarded": len(planned) - len(failed), "failed": len(failed),
+            "self_loop_pairs": sum(r["pair"][0] == r["pair"][1] for r in planned),
+            "never_at_source": sum(r["at_source"] == 0 for r in failed),
+            "ran_unpaid": sum(r["at_source"] > 0 for r in failed),
+            "route_options": sum(r["route_options"] for r in planned),
+            "route_reached": sum(r["route_reached"] for r in planned),
+            "no_path": sum(r["no_path"] for r in planned), "at_source": sum(r["at_source"] for r in planned),
+            "pair_paid": sum(r["pair_paid"] for r in planned),
+            "first_reward": {c: sum(r["first_reward"] == c for r in rows) for c in ("pair", "route", "walk")}}
+
+
+def _planner_route_verdict(summaries: list[dict]) -> str:
+    """Where the planner's way back to the reward fails, over every seed's planned episodes that earned
+    nothing: before the pair's source (the route), at it (the pair's own action), or both."""
+    failed = sum(s["failed"] for s in summaries)
+    if not failed:
+        return "the planner brings the reward back in every episode it plans in"
+    never, unpaid = sum(s["never_at_source"] for s in summaries), sum(s["ran_unpaid"] for s in summaries)
+    routes, reached = sum(s["route_options"] for s in summaries), sum(s["route_reached"] for s in summaries)
+    runs, paid = sum(s["at_source"] for s in summaries), sum(s["pair_paid"] for s in summaries)
+    route = (f"its options toward the source reached their target in {reached} of {routes} tries, and "
+             f"{sum(s['no_path'] for s in summaries)} of its choices found no path")
+    pair = f"the pair's own action, run from its source, earned reward in {paid} of {runs} runs"
+    if never >= 2 * failed / 3:
+        return (f"**the route fails**: in {never} of the {failed} planned episodes that earned nothing the agent "
+                f"never reached the rewarded pair's source ({route}; {pair})")
+    if unpaid >= 2 * failed / 3:
+        return (f"**the pair fails**: in {unpaid} of the {failed} planned episodes that earned nothing the agent "
+                f"reached the rewarded pair's source and its action earned nothing there ({pair}; {route})")
+    return (f"both: of the {failed} planned episodes that earned nothing, {never} never reached the rewarded "
+            f"pair's source and {unpaid} reached it without reward ({route}; {pair})")
+
+
+def _planner_variant_contrast(by_variant: dict[str, list[dict]]) -> list[str]:
+    """For each variant beside the arm as run, on the seeds both ran: its episodes rewarded and its pair's runs
+    earning reward, against the arm's, and whether it earns reward in more episodes on every seed."""
+    as_run = {s["seed"]: s for s in by_variant.get(PLANNER_AS_RUN, [])}
+    out = []
+    for variant, mine in by_variant.items():
+        pairs = [(s, as_run[s["seed"]]) for s in mine if s["seed"] in as_run and variant != PLANNER_AS_RUN]
+        if not pairs:
+            continue
+        numbers = ", ".join(f"seed {v['seed']}: {v['rewarded']} vs {b['rewarded']} episodes rewarded, the pair's "
+                            f"runs earning reward {v['pair_paid']} of {v['at_source']} vs {b['pair_paid']} of "
+                            f"{b['at_source']}" for v, b in pairs)
+        more = all(v["rewarded"] > b["rewarded"] for v, b in pairs)
+        fewer = all(v["rewarded"] < b["rewarded"] for v, b in pairs)
+        out.append(f"`{variant}` against `{PLANNER_AS_RUN}` ({numbers}): " +
+                   ("more episodes rewarded on every seed probed" if more else
+                    "fewer episodes rewarded on every seed probed" if fewer else
+                    "no measurable difference in the episodes rewarded (neither more nor fewer on every seed)"))
+    return out
+
+
+def _planner_route_block(summary: list) -> list[str]:
+    """DSAA's paper-protocol runs repeated through an agent that writes down its planner's choices
+    (eval.probe_planner)."""
+    name = "planner_route"
+    experiment = experiments.get(name)
+    source = experiment.args[experiment.args.index("--experiment") + 1]
+    lines = ["### DSAA's planner after it found the reward: the route back", "", _command(name), "",
+             "While an episode has earned nothing and some (abstract state, abstract action) pair collected reward "
+             "in the iteration, DSAA plans a path on the graph to the source of the pair that collected most and "
+             f"runs the pair's action there. `eval.probe_planner` repeats the `dsaa` arm's runs of `{source}` "
+             "for their first episodes, with its config and seeds, through an agent "
+             "that writes down, per episode, what the planner chose: the pair, its options on the way to the "
+             "source and whether they reached their target, the choices that found no path, the pair's runs "
+             "from its source and whether they earned reward, and which choice earned the episode's first "
+             "reward. It only counts (no random draw, no run of its own), so the run is the arm's run. The same "
+             "probe runs the arm with the planner heading for the pair that earned an episode's first reward "
+             "(`dsaa.walk.reward_credit=first`, the arm `dsaa_first_reward_credit`) instead of the one that "
+             "collected the most, mostly while the ball already sat below the line (the authors').", ""]
+    if not archived(name):
+        summary.append((name, experiment.claim, "not run yet", "-"))
+        return lines + ["Not run yet: no archive.", ""]
+    groups = planner_route_rows()
+    same, compared = _matching_archived_returns([r for (variant, _), rows in groups.items()
+                                                 if variant == PLANNER_AS_RUN for r in rows], "dsaa", source)
+    probed = sorted({seed for variant, seed in groups if variant == PLANNER_AS_RUN})
+    stops = {r["seed"]: _episodes_cell(r) for r in experiment_runs(source) if r["method"] == "dsaa"}
+    lines += [f"`{PLANNER_AS_RUN}` is the arm `dsaa` as `{source}` ran it: the returns of {same} of its "
+              f"{compared} probed episodes with options equal the archive's. Its archived runs of the seeds probed "
+              "took " + ", ".join(f"{stops.get(seed, 'not archived')} (seed {seed})" for seed in probed) +
+              " episodes to the threshold.", "",
+              "| variant | seed | iteration | episodes | rewarded | planned in | of them rewarded | planned, "
+              "unrewarded: source never reached | source reached, no reward | route options reaching their target "
+              "| no path | pair's runs earning reward | first reward by pair / route / walk |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    by_variant: dict[str, list[dict]] = {}
+    for (variant, seed), rows in groups.items():
+        for iteration in sorted({r["iteration"] for r in rows}) + ["all"]:
+            mine = rows if iteration == "all" else [r for r in rows if r["iteration"] == iteration]
+            s = planner_route_summary(mine)
+            first = s["first_reward"]
+            lines.append(f"| `{variant}` | {seed} | {iteration} | {s['episodes']} | {s['rewarded']} | {s['planned']} | "
+                         f"{s['planned_rewarded']} | {s['never_at_source']} | {s['ran_unpaid']} | "
+                         f"{s['route_reached']} of {s['route_options']} | {s['no_path']} | {s['pair_paid']} of "
+                         f"{s['at_source']} | {first['pair']} / {first['route']} / {first['walk']} |")
+        by_variant.setdefault(variant, []).append({"seed": seed, **planner_route_summary(rows)})
+    here = "; ".join(f"`{variant}` seed {s['seed']}: planned in {s['planned']} of {s['episodes']} episodes with "
+                     f"options (its pair a self-loop, staying in the source, in {s['self_loop_pairs']}), "
+                     f"{s['planned_rewarded']} of them rewarded" for variant, mine in by_variant.items() for s in mine)
+    verdict = "; ".join([_planner_route_verdict(by_variant.get(PLANNER_AS_RUN, [])),
+                         *_planner_variant_contrast(by_variant)])
+    note = _records(name)[0].get("note")
+    lines += ["", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "", _provenance(name), ""]
+    summary.append((name, experiment.claim, here, verdict))
+    return lines
+
+
 def online_arms_section() -> Section:
     """Figure 7e under the authors' protocol, the fair reward protocol, and the arms' abstraction inputs."""
     lines = ["## The arms learning from the reward: Figure 7e's protocol and a fair one", "",
@@ -1444,6 +1579,7 @@ def online_arms_section() -> Section:
         summary.append((name, experiment.claim, here, verdict))
     lines += _soft_q_loss_block(summary)
     lines += _option_reach_block(summary)
+    lines += _planner_route_block(summary)
     name = "arms_raw_inputs"
     lines += ["### The arms' abstraction on the authors' inputs", "", _command(name), "",
               "The arms' N = 8 abstraction of 100k uniform steps with the paper's beta 25, phi on the raw observation "

@@ -26,6 +26,25 @@ def rollout(env, actions, seed=0, options=None):
     return trace
 
 
+def small_arm_dsaa_config(iteration_steps: int = 400):
+    """The arms' DSAA config (the authors' loop) on a unit test's budget: a retraining every
+    `iteration_steps` online steps (400: 2 episodes of `rewarded_arm_env`)."""
+    from dataclasses import replace
+
+    from agents.dsaa.agent import DSAAConfig
+
+    config = DSAAConfig.for_task("arm2d_easy_code")
+    return replace(config, abstraction=replace(config.abstraction, n_updates=20),
+                   options=replace(config.options, n_updates=5, soft_q=replace(config.options.soft_q, batch_size=32)),
+                   walk=replace(config.walk, iteration_steps=iteration_steps))
+
+
+def rewarded_arm_env():
+    """Arm2D with its line just above the ball's start: most steps are rewarded, so a reward agent has some to
+    learn from and plan to in 200-step episodes."""
+    return suite.make("arm2d_easy", line=13.05, max_episode_steps=200, terminate_on_success=False)
+
+
 def random_actions(env, n, seed=0):
     env.action_space.seed(seed)
     return [env.action_space.sample() for _ in range(n)]

@@ -77,6 +77,7 @@ class DSAAConfig:
 OMIT = {"omit_at_default": True}
 SELF_LOOPS = ("random", "option")
 REWARD_CREDITS = ("all", "first")
+GRAPH_EDGES = ("pruned", "observed")
 
 
 @dataclass(frozen=True)
@@ -105,6 +106,10 @@ class WalkConfig:
     # collected (the authors' `rewarding_options`, also after the episode's first reward, while the ball
     # already sits below the line), "first" only the reward of the abstract action that earned an episode's first
     reward_credit: str = field(default="all", metadata=OMIT)
+    # which abstract transitions are edges of the graph: "pruned" (this project, agents.dsaa.graph: seen at
+    # least 3 times and 1% of the state's exits in the data, none added while acting) or "observed" (the
+    # authors' experiments/dsaa.py: every transition in the data, and each one made while acting added at once)
+    graph_edges: str = field(default="pruned", metadata=OMIT)
 
     def __post_init__(self):
         check_ranges(self, probability=("p_stay", "p_least_visited", "epsilon", "explore_p_least_visited"),
@@ -112,6 +117,7 @@ class WalkConfig:
                      non_negative=("option_updates_per_step",), non_negative_count=("iteration_steps",))
         check_one_of(self, "self_loop", SELF_LOOPS)
         check_one_of(self, "reward_credit", REWARD_CREDITS)
+        check_one_of(self, "graph_edges", GRAPH_EDGES)
         # the lazy walk draws one number: stay, else the least visited neighbour, else a random one
         check_sum_at_most_one(self, "p_stay", "p_least_visited")
         check_sum_at_most_one(self, "p_stay", "explore_p_least_visited")
@@ -132,6 +138,13 @@ class DSAA(Method):
         self.dataset = None
         self.rng = np.random.default_rng(seed)
 
+    def graph_of(self, states: np.ndarray, next_states: np.ndarray) -> AbstractGraph:
+        """The abstract graph of these abstract transitions, its edges as `walk.graph_edges` says."""
+        if self.config.walk.graph_edges == "observed":
+            return AbstractGraph.from_transitions(states, next_states, self.config.abstraction.n_states,
+                                                  min_count=1, min_fraction=0.0)
+        return AbstractGraph.from_transitions(states, next_states, self.config.abstraction.n_states)
+
     # -- reward-free pretraining ----------------------------------------------------
     def pretrain(self, dataset) -> dict:
         result = train_abstraction(dataset.obs, dataset.next_obs, dataset.terminated, self.obs_space,
@@ -141,7 +154,7 @@ class DSAA(Method):
         states = self.abstraction.assign(dataset.obs)
         next_states = self.abstraction.assign(dataset.next_obs)
         n = self.config.abstraction.n_states
-        self.graph = AbstractGraph.from_transitions(states, next_states, n)
+        self.graph = self.graph_of(states, next_states)
         self.options = Options(self.obs_space, n, self.n_actions, self.config.options, seed=self.seed + 1)
         self.options.add(dataset.obs, dataset.actions, dataset.next_obs, states, next_states,
                          np.zeros(len(dataset), np.float32), dataset.terminated)

@@ -4,9 +4,11 @@ Built from a dataset's abstract transitions (phi(x), phi(x')) with their counts.
 pruned: an edge s -> s' (s != s') is kept only if it was seen at least `min_count` times and makes up at
 least `min_fraction` of the transitions that leave s (defaults 3 and 1%: a crossing that a random walk
 makes once in a hundred exits is noise in phi, not a passage). Self-loops are kept (they stand for
-exploring inside an abstract state). Option executions record their outcome on their edge ("reached"
-the target, ended in an "other" abstract state, or "timeout" in the source); planning minimises -log of
-the edge success rates (a Beta(1, 1) prior, so untried edges cost log 2 each).
+exploring inside an abstract state). With `min_count` 1 and `min_fraction` 0 every transition seen is an
+edge, and `add` makes one seen while acting an edge (the authors' graph: `WalkConfig.graph_edges`).
+Option executions record their outcome on their edge ("reached" the target, ended in an "other" abstract
+state, or "timeout" in the source); planning minimises -log of the edge success rates (a Beta(1, 1) prior,
+so untried edges cost log 2 each).
 """
 
 from __future__ import annotations
@@ -44,6 +46,14 @@ class AbstractGraph:
                     graph.graph.add_edge(s, t, count=int(counts[s, t]), **{outcome: 0 for outcome in OUTCOMES})
         graph.counts = counts
         return graph
+
+    def add(self, s: int, t: int) -> None:
+        """Makes s -> t an edge (a transition seen while acting), its outcomes untried; an edge stays as it is."""
+        for state in (s, t):
+            if not 0 <= state < self.n_states:
+                raise ValueError(f"abstract state {state} out of range: the graph has states 0-{self.n_states - 1}")
+        if not self.graph.has_edge(s, t):
+            self.graph.add_edge(s, t, count=0, **{outcome: 0 for outcome in OUTCOMES})
 
     def edges(self, self_loops: bool = False) -> list[tuple[int, int]]:
         return [(s, t) for s, t in self.graph.edges if self_loops or s != t]

@@ -18,6 +18,10 @@ experiments/dsaa.py, which made the paper's Figure 7e, with this project's piece
   least-visited neighbour 25%, random neighbour 50%) with probability epsilon and wherever the values
   still tie; the authors' loop has the walk alone there. The SMDP target discounts by gamma^k for a
   k-step abstract action.
+- **The graph** of each retraining keeps an edge seen at least 3 times and 1% of its state's exits
+  (`graph_edges="pruned"`, this project) or every transition seen, adding each crossing made while acting
+  (`"observed"`, the authors' code; their deletion of edges whose options keep failing is not implemented:
+  the planner prices an edge by its recorded success instead).
 - **The options** keep training online (`option_updates_per_step`, authors: one update every 10
   steps) on the transitions they collect, every head seeing the task reward x `task_reward_scale`
   (authors: 2 x 200 per rewarded step, so that it outweighs the 200 of reaching a target); the self-loop
@@ -43,7 +47,6 @@ from agents.common.replay import ReplayBuffer
 from agents.dsaa.abstract_options import Options
 from agents.dsaa.abstraction import TrainResult, balance, train_abstraction
 from agents.dsaa.agent import DSAA, DSAAConfig, iteration_seeds
-from agents.dsaa.graph import AbstractGraph
 
 
 class DSAARewardAgent(DSAA):
@@ -109,10 +112,16 @@ class DSAARewardAgent(DSAA):
             return self.lazy_walk(state, self.visits, walk.p_least_visited)
         return choices[int(np.argmax(values))]
 
+    def rewarded_pair(self) -> tuple[int, int]:
+        """(source, action): the abstract action that collected the most reward in this iteration (the first
+        such pair), which the planner heads for."""
+        source, action = np.unravel_index(int(np.argmax(self.rewarding)), self.rewarding.shape)
+        return int(source), int(action)
+
     def toward_reward(self, state: int) -> int | None:
-        """The authors' planner: the abstract action that collected the most reward (the first such pair)
-        where `state` is its source, else the first step of a path to its source (None: no path)."""
-        source, action = (int(i) for i in np.unravel_index(int(np.argmax(self.rewarding)), self.rewarding.shape))
+        """The authors' planner: the rewarded pair's action (`rewarded_pair`) where `state` is its source, else
+        the first step of a path to its source (None: no path)."""
+        source, action = self.rewarded_pair()
         if state == source:
             return action
         path = self.graph.plan(state, source)
@@ -174,6 +183,8 @@ class DSAARewardAgent(DSAA):
             self.credit(state, target, sum(run.rewards), earned=total)
             self._learn(run)
             self.visits[next_state] += 1
+            if self.config.walk.graph_edges == "observed" and next_state != state:
+                self.graph.add(state, next_state)  # the authors' online edges: a crossing made is an edge
             if target != state:
                 options_run += 1
                 option_successes += int(next_state == target)
@@ -228,7 +239,7 @@ class DSAARewardAgent(DSAA):
         self.abstraction, self._abstraction_training = result.model, result
         n = config.abstraction.n_states
         states, next_states = self.abstraction.assign(data["obs"]), self.abstraction.assign(data["next_obs"])
-        self.graph = AbstractGraph.from_transitions(states, next_states, n)
+        self.graph = self.graph_of(states, next_states)
         if self.options is None:
             self.options = Options(self.obs_space, n, self.n_actions, replace(config.options, rewarded=True),
                                    seed=self.seed + 1)

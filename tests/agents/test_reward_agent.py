@@ -12,6 +12,8 @@ import pytest
 import torch
 from gymnasium import spaces
 
+from conftest import small_arm_dsaa_config
+
 import suite
 from agents.base import EpisodeRecord, run_episodes
 from agents.baselines.flat_soft_q import SoftQAgent, authors_config
@@ -23,14 +25,6 @@ from agents.dsaa.agent import DSAAConfig, WalkConfig
 from agents.dsaa.graph import AbstractGraph
 from agents.dsaa.reward_agent import DSAARewardAgent
 from eval.metrics import episodes_to_threshold, threshold_met
-
-
-def _online_config(iteration_steps: int = 400) -> DSAAConfig:
-    """The arms' config (the authors' loop) on a unit test's budget."""
-    config = DSAAConfig.for_task("arm2d_easy_code")
-    return replace(config, abstraction=replace(config.abstraction, n_updates=20),
-                   options=replace(config.options, n_updates=5, soft_q=replace(config.options.soft_q, batch_size=32)),
-                   walk=replace(config.walk, iteration_steps=iteration_steps))
 
 
 def test_the_arms_default_to_the_authors_loop_and_fourrooms_keeps_its_config():
@@ -51,7 +45,7 @@ def test_the_first_iteration_is_uniform_and_the_options_replay_keeps_its_task_re
     first iteration the options train on each transition's own task reward."""
     line = 13.05  # just above the ball's start (y = 13): every step is rewarded until a push moves it up
     env = suite.make("arm2d_easy", line=line, max_episode_steps=200, terminate_on_success=False)
-    agent = DSAARewardAgent(env.observation_space, int(env.action_space.n), seed=0, config=_online_config(400))
+    agent = DSAARewardAgent(env.observation_space, int(env.action_space.n), seed=0, config=small_arm_dsaa_config(400))
     records = agent.solve(env, 3, None, seed=0)
     assert [r.options_run for r in records[:2]] == [0, 0]  # iteration 1: primitives only
     assert len(agent.history) == 1 and agent.history[0]["online_steps"] == 400 and records[2].length == 200
@@ -69,7 +63,7 @@ def test_a_retraining_goes_on_from_the_last_abstraction_only_when_asked(keep):
     Algorithm 1 initializes them each call. `walk.keep_abstraction` picks the first: the same model, its
     Adam state counting every iteration's updates; else each retraining builds a new one."""
     env = suite.make("arm2d_easy", max_episode_steps=200, terminate_on_success=False)
-    config = _online_config(200)
+    config = small_arm_dsaa_config(200)
     config = replace(config, walk=replace(config.walk, keep_abstraction=keep))
     agent = DSAARewardAgent(env.observation_space, int(env.action_space.n), seed=0, config=config)
     agent.solve(env, 2, None, seed=0)
@@ -242,3 +236,34 @@ def test_the_arms_flat_learner_discounts_less_than_the_appendix_whose_095_cannot
     assert reward > 0 and steps >= 600  # the reward is far from the reset on every arm
     assert 0.95 ** steps < 1e-12 and default_config("soft_q", task).learner.gamma > 0.95
     assert default_config("dsaa", task).options.soft_q.gamma == 0.95  # DSAA's options keep the authors' value
+
+
+def test_the_authors_graph_has_every_transition_seen_and_grows_while_acting():
+    """`graph_edges="observed"` (the authors' experiments/dsaa.py): a transition seen once is an edge, and a
+    crossing made while acting becomes one at once; the default prunes rare ones and adds none."""
+    once = AbstractGraph.from_transitions(np.array([0, 0, 0, 1]), np.array([1, 1, 1, 2]), 3, min_count=1,
+                                          min_fraction=0.0)
+    assert once.edges() == [(0, 1), (1, 2)] and AbstractGraph.from_transitions(
+        np.array([0, 0, 0, 1]), np.array([1, 1, 1, 2]), 3).edges() == [(0, 1)]
+    once.add(2, 0)
+    once.add(0, 1)  # an edge stays as it is
+    assert once.edges() == [(0, 1), (1, 2), (2, 0)] and once.graph.edges[0, 1]["count"] == 3
+    with pytest.raises(ValueError, match="abstract state 3 out of range: the graph has states 0-2"):
+        once.add(0, 3)
+    with pytest.raises(ValueError, match="graph_edges must be one of pruned, observed, got 'all'"):
+        WalkConfig(graph_edges="all")
+    env = suite.make("arm2d_easy", line=13.05, max_episode_steps=200, terminate_on_success=False)
+    for edges in ("pruned", "observed"):
+        config = small_arm_dsaa_config()
+        config = replace(config, walk=replace(config.walk, graph_edges=edges))
+        agent = DSAARewardAgent(env.observation_space, int(env.action_space.n), seed=0, config=config)
+        agent.solve(env, 2, None, seed=0)
+        agent.retrain()
+        retrained = set(agent.graph.edges())
+        agent.solve(env, 2, None, seed=1)
+        stored = agent.options.buffer.contents()  # the retraining's data, then the transitions acted since
+        crossings = {(int(s), int(t)) for s, t in zip(stored["state"], stored["next_state"]) if s != t}
+        if edges == "observed":
+            assert crossings <= set(agent.graph.edges()) and crossings - retrained  # some added while acting
+        else:
+            assert set(agent.graph.edges()) == retrained and crossings - retrained  # rare ones left out

@@ -1,44 +1,28 @@
 """eval.probe_options: DSAA's runs repeated through an agent that measures its options' reach."""
 
-from dataclasses import replace
-
 import pytest
 import torch
+from conftest import rewarded_arm_env, small_arm_dsaa_config
 
-import suite
-from agents.dsaa.agent import DSAAConfig
 from agents.dsaa.reward_agent import DSAARewardAgent
 from eval import probe_cli
 from eval import probe_options as probe
 
 
-def _small_config() -> DSAAConfig:
-    """The arms' config on a unit test's budget: a retraining after 2 episodes of 200 steps."""
-    config = DSAAConfig.for_task("arm2d_easy_code")
-    return replace(config, abstraction=replace(config.abstraction, n_updates=20),
-                   options=replace(config.options, n_updates=5, soft_q=replace(config.options.soft_q, batch_size=32)),
-                   walk=replace(config.walk, iteration_steps=400))
-
-
-def _env():
-    # just above the ball's start: most steps are rewarded, so the options learn from the task reward
-    return suite.make("arm2d_easy", line=13.05, max_episode_steps=200, terminate_on_success=False)
-
-
 def test_watching_changes_nothing_the_run_computes():
-    env = _env()
-    watched = probe.WatchedDSAA(env.observation_space, int(env.action_space.n), 3, _small_config(), starts=4)
+    env = rewarded_arm_env()
+    watched = probe.WatchedDSAA(env.observation_space, int(env.action_space.n), 3, small_arm_dsaa_config(), starts=4)
     records = watched.solve(env, 4, None, seed=3)
-    plain = DSAARewardAgent(env.observation_space, int(env.action_space.n), 3, _small_config())
-    expected = plain.solve(_env(), 4, None, seed=3)
+    plain = DSAARewardAgent(env.observation_space, int(env.action_space.n), 3, small_arm_dsaa_config())
+    expected = plain.solve(rewarded_arm_env(), 4, None, seed=3)
     assert [vars(r) for r in records] == [vars(r) for r in expected]
     for name, tensor in plain.options.net.state_dict().items():
         assert torch.equal(tensor, watched.options.net.state_dict()[name]), name
 
 
 def test_one_row_after_the_retraining_and_after_each_episode_with_options():
-    env = _env()
-    watched = probe.WatchedDSAA(env.observation_space, int(env.action_space.n), 0, _small_config(), starts=5)
+    env = rewarded_arm_env()
+    watched = probe.WatchedDSAA(env.observation_space, int(env.action_space.n), 0, small_arm_dsaa_config(), starts=5)
     records = watched.solve(env, 4, None, seed=0)
     rows = watched.rows
     assert [(r["after"], r["episode"]) for r in rows] == [("retraining", 2), ("episode", 2), ("episode", 3)]
@@ -49,8 +33,8 @@ def test_one_row_after_the_retraining_and_after_each_episode_with_options():
 
 
 def test_a_measurement_repeats_and_leaves_the_options_random_stream_as_it_was():
-    env = _env()
-    watched = probe.WatchedDSAA(env.observation_space, int(env.action_space.n), 0, _small_config(), starts=6)
+    env = rewarded_arm_env()
+    watched = probe.WatchedDSAA(env.observation_space, int(env.action_space.n), 0, small_arm_dsaa_config(), starts=6)
     watched.solve(env, 3, None, seed=0)
     before = watched.options.generator.get_state()
     assert watched.reach() == watched.reach()  # the same starting points, the same network
@@ -58,8 +42,8 @@ def test_a_measurement_repeats_and_leaves_the_options_random_stream_as_it_was():
 
 
 def test_an_option_that_never_leaves_its_state_reaches_nothing(monkeypatch):
-    env = _env()
-    watched = probe.WatchedDSAA(env.observation_space, int(env.action_space.n), 0, _small_config(), starts=6)
+    env = rewarded_arm_env()
+    watched = probe.WatchedDSAA(env.observation_space, int(env.action_space.n), 0, small_arm_dsaa_config(), starts=6)
     watched.solve(env, 3, None, seed=0)
     monkeypatch.setattr(watched, "assign", lambda obs: 0)  # every observation in abstract state 0
     monkeypatch.setattr(watched.graph, "neighbours", lambda s: [1])
@@ -87,3 +71,12 @@ def test_the_declared_variants_are_the_arm_as_run_and_its_options_task_reward_x1
     assert default.options.task_reward_scale == 400  # "x400" names the arm's default
     changed = overrides.apply(default, overrides.parse(variants["x1"][0], ("dsaa",)))
     assert changed.options.task_reward_scale == 1
+
+
+def test_a_row_counts_an_episode_with_any_reward_as_a_success():
+    env = rewarded_arm_env()
+    watched = probe.WatchedDSAA(env.observation_space, int(env.action_space.n), 0, small_arm_dsaa_config(), starts=2)
+    records = watched.solve(env, 6, None, seed=0)
+    episodes = [r for r in watched.rows if r["after"] == "episode"]
+    assert [r["success"] for r in episodes] == [r.success for r in records[2:]]
+    assert any(r["success"] and r["episode_return"] > 0 for r in episodes)

@@ -116,7 +116,10 @@ def test_the_option_probe_verdict_asks_whether_the_options_lose_half_their_reach
     def rows(variant, seed, reached, successes):
         first = {"variant": variant, "overrides": "", "seed": seed, "after": "retraining", "episode": 20,
                  "success": None, "reached": reached[0], "starts": 60}
-        return [first] + [{**first, "after": "episode", "episode": 20 + i, "success": ok, "reached": r}
+        # an episode earned reward where it "succeeded"; what counts is the reward (the archived rows' success
+        # is the last step's, fixed since): episode_return carries it
+        return [first] + [{**first, "after": "episode", "episode": 20 + i, "success": False,
+                           "episode_return": 50.0 if ok else 0.0, "reached": r}
                           for i, (r, ok) in enumerate(zip(reached[1:], successes))]
 
     groups = {("x400", 0): rows("x400", 0, [53, 25, 5], [True, False]),
@@ -152,6 +155,47 @@ def test_the_option_probe_verdict_asks_whether_the_options_lose_half_their_reach
     assert report._option_reward_contrast(as_run + [result("x1", 5, 23.6, 8)]) == []  # no seed in common
     steady = {key: rows(*key, [40, 40, 40], [False, False]) for key in groups}
     assert report._option_reach_verdict(report.option_reach_summary(steady)).startswith("no measurable difference")
+
+def test_the_planner_probe_verdict_says_where_the_way_back_to_the_reward_fails():
+    def row(iteration, planning, reward, at_source=0, paid=0, route=(0, 0), no_path=0, first=None):
+        return {"variant": "as_run", "seed": 3, "iteration": iteration, "episode_return": reward,
+                "planning": planning, "pair": [1, 2] if planning else None, "route_options": route[0],
+                "route_reached": route[1], "no_path": no_path, "at_source": at_source, "pair_paid": paid,
+                "first_reward": first}
+
+    rows = [row(1, False, 10.0, first="walk"), row(1, True, 0.0, route=(30, 3), no_path=2),
+            row(1, True, 0.0, route=(20, 1)), row(1, True, 5.0, at_source=1, paid=1, route=(4, 2), first="pair"),
+            row(2, False, 0.0), row(2, True, 0.0, at_source=3, route=(6, 3))]
+    s = report.planner_route_summary(rows)
+    assert (s["episodes"], s["rewarded"], s["planned"], s["planned_rewarded"], s["failed"]) == (6, 2, 4, 1, 3)
+    assert (s["never_at_source"], s["ran_unpaid"], s["route_options"], s["route_reached"]) == (2, 1, 60, 9)
+    assert (s["no_path"], s["at_source"], s["pair_paid"], s["self_loop_pairs"]) == (2, 4, 1, 0)
+    assert s["first_reward"] == {"pair": 1, "route": 0, "walk": 1}  # the walk's: an episode not planned in
+    assert report._planner_route_verdict([s]) == (
+        "**the route fails**: in 2 of the 3 planned episodes that earned nothing the agent never reached the "
+        "rewarded pair's source (its options toward the source reached their target in 9 of 60 tries, and 2 of "
+        "its choices found no path; the pair's own action, run from its source, earned reward in 1 of 4 runs)")
+    unpaid = report.planner_route_summary([row(1, True, 0.0, at_source=2), row(1, True, 0.0, at_source=1)])
+    assert report._planner_route_verdict([unpaid]).startswith("**the pair fails**: in 2 of the 2 planned")
+    both = report.planner_route_summary([row(1, True, 0.0, at_source=2), row(1, True, 0.0)])
+    assert report._planner_route_verdict([both]).startswith("both: of the 2 planned episodes that earned nothing, "
+                                                            "1 never reached")
+    assert report._planner_route_verdict([report.planner_route_summary(rows[:1] + rows[3:4])]) == (
+        "the planner brings the reward back in every episode it plans in")
+
+    def seed(number, rewarded, paid=1):
+        return {"seed": number, "rewarded": rewarded, "pair_paid": paid, "at_source": 10}
+
+    as_run = [seed(3, 12), seed(9, 15)]
+    contrast, = report._planner_variant_contrast({"as_run": as_run, "first": [seed(3, 20, 4), seed(9, 16)]})
+    assert contrast == ("`first` against `as_run` (seed 3: 20 vs 12 episodes rewarded, the pair's runs earning "
+                        "reward 4 of 10 vs 1 of 10, seed 9: 16 vs 15 episodes rewarded, the pair's runs earning "
+                        "reward 1 of 10 vs 1 of 10): more episodes rewarded on every seed probed")
+    contrast, = report._planner_variant_contrast({"as_run": as_run, "first": [seed(3, 20), seed(9, 14)]})
+    assert contrast.endswith("no measurable difference in the episodes rewarded (neither more nor fewer on every "
+                             "seed)")
+    assert report._planner_variant_contrast({"as_run": as_run, "first": [seed(5, 20)]}) == []  # no seed in common
+
 
 def test_the_figure7e_table_and_verdict_are_rules_over_the_runs():
     """Episodes to the threshold per seed (censored as >N), their median, and the target as a rule: 9 of 10
