@@ -1,7 +1,7 @@
 """Why DSAA on the arms does not keep a reward it found: its planner's route to the reward, from inside.
 
     python -m eval.probe_planner --out runs/experiments/planner_route --experiment figure7e_hard \
-        --seeds 3,9 --episodes 80
+        --seeds 3,9 --episodes 80 --variants "as_run;first:dsaa.walk.reward_credit=first"
 
 While an episode has earned nothing and some (abstract state, abstract action) pair collected reward in
 this iteration, DSAA's planner heads for the pair that collected most: a path on the graph to the pair's
@@ -38,7 +38,7 @@ from agents.base import succeeded
 from agents.dsaa.reward_agent import DSAARewardAgent
 from eval import probe_cli
 
-EXPERIMENT = "figure7e_hard"  # the paper protocol on the authors' hard line, where 4 of 10 DSAA seeds miss
+EXPERIMENT = "figure7e_hard"  # the paper protocol on the authors' hard line, where DSAA misses on some seeds
 CHOICES = ("pair", "route", "walk")
 
 
@@ -63,7 +63,7 @@ class PlannerWatchedDSAA(DSAARewardAgent):
         return record
 
     def _abstract_episode(self, env, obs, info):
-        planning = self.config.walk.plan_to_reward and self.rewarding.max() > 0
+        planning = self.plans_to_reward()
         self._row = {"planning": bool(planning), "pair": list(self.rewarded_pair()) if planning else None,
                      "pair_reward": float(self.rewarding.max()) if planning else 0.0, "route_options": 0,
                      "route_reached": 0, "no_path": 0, "at_source": 0, "pair_paid": 0, "first_reward": None}
@@ -119,7 +119,7 @@ def make_parser() -> argparse.ArgumentParser:
     from eval.experiments import EXPERIMENTS, RunExperiment
 
     runs = sorted(name for name, e in EXPERIMENTS.items() if isinstance(e, RunExperiment) and
-                  e.task.startswith("arm") and "dsaa" in e.arms and e.made_by is None)
+                  e.task.startswith("arm") and "dsaa" in e.arms and e.runnable)
     parser = argparse.ArgumentParser(prog="python -m eval.probe_planner", description=__doc__.split("\n\n")[0])
     parser.add_argument("--experiment", default=EXPERIMENT, choices=runs,
                         help=f"the experiment whose dsaa arm is repeated (default {EXPERIMENT}): " + ", ".join(runs))

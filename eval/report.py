@@ -1396,6 +1396,8 @@ def planner_route_summary(rows: list[dict]) -> dict:
     without reward; the planned episodes whose pair is a self-loop; its route options and their reach, its
     no-path choices, the pair's runs and their pay; and, over all `rows`, which choice earned each rewarded
     episode's first reward (an episode not planned in: the walk's)."""
+    from eval.probe_planner import CHOICES
+
     planned = [r for r in rows if r["planning"]]
     failed = [r for r in planned if not r["episode_return"] > 0]
     return {"episodes": len(rows), "rewarded": sum(r["episode_return"] > 0 for r in rows),
@@ -1407,7 +1409,7 @@ def planner_route_summary(rows: list[dict]) -> dict:
             "route_reached": sum(r["route_reached"] for r in planned),
             "no_path": sum(r["no_path"] for r in planned), "at_source": sum(r["at_source"] for r in planned),
             "pair_paid": sum(r["pair_paid"] for r in planned),
-            "first_reward": {c: sum(r["first_reward"] == c for r in rows) for c in ("pair", "route", "walk")}}
+            "first_reward": {c: sum(r["first_reward"] == c for r in rows) for c in CHOICES}}
 
 
 def _planner_route_verdict(summaries: list[dict]) -> str:
@@ -1497,7 +1499,7 @@ def _planner_route_block(summary: list) -> list[str]:
                          f"{s['planned_rewarded']} | {s['never_at_source']} | {s['ran_unpaid']} | "
                          f"{s['route_reached']} of {s['route_options']} | {s['no_path']} | {s['pair_paid']} of "
                          f"{s['at_source']} | {first['pair']} / {first['route']} / {first['walk']} |")
-        by_variant.setdefault(variant, []).append({"seed": seed, **planner_route_summary(rows)})
+        by_variant.setdefault(variant, []).append({"seed": seed, **s})  # the last row's: all of the seed's
     here = "; ".join(f"`{variant}` seed {s['seed']}: planned in {s['planned']} of {s['episodes']} episodes with "
                      f"options (its pair a self-loop, staying in the source, in {s['self_loop_pairs']}), "
                      f"{s['planned_rewarded']} of them rewarded" for variant, mine in by_variant.items() for s in mine)

@@ -102,7 +102,7 @@ class DSAARewardAgent(DSAA):
     def choose(self, state: int, earned: float = 0.0) -> int:
         """The next abstract action from `state`, `earned` being the episode's task reward so far."""
         walk = self.config.walk
-        if walk.plan_to_reward and earned <= 0 and self.rewarding.max() > 0:
+        if earned <= 0 and self.plans_to_reward():
             toward = self.toward_reward(state)
             if toward is not None:
                 return toward
@@ -111,6 +111,11 @@ class DSAARewardAgent(DSAA):
         if self.rng.random() < walk.epsilon or np.all(values == values[0]):
             return self.lazy_walk(state, self.visits, walk.p_least_visited)
         return choices[int(np.argmax(values))]
+
+    def plans_to_reward(self) -> bool:
+        """Whether the planner heads for the reward while an episode has earned nothing: it is on, and some pair
+        collected reward in this iteration."""
+        return self.config.walk.plan_to_reward and self.rewarding.max() > 0
 
     def rewarded_pair(self) -> tuple[int, int]:
         """(source, action): the abstract action that collected the most reward in this iteration (the first
