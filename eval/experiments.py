@@ -131,6 +131,10 @@ DSAA_FIRST_CREDIT = {"dsaa_first_reward_credit": Arm("dsaa", ("dsaa.walk.reward_
 #: one rewarded episode's online updates may undo what the options learned elsewhere (the report counts, per
 #: experiment, DSAA's episodes that stalled with options reaching no target)
 DSAA_REWARD_X1 = {"dsaa_task_reward_x1": Arm("dsaa", ("dsaa.options.task_reward_scale=1",))}
+#: DSAA whose abstraction is the first one trained (on the uniform random iteration), never retrained; the graph
+#: and the options still are. What it tests: the options' data piles up at the joint limits, and on figure7e_hard
+#: a retraining on it left DSAA few abstract states (the report's figure7e_hard section measures both)
+DSAA_FIRST_ABSTRACTION = {"dsaa_first_abstraction": Arm("dsaa", ("dsaa.walk.retrain_abstraction=false",))}
 #: the variants run beside the fair protocol's methods on arm2d_easy_code, where they are compared
 EASY_CODE_VARIANTS = SOFT_Q_DIVERGING | DSAA_KEEPING | DSAA_OPTIONS_GAMMA | DSAA_FIRST_CREDIT | DSAA_REWARD_X1
 # that soft Q, and one change each to its learner that may keep its values bounded (eval.probe_soft_q: the
@@ -166,10 +170,11 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
                   "paper", "paper", FIGURE7E_METHODS),
     # on the hard line, where DSAA misses the target on some seeds, variants beside it that may keep a found
     # reward: the authors' one abstraction trained on through the iterations, the paper's task reward x 1 in
-    # the options (each comment above says what it tests). The authors' graph (walk.graph_edges="observed") is
-    # not among them: the planner probe (planner_route) found a path to the rewarded pair's source every time
+    # the options, the first abstraction never retrained (each comment above says what it tests). The authors'
+    # graph (walk.graph_edges="observed") is not among them: the planner probe (planner_route) found a path to
+    # the rewarded pair's source every time
     RunExperiment("figure7e_hard", "Figure 7e: DSAA converges on every seed, soft Q more slowly", "arm2d_hard_code",
-                  "paper", "paper", FIGURE7E_METHODS | DSAA_KEEPING | DSAA_REWARD_X1),
+                  "paper", "paper", FIGURE7E_METHODS | DSAA_KEEPING | DSAA_REWARD_X1 | DSAA_FIRST_ABSTRACTION),
     # the fair reward protocol: the same 200 online episodes for every method, every method learning from the
     # reward from its first step, no early stop (arm10_hard: not in the paper; the task's reference runs)
     *(RunExperiment(f"reward_{task}", "Figure 7e: DSAA beats soft Q on the arms", task, "fair", "paper",

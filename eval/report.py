@@ -40,6 +40,7 @@ ARM_NAMES = {"random": "random actions", "soft_q": "soft Q", "soft_q_authors": "
              "dsaa_options_gamma_0.99": "DSAA, options' gamma 0.99",
              "dsaa_first_reward_credit": "DSAA, first reward credited",
              "dsaa_task_reward_x1": "DSAA, options' task reward x 1",
+             "dsaa_first_abstraction": "DSAA, first abstraction kept as is",
              "dsaa_walk_only": "DSAA, walk alone", "eigenoptions": "eigenoptions",
              "successor_options": "successor options", "contrastive": "contrastive"}
 
@@ -816,7 +817,9 @@ PAIRED_VARIANTS = {"dsaa_keep_abstraction": ("dsaa", "its abstraction trained on
                                                         "an episode's first reward, rather than for the one that "
                                                         "collected the most"),
                    "dsaa_task_reward_x1": ("dsaa", "its options seeing the task reward x 1 per rewarded step, "
-                                                   "the paper's text, rather than the authors' x 400")}
+                                                   "the paper's text, rather than the authors' x 400"),
+                   "dsaa_first_abstraction": ("dsaa", "its abstraction trained once, on the uniform random "
+                                                      "iteration, and never retrained (the graph and options are)")}
 
 
 def _paired_runs(runs: list[dict], variant: str, base: str) -> list[tuple[dict, dict]]:

@@ -102,6 +102,11 @@ class WalkConfig:
     # the authors' loop trains one pair throughout (their code); False: a new pair each time, the paper's
     # Algorithm 1 ("Initialize models phi, psi") called once per iteration
     keep_abstraction: bool = field(default=False, metadata=OMIT)
+    # False (this project's option, not the authors'): the abstraction first trained (pretraining, or the
+    # first retraining, on the uniform random iteration) is kept as it is; later retrainings redo the graph
+    # and the options on it. What it tests: the options' data piles up at the joint limits, and an
+    # abstraction retrained on it may use few of its N states (the report's figure7e_hard section)
+    retrain_abstraction: bool = field(default=True, metadata=OMIT)
     # what the planner to the reward (plan_to_reward) counts for an abstract action: "all" the task reward it
     # collected (the authors' `rewarding_options`, also after the episode's first reward, while the ball
     # already sits below the line), "first" only the reward of the abstract action that earned an episode's first

@@ -9,7 +9,8 @@ experiments/dsaa.py, which made the paper's Figure 7e, with this project's piece
   actions, as theirs does. After every iteration the abstraction, the graph and the options are retrained
   on the latest `replay_steps` online transitions, with the task reward they earned (`retrain`): the
   options go on from their network; the abstraction starts anew each time, or (`keep_abstraction`, the
-  authors' code) goes on from where the last retraining left it.
+  authors' code) goes on from where the last retraining left it, or (`retrain_abstraction=False`, this
+  project's option) stays the first one trained.
 - **Choosing** (`choose`). While the episode has earned nothing and some (abstract state, abstract
   action) pair has collected reward in this iteration, go for the pair that collected most: plan to its
   state on the graph, then run its action (`plan_to_reward`: the authors' `rewarding_options`, which
@@ -231,7 +232,8 @@ class DSAARewardAgent(DSAA):
     def retrain(self) -> dict:
         """Retrains the abstraction, the graph and the options on the latest online transitions, the
         options keeping their networks (the authors' loop); the abstraction anew or, with
-        `walk.keep_abstraction` (the authors' loop), from where the last retraining left it. The SMDP values,
+        `walk.keep_abstraction` (the authors' loop), from where the last retraining left it, or, with
+        `walk.retrain_abstraction` False, not at all once there is one. The SMDP values,
         visit counts and rewarded pairs start afresh, as the authors' do: an abstract state's index may now
         name another region."""
         start = time.perf_counter()
@@ -239,9 +241,10 @@ class DSAARewardAgent(DSAA):
         iteration = len(self.history) + 1
         agent_seed, _ = iteration_seeds(self.seed, iteration)
         config = self.config
-        result = train_abstraction(data["obs"], data["next_obs"], data["terminated"], self.obs_space,
-                                   config.abstraction, seed=agent_seed, resume=self._resumed_abstraction())
-        self.abstraction, self._abstraction_training = result.model, result
+        if self.abstraction is None or config.walk.retrain_abstraction:
+            result = train_abstraction(data["obs"], data["next_obs"], data["terminated"], self.obs_space,
+                                       config.abstraction, seed=agent_seed, resume=self._resumed_abstraction())
+            self.abstraction, self._abstraction_training = result.model, result
         n = config.abstraction.n_states
         states, next_states = self.abstraction.assign(data["obs"]), self.abstraction.assign(data["next_obs"])
         self.graph = self.graph_of(states, next_states)

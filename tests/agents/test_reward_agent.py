@@ -57,24 +57,44 @@ def test_the_first_iteration_is_uniform_and_the_options_replay_keeps_its_task_re
     assert agent.options.config.rewarded and agent.options.updates >= agent.config.options.n_updates
 
 
-@pytest.mark.parametrize("keep", [False, True])
-def test_a_retraining_goes_on_from_the_last_abstraction_only_when_asked(keep):
-    """The authors' loop trains one phi and psi through every iteration (experiments/dsaa.py); the paper's
-    Algorithm 1 initializes them each call. `walk.keep_abstraction` picks the first: the same model, its
-    Adam state counting every iteration's updates; else each retraining builds a new one."""
+def _retrained_twice(**walk):
+    """(agent, its first retraining's abstraction, that abstraction's weights then): a small arm DSAA with
+    these `walk` settings, run through two retrainings."""
     env = suite.make("arm2d_easy", max_episode_steps=200, terminate_on_success=False)
     config = small_arm_dsaa_config(200)
-    config = replace(config, walk=replace(config.walk, keep_abstraction=keep))
+    config = replace(config, walk=replace(config.walk, **walk))
     agent = DSAARewardAgent(env.observation_space, int(env.action_space.n), seed=0, config=config)
     agent.solve(env, 2, None, seed=0)
     first = agent.abstraction
     first_weights = [p.detach().clone() for p in first.parameters()]
     agent.solve(env, 1, None, seed=1)  # the second retraining
-    assert len(agent.history) == 2 and (agent.abstraction is first) == keep
+    assert len(agent.history) == 2
+    return agent, first, first_weights
+
+
+@pytest.mark.parametrize("keep", [False, True])
+def test_a_retraining_goes_on_from_the_last_abstraction_only_when_asked(keep):
+    """The authors' loop trains one phi and psi through every iteration (experiments/dsaa.py); the paper's
+    Algorithm 1 initializes them each call. `walk.keep_abstraction` picks the first: the same model, its
+    Adam state counting every iteration's updates; else each retraining builds a new one."""
+    agent, first, first_weights = _retrained_twice(keep_abstraction=keep)
+    assert (agent.abstraction is first) == keep
+    n_updates = agent.config.abstraction.n_updates
     adam_steps = {int(state["step"]) for state in agent._abstraction_training.optimizer.state.values()}
-    assert adam_steps == {2 * config.abstraction.n_updates if keep else config.abstraction.n_updates}
+    assert adam_steps == {2 * n_updates if keep else n_updates}
     if keep:  # trained on: its weights moved from the first retraining's
         assert any(not torch.equal(a, b) for a, b in zip(first_weights, first.parameters()))
+
+
+def test_without_retraining_the_abstraction_stays_the_first_one_and_the_rest_is_retrained_on_it():
+    """`walk.retrain_abstraction=False`: the abstraction of the first retraining (on the uniform random
+    iteration) stays, weights and all; the options' data is relabelled by it."""
+    agent, first, first_weights = _retrained_twice(retrain_abstraction=False)
+    assert agent.abstraction is first
+    assert all(torch.equal(a, b) for a, b in zip(first_weights, first.parameters()))
+    data, relabelled = agent.replay.contents(), agent.options.buffer.contents()
+    np.testing.assert_array_equal(relabelled["obs"], data["obs"])  # the options' data: the latest, as before
+    np.testing.assert_array_equal(relabelled["state"], first.assign(data["obs"]))
 
 
 def test_resuming_an_abstraction_needs_the_config_it_was_made_with():
