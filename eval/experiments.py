@@ -228,6 +228,9 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
                     "line, does not keep the reward it found", "eval.probe_planner",
                     ("--experiment", "figure7e_hard", "--seeds", "3,9", "--episodes", "80",
                      "--variants", PLANNER_VARIANTS)),
+    ProbeExperiment("retraining_data", "(not in the paper) what DSAA, under the paper protocol on the authors' "
+                    "hard line, retrains its abstraction on, and the abstract states each retraining leaves",
+                    "eval.probe_retraining", ("--experiment", "figure7e_hard", "--seeds", "5,9", "--episodes", "41")),
     ReferenceData("authors_figure7e", "Figure 7e: DSAA converges on every seed of both Arm2D tasks, soft Q more "
                   "slowly", "amnonattali/dsaa saved_data/*.pickle"),
     LegacyArchive("legacy_offset_seeding", "The arm runs made before iterative DSAA's seeding fix (2026-12-17), "

@@ -1,10 +1,13 @@
 """What the probes that repeat an arm's runs share (eval.probe_soft_q, eval.probe_options, which repeat
-`reward_arm2d_easy_code`'s, and eval.probe_planner): the arm's run as the experiment makes it, and the command
-line: the arm's seeds, its variants by eval.run's `--set` overrides, and the output folder."""
+`reward_arm2d_easy_code`'s, eval.probe_planner and eval.probe_retraining): the arm's run as the experiment
+makes it, and the command line: the arm's seeds, its variants by eval.run's `--set` overrides, the output
+folder, and (for the DSAA probes of any arm experiment) `--experiment`, `--episodes` and one file per seed."""
 
 from __future__ import annotations
 
 import argparse
+import json
+from pathlib import Path
 
 import suite
 from agents import registry
@@ -64,3 +67,55 @@ def parse_arm_arguments(parser: argparse.ArgumentParser, args, method: str, task
     except ValueError as error:
         parser.error(str(error))
     return seeds, variants
+
+
+def add_experiment_arguments(parser: argparse.ArgumentParser, default: str, episodes: int, episodes_help: str) -> None:
+    """--experiment (its choices: the runnable arm experiments with a dsaa arm; `default`) and --episodes."""
+    from eval.experiments import EXPERIMENTS, RunExperiment
+
+    runs = sorted(name for name, e in EXPERIMENTS.items() if isinstance(e, RunExperiment) and
+                  e.task.startswith("arm") and "dsaa" in e.arms and e.runnable)
+    parser.add_argument("--experiment", default=default, choices=runs,
+                        help=f"the experiment whose dsaa arm is repeated (default {default}): " + ", ".join(runs))
+    parser.add_argument("--episodes", type=int, default=episodes,
+                        help=f"the first episodes of each run to repeat (default {episodes}: {episodes_help})")
+
+
+def repeat_dsaa_runs(seeds, episodes: int, sets: tuple[str, ...], experiment: str, watch) -> list[dict]:
+    """The dsaa arm of `experiment`, seed by seed, with its config and env as the experiment runs them (`sets`:
+    eval.run's `--set dsaa.FIELD=VALUE` overrides, for a variant of it), for `episodes` episodes (no stopping
+    rule: a run the rule stopped earlier is repeated only up to its stop), each through the watching agent that
+    `watch(env, seed, config)` returns with the env to run it in: the agents' `rows`, each with its seed."""
+    from eval.runner import one_thread
+
+    rows = []
+    for seed in seeds:
+        spec, env = arm_run("dsaa", sets, seed, experiment)
+        agent, env = watch(env, seed, spec["method_config"])
+        with one_thread():
+            agent.solve(env, episodes, None, seed=seed)
+        rows += [{"seed": seed, **row} for row in agent.rows]
+    return rows
+
+
+def run_dsaa_probe(parser: argparse.ArgumentParser, argv, table: str, probe, describe) -> int:
+    """A DSAA probe's main: per variant and seed, the rows of `probe([seed], episodes, sets, experiment)`, with
+    the variant's name and overrides, written to OUT/TABLE_VARIANT_seedSEED.json (a file per seed: runs of other
+    seeds, in another process, can fill the same folder) and printed, a line per row by `describe(row)`."""
+    from eval.experiments import EXPERIMENTS
+
+    args = parser.parse_args(argv)
+    if args.episodes < 1:
+        parser.error(f"--episodes must be a positive integer, got {args.episodes}")
+    seeds, variants = parse_arm_arguments(parser, args, "dsaa", EXPERIMENTS[args.experiment].task)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    for name, sets in variants.items():
+        for seed in seeds:
+            rows = [{"variant": name, "overrides": " ".join(sets), "experiment": args.experiment, **row}
+                    for row in probe([seed], args.episodes, sets, args.experiment)]
+            (out / f"{table}_{name}_seed{seed}.json").write_text(json.dumps(rows, indent=1) + "\n")
+            print(f"{name} ({' '.join(sets) or 'the arm as run'}), {args.experiment} seed {seed}: {table}")
+            for row in rows:
+                print("  " + describe(row))
+    return 0

@@ -31,8 +31,6 @@ overrides).
 from __future__ import annotations
 
 import argparse
-import json
-from pathlib import Path
 
 from agents.base import succeeded
 from agents.dsaa.reward_agent import DSAARewardAgent
@@ -99,59 +97,28 @@ class PlannerWatchedDSAA(DSAARewardAgent):
 
 
 def probe(seeds, episodes: int, sets: tuple[str, ...] = (), experiment: str = EXPERIMENT) -> list[dict]:
-    """The dsaa arm of `experiment`, seed by seed, with its config and env as the experiment runs them
-    (`sets`: eval.run's `--set dsaa.FIELD=VALUE` overrides, for a variant of it), for `episodes` episodes
-    (no stopping rule: a run the rule stopped earlier is repeated only up to its stop)."""
-    from eval.runner import one_thread
+    """The dsaa arm of `experiment` repeated through PlannerWatchedDSAA (`probe_cli.repeat_dsaa_runs`)."""
+    def watch(env, seed, config):
+        return PlannerWatchedDSAA(env.observation_space, int(env.action_space.n), seed, config), env
 
-    rows = []
-    for seed in seeds:
-        spec, env = probe_cli.arm_run("dsaa", sets, seed, experiment)
-        agent = PlannerWatchedDSAA(env.observation_space, int(env.action_space.n), seed, spec["method_config"])
-        with one_thread():
-            agent.solve(env, episodes, None, seed=seed)
-        rows += [{"seed": seed, **row} for row in agent.rows]
-    return rows
+    return probe_cli.repeat_dsaa_runs(seeds, episodes, sets, experiment, watch)
 
 
 def make_parser() -> argparse.ArgumentParser:
     """The command line (its --experiment choices: the runnable arm experiments with a dsaa arm)."""
-    from eval.experiments import EXPERIMENTS, RunExperiment
-
-    runs = sorted(name for name, e in EXPERIMENTS.items() if isinstance(e, RunExperiment) and
-                  e.task.startswith("arm") and "dsaa" in e.arms and e.runnable)
     parser = argparse.ArgumentParser(prog="python -m eval.probe_planner", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--experiment", default=EXPERIMENT, choices=runs,
-                        help=f"the experiment whose dsaa arm is repeated (default {EXPERIMENT}): " + ", ".join(runs))
-    parser.add_argument("--episodes", type=int, default=80,
-                        help="the first episodes of each run to repeat (default 80: the 20 uniform random ones "
-                             "of the first iteration, then three iterations with options)")
+    probe_cli.add_experiment_arguments(parser, EXPERIMENT, 80, "the 20 uniform random ones of the first iteration, "
+                                       "then three iterations with options")
     probe_cli.add_arm_arguments(parser, "dsaa", "3,9", "as_run;first:dsaa.walk.reward_credit=first",
                                 "planner_route_VARIANT_seedSEED.json")
     return parser
 
 
 def main(argv=None) -> int:
-    from eval.experiments import EXPERIMENTS
-
-    parser = make_parser()
-    args = parser.parse_args(argv)
-    if args.episodes < 1:
-        parser.error(f"--episodes must be a positive integer, got {args.episodes}")
-    seeds, variants = probe_cli.parse_arm_arguments(parser, args, "dsaa", EXPERIMENTS[args.experiment].task)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    for name, sets in variants.items():
-        for seed in seeds:  # a file per seed: runs of other seeds (another process) can fill the same folder
-            rows = [{"variant": name, "overrides": " ".join(sets), "experiment": args.experiment, **row}
-                    for row in probe([seed], args.episodes, sets, args.experiment)]
-            (out / f"planner_route_{name}_seed{seed}.json").write_text(json.dumps(rows, indent=1) + "\n")
-            print(f"{name} ({' '.join(sets) or 'the arm as run'}), {args.experiment} seed {seed}: the planner")
-            for row in rows:
-                print(f"  episode {row['episode']}: return {row['episode_return']:.0f}, pair {row['pair']}, "
-                      f"route {row['route_reached']}/{row['route_options']}, no path {row['no_path']}, "
-                      f"pair paid {row['pair_paid']}/{row['at_source']}, first reward by {row['first_reward']}")
-    return 0
+    return probe_cli.run_dsaa_probe(make_parser(), argv, "planner_route", probe, lambda row: (
+        f"episode {row['episode']}: return {row['episode_return']:.0f}, pair {row['pair']}, "
+        f"route {row['route_reached']}/{row['route_options']}, no path {row['no_path']}, "
+        f"pair paid {row['pair_paid']}/{row['at_source']}, first reward by {row['first_reward']}"))
 
 
 if __name__ == "__main__":

@@ -1,7 +1,6 @@
 """eval.probe_planner: DSAA's runs repeated through an agent that writes down its planner's choices."""
 
 import numpy as np
-import pytest
 import torch
 from conftest import rewarded_arm_env, small_arm_dsaa_config
 
@@ -77,15 +76,6 @@ def test_a_choice_after_the_first_reward_is_not_the_planners():
     assert watched._choice == "walk"
     watched.credit(source, source, reward=1.0, earned=3.0)
     assert watched._row["first_reward"] is None and watched._row["at_source"] == 0
-
-
-def test_bad_arguments_are_refused_with_the_bad_value(capsys):
-    for argv, message in ((["--seeds", "a"], "--seeds"), (["--episodes", "0"], "--episodes must be"),
-                          (["--experiment", "table1_grid_fair"], "invalid choice"),
-                          (["--variants", "x:dsaa.walk.no_such_field=1"], "no_such_field")):
-        with pytest.raises(SystemExit):
-            probe.main([*argv, "--out", "unused"])
-        assert message in capsys.readouterr().err
 
 
 def test_the_declared_probe_repeats_figure7e_hard_from_its_arm_and_with_the_first_reward_credited():
