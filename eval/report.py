@@ -1514,6 +1514,93 @@ def _planner_route_block(summary: list) -> list[str]:
     return lines
 
 
+RETRAINING_AS_RUN = "as_run"  # the retraining probe's variant that is the dsaa arm as its experiment ran it
+
+
+def retraining_data_rows() -> dict[tuple[str, int], list[dict]]:
+    """The archived retraining probe's rows, by (variant, seed), in retraining order."""
+    return _probe_rows("retraining_data", RETRAINING_AS_RUN)
+
+
+def _matching_archived_retrainings(rows: list[dict], arm: str, experiment: str) -> tuple[int, int]:
+    """A probe's repeat of `arm` of `experiment` against its archived runs: of the rows (seed, iteration,
+    states_used, balance) whose seed and retraining are archived, how many have the archived retraining's
+    states used and balance, and how many there are."""
+    archived_entries = {r["seed"]: r["provenance"]["pretrain"].get("online_iterations") or []
+                        for r in experiment_runs(experiment) if r["method"] == arm}
+    compared = [(r, archived_entries[r["seed"]][r["iteration"] - 1]) for r in rows
+                if r["seed"] in archived_entries and r["iteration"] <= len(archived_entries[r["seed"]])]
+    same = sum((r["states_used"], r["balance"]) == (e["states_used"], e["balance"]) for r, e in compared)
+    return same, len(compared)
+
+
+def retraining_data_verdict(rows: list[dict]) -> str:
+    """Over the retrainings after the first (each on the options' data): the moves refused at a joint limit
+    there against the first iteration's (uniform random), and whether the retrained abstraction used fewer
+    abstract states on its data than the first abstraction does on the same data."""
+    first, later = [r for r in rows if r["iteration"] == 1], [r for r in rows if r["iteration"] > 1]
+    if not later:
+        return "no retraining after the first was probed"
+    def share(group):
+        return sum(r["joint_limit_moves"] for r in group) / max(1, sum(r["steps"] for r in group))
+
+    limits = (f"the arm refused {share(later):.0%} of the options' moves at a joint limit, against {share(first):.0%} "
+              "of the uniform random iteration's")
+    fewer = sum(r["states_used"] < r["first_states_used"] for r in later)
+    used = (f"{sum(r['states_used'] for r in later)} abstract states in all against the first abstraction's "
+            f"{sum(r['first_states_used'] for r in later)} on the same data")
+    if fewer == len(later):
+        return (f"**the retraining loses abstract states**: every one of the {len(later)} later retrainings probed "
+                f"left fewer abstract states on its data than the first abstraction labels it with ({used}); "
+                f"{limits}")
+    if fewer == 0:
+        return f"the retraining keeps the abstract states: no later retraining left fewer ({used}); {limits}"
+    return f"mixed: {fewer} of the {len(later)} later retrainings left fewer abstract states ({used}); {limits}"
+
+
+def _retraining_data_block(summary: list) -> list[str]:
+    """DSAA's paper-protocol runs repeated through an agent that writes down each retraining's data
+    (eval.probe_retraining)."""
+    name = "retraining_data"
+    experiment = experiments.get(name)
+    source = experiment.args[experiment.args.index("--experiment") + 1]
+    lines = ["### DSAA's retrainings: what the abstraction learns from after the first iteration", "",
+             _command(name), "",
+             "The runs that miss the threshold mostly use few of their 8 abstract states after the first "
+             "retraining (the retrainings table's states used). `eval.probe_retraining` repeats the `dsaa` arm's "
+             f"runs of `{source}` through their first retrainings, with its config and seeds, and writes down, per "
+             "retraining, how often the arm refused a move at a joint limit (the env's `info[\"move\"]`) in the "
+             "iteration the retraining learns from, and how many abstract states label that data: the retrained "
+             "abstraction's, and the first retraining's (on the uniform random iteration), had it been kept. It "
+             "only counts, so the run is the arm's run. The arm `dsaa_first_abstraction` of the same experiment "
+             "keeps the first abstraction (`dsaa.walk.retrain_abstraction=false`); its runs are in the section "
+             "above.", ""]
+    if not archived(name):
+        summary.append((name, experiment.claim, "not run yet", "-"))
+        return lines + ["Not run yet: no archive.", ""]
+    groups = retraining_data_rows()
+    as_run = [r for (variant, _), rows in groups.items() if variant == RETRAINING_AS_RUN for r in rows]
+    same, compared = _matching_archived_retrainings(as_run, "dsaa", source)
+    lines += [f"`{RETRAINING_AS_RUN}` is the arm `dsaa` as `{source}` ran it: {same} of its {compared} probed "
+              "retrainings have the archived run's states used and balance.", "",
+              "| variant | seed | retraining | steps before it | moves refused at a joint limit | rewarded "
+              "transitions | states used (balance): retrained | first abstraction |",
+              "|---|---|---|---|---|---|---|---|"]
+    for (variant, seed), rows in groups.items():
+        for r in rows:
+            lines.append(f"| `{variant}` | {seed} | {r['iteration']} | {r['steps']} | {r['joint_limit_moves']} "
+                         f"({r['joint_limit_moves'] / max(1, r['steps']):.0%}) | {r['rewarded_transitions']} | "
+                         f"{r['states_used']} ({r['balance']:.2f}) | {r['first_states_used']} "
+                         f"({r['first_balance']:.2f}) |")
+    probed = sorted({seed for variant, seed in groups if variant == RETRAINING_AS_RUN})
+    here = f"`{RETRAINING_AS_RUN}` seeds {', '.join(map(str, probed))}, {len(as_run)} retrainings"
+    verdict = retraining_data_verdict(as_run)
+    note = _records(name)[0].get("note")
+    lines += ["", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "", _provenance(name), ""]
+    summary.append((name, experiment.claim, here, verdict))
+    return lines
+
+
 def online_arms_section() -> Section:
     """Figure 7e under the authors' protocol, the fair reward protocol, and the arms' abstraction inputs."""
     lines = ["## The arms learning from the reward: Figure 7e's protocol and a fair one", "",
@@ -1585,6 +1672,7 @@ def online_arms_section() -> Section:
     lines += _soft_q_loss_block(summary)
     lines += _option_reach_block(summary)
     lines += _planner_route_block(summary)
+    lines += _retraining_data_block(summary)
     name = "arms_raw_inputs"
     lines += ["### The arms' abstraction on the authors' inputs", "", _command(name), "",
               "The arms' N = 8 abstraction of 100k uniform steps with the paper's beta 25, phi on the raw observation "

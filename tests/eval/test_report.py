@@ -156,6 +156,31 @@ def test_the_option_probe_verdict_asks_whether_the_options_lose_half_their_reach
     steady = {key: rows(*key, [40, 40, 40], [False, False]) for key in groups}
     assert report._option_reach_verdict(report.option_reach_summary(steady)).startswith("no measurable difference")
 
+def test_the_retraining_probe_verdict_compares_each_later_retraining_with_the_first_abstraction(monkeypatch):
+    def row(iteration, used, first_used, refused, steps=100_000, seed=9, balance=0.5):
+        return {"variant": "as_run", "seed": seed, "iteration": iteration, "steps": steps,
+                "joint_limit_moves": refused, "states_used": used, "balance": balance,
+                "first_states_used": first_used}
+
+    rows = [row(1, 7, 7, 0), row(2, 1, 7, 40_000), row(3, 2, 6, 20_000)]
+    assert report.retraining_data_verdict(rows) == (
+        "**the retraining loses abstract states**: every one of the 2 later retrainings probed left fewer abstract "
+        "states on its data than the first abstraction labels it with (3 abstract states in all against the first "
+        "abstraction's 13 on the same data); the arm refused 30% of the options' moves at a joint limit, against "
+        "0% of the uniform random iteration's")
+    assert report.retraining_data_verdict(rows[:1] + [row(2, 7, 7, 10)]).startswith(
+        "the retraining keeps the abstract states: no later retraining left fewer")
+    assert report.retraining_data_verdict(rows + [row(4, 6, 6, 0)]).startswith(
+        "mixed: 2 of the 3 later retrainings left fewer")
+    assert report.retraining_data_verdict(rows[:1]) == "no retraining after the first was probed"
+    # the probe's repeat is checked against the archived run's retrainings, seed and retraining by seed
+    archived_run = {"method": "dsaa", "seed": 9, "provenance": {"pretrain": {"online_iterations": [
+        {"states_used": 7, "balance": 0.5}, {"states_used": 1, "balance": 0.5}]}}}
+    monkeypatch.setattr(report, "experiment_runs", lambda name: [archived_run, {**archived_run, "method": "x"}])
+    assert report._matching_archived_retrainings(rows + [row(1, 7, 7, 0, seed=4)], "dsaa", "e") == (2, 2)
+    assert report._matching_archived_retrainings([row(1, 6, 7, 0)], "dsaa", "e") == (0, 1)
+
+
 def test_the_planner_probe_verdict_says_where_the_way_back_to_the_reward_fails():
     def row(iteration, planning, reward, at_source=0, paid=0, route=(0, 0), no_path=0, first=None):
         return {"variant": "as_run", "seed": 3, "iteration": iteration, "episode_return": reward,
