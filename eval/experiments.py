@@ -151,6 +151,11 @@ OPTION_VARIANTS = "x400;x1:dsaa.options.task_reward_scale=1"
 # written down per episode (eval.probe_planner: the report's "DSAA's planner after it found the reward"). Seeds 3
 # and 9: two archived runs (AVX512) that missed the threshold
 PLANNER_VARIANTS = "as_run;first:dsaa.walk.reward_credit=first"
+# DSAA as figure7e_hard runs it, with its options learning by the authors' Huber loss instead of the squared one,
+# and with its self-loop by random actions instead of the option network's own head (which learns to stay, and
+# may do so by pushing a joint against its limit), through its first retrainings (eval.probe_retraining: the
+# report's "DSAA's retrainings"). Seeds 5 and 9: archived runs (AVX512) that missed the threshold
+RETRAINING_VARIANTS = "as_run;huber:dsaa.options.loss=huber;self_loop_random:dsaa.walk.self_loop=random"
 
 EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
     RunExperiment("table1_grid_paper", "Table 1: DSAA 1.48, contrastive 5.37, eigenoptions 8.66, random 30.30 "
@@ -230,7 +235,8 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
                      "--variants", PLANNER_VARIANTS)),
     ProbeExperiment("retraining_data", "(not in the paper) what DSAA, under the paper protocol on the authors' "
                     "hard line, retrains its abstraction on, and the abstract states each retraining leaves",
-                    "eval.probe_retraining", ("--experiment", "figure7e_hard", "--seeds", "5,9", "--episodes", "41")),
+                    "eval.probe_retraining", ("--experiment", "figure7e_hard", "--seeds", "5,9", "--episodes", "41",
+                                              "--variants", RETRAINING_VARIANTS)),
     ReferenceData("authors_figure7e", "Figure 7e: DSAA converges on every seed of both Arm2D tasks, soft Q more "
                   "slowly", "amnonattali/dsaa saved_data/*.pickle"),
     LegacyArchive("legacy_offset_seeding", "The arm runs made before iterative DSAA's seeding fix (2026-12-17), "

@@ -23,10 +23,13 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from agents.common.config_checks import check_ranges
+from agents.common.config_checks import check_one_of, check_ranges
 from agents.common.networks import CNNEncoder, Normalize, is_image_space, mlp, seeded
 from agents.common.replay import ReplayBuffer
 from agents.common.soft_q_learner import SoftQConfig, sample_action, soft_value, td_target
+
+
+TD_LOSSES = ("squared", "huber")  # OptionConfig.loss
 
 
 @dataclass(frozen=True)
@@ -45,10 +48,14 @@ class OptionConfig:
     task_reward_scale: float = field(default=1.0, metadata={"omit_at_default": True})
     # None: the head s' = s is not trained; a number: it is, with this penalty on leaving s (authors' code: 5)
     self_loop_penalty: float | None = field(default=None, metadata={"omit_at_default": True})
+    # the TD error's loss: "squared" (this project) or "huber" (the authors' code: smooth_l1_loss, whose
+    # gradient stays within +-1 however far a target lies: with the task reward x 400 targets reach thousands)
+    loss: str = field(default="squared", metadata={"omit_at_default": True})
 
     def __post_init__(self):
         check_ranges(self, non_negative=("success_reward", "task_reward_scale"), non_negative_count=("n_updates",),
                      count=("max_steps",))
+        check_one_of(self, "loss", TD_LOSSES)
         if self.self_loop_penalty is not None:
             check_ranges(self, non_negative=("self_loop_penalty",))
 
@@ -72,7 +79,8 @@ class OptionNetwork(nn.Module):
 
 
 def option_loss(q_taken, next_value, state, next_state, task_reward, terminated, config: OptionConfig):
-    """Mean squared soft-TD error over every (transition, head) pair with head != source state.
+    """Mean squared (or, with `config.loss` "huber", Huber: smooth L1 with delta 1) soft-TD error over every
+    (transition, head) pair with head != source state (every pair where the own head is trained).
 
     q_taken [B, N]: Q(x, s, a) for each head; next_value [B, N]: soft V of x' under each head (target net).
     """
@@ -89,7 +97,11 @@ def option_loss(q_taken, next_value, state, next_state, task_reward, terminated,
     with torch.no_grad():
         target = td_target(reward, next_value, config.soft_q.gamma, terminal)
     mask = torch.ones_like(q_taken) if config.self_loop_penalty is not None else (~own).float()
-    return torch.sum(mask * (q_taken - target) ** 2) / mask.sum().clamp(min=1.0)
+    if config.loss == "huber":
+        errors = F.smooth_l1_loss(q_taken, target, reduction="none")
+    else:
+        errors = (q_taken - target) ** 2
+    return torch.sum(mask * errors) / mask.sum().clamp(min=1.0)
 
 
 class Options:

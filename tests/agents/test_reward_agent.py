@@ -108,6 +108,27 @@ def test_resuming_an_abstraction_needs_the_config_it_was_made_with():
         train_abstraction(obs, obs, np.zeros(16), space, replace(config, n_states=3), seed=1, resume=first)
 
 
+def test_the_huber_option_loss_is_the_authors_smooth_l1_and_bounds_a_far_targets_gradient():
+    """The authors' options learn by smooth_l1_loss (update_models.py); with the task reward x 400 a target lies
+    thousands away, where the squared loss's gradient is thousands times the Huber's."""
+    config = OptionConfig(soft_q=SoftQConfig(gamma=0.5), success_reward=200.0, rewarded=True, task_reward_scale=400.0)
+    huber = replace(config, loss="huber")
+    args = (torch.zeros(1, 3), torch.tensor([0]), torch.tensor([1]), torch.tensor([1.0]), torch.tensor([False]))
+    gradients = {}
+    for name, c in (("squared", config), ("huber", huber)):
+        q_taken = torch.zeros(1, 3, requires_grad=True)
+        loss = option_loss(q_taken, *args, c)
+        loss.backward()
+        gradients[name] = q_taken.grad.abs().max().item()
+        if name == "huber":  # heads 1 (target 600) and 2 (target 400): |error| - 0.5 each, averaged
+            assert loss.item() == pytest.approx(((600 - 0.5) + (400 - 0.5)) / 2)
+    assert gradients["huber"] == pytest.approx(0.5) and gradients["squared"] == pytest.approx(600.0)
+    near = torch.tensor([[0.0, 599.5, 399.8]])  # within 1 of the targets: half the squared error
+    assert option_loss(near, *args, huber).item() == pytest.approx((0.5**2 / 2 + 0.2**2 / 2) / 2, rel=1e-4)
+    with pytest.raises(ValueError, match="loss"):
+        OptionConfig(loss="l1")
+
+
 def test_the_task_reward_outweighs_reaching_a_target_in_every_head():
     """The authors add 2 x 200 per rewarded step to every head; the project's +1 could not steer an option."""
     config = OptionConfig(soft_q=SoftQConfig(gamma=0.5), success_reward=200.0, rewarded=True, task_reward_scale=400.0)

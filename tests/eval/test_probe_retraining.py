@@ -67,11 +67,13 @@ def test_the_first_abstractions_labels_are_of_the_data_retrained_on():
     assert watched.rows[-1]["first_balance"] == balance(labels, n)
 
 
-def test_the_declared_probe_repeats_figure7e_hard_through_its_second_retraining():
+def test_the_declared_probe_repeats_figure7e_hard_through_its_second_retraining_as_run_and_two_variants():
     from eval.experiments import get
 
     args = probe.make_parser().parse_args(["--out", "unused", *get("retraining_data").args])
-    assert (args.experiment, args.seeds, args.episodes, args.variants) == ("figure7e_hard", "5,9", 41, "as_run")
+    assert (args.experiment, args.seeds, args.episodes) == ("figure7e_hard", "5,9", 41)
+    assert probe.probe_cli.parse_variants(args.variants) == {
+        "as_run": (), "huber": ("dsaa.options.loss=huber",), "self_loop_random": ("dsaa.walk.self_loop=random",)}
     spec, env = probe.probe_cli.arm_run("dsaa", (), 9, args.experiment)
     assert env.unwrapped.task_line == 11 and spec["seed"] == 9  # the authors' hard line
     assert spec["method_config"].walk.iteration_steps * 2 == 40 * spec["budget"]["episode_steps"]
