@@ -1534,6 +1534,35 @@ def _matching_archived_retrainings(rows: list[dict], arm: str, experiment: str) 
     return same, len(compared)
 
 
+def _refused_share(rows: list[dict]) -> float:
+    """The share of the rows' steps whose move the arm refused at a joint limit."""
+    return sum(r["joint_limit_moves"] for r in rows) / max(1, sum(r["steps"] for r in rows))
+
+
+def _retraining_variant_contrast(groups: dict[tuple[str, int], list[dict]]) -> list[str]:
+    """For each variant beside the arm as run, on the seeds both probed, over the retrainings after the first:
+    its moves refused at a joint limit and its retrained abstractions' states against the arm's."""
+    out = []
+    for variant in sorted({v for v, _ in groups} - {RETRAINING_AS_RUN}):
+        pairs = [([r for r in groups[(variant, seed)] if r["iteration"] > 1],
+                  [r for r in groups[(RETRAINING_AS_RUN, seed)] if r["iteration"] > 1], seed)
+                 for v, seed in groups if v == variant and (RETRAINING_AS_RUN, seed) in groups]
+        pairs = [(mine, base, seed) for mine, base, seed in pairs if mine and base]
+        if not pairs:
+            continue
+        numbers = ", ".join(f"seed {seed}: {_refused_share(mine):.0%} vs {_refused_share(base):.0%} of the moves "
+                            f"refused at a joint limit, {sum(r['states_used'] for r in mine)} vs "
+                            f"{sum(r['states_used'] for r in base)} abstract states retrained"
+                            for mine, base, seed in pairs)
+        fewer = all(_refused_share(mine) < _refused_share(base) for mine, base, _ in pairs)
+        more = all(_refused_share(mine) > _refused_share(base) for mine, base, _ in pairs)
+        out.append(f"`{variant}` against `{RETRAINING_AS_RUN}` after the first retraining ({numbers}): " +
+                   ("fewer moves refused at a joint limit on every seed probed" if fewer else
+                    "more moves refused at a joint limit on every seed probed" if more else
+                    "no measurable difference in the moves refused at a joint limit"))
+    return out
+
+
 def retraining_data_verdict(rows: list[dict]) -> str:
     """Over the retrainings after the first (each on the options' data): the moves refused at a joint limit
     there against the first iteration's (uniform random), and whether the retrained abstraction used fewer
@@ -1541,14 +1570,13 @@ def retraining_data_verdict(rows: list[dict]) -> str:
     first, later = [r for r in rows if r["iteration"] == 1], [r for r in rows if r["iteration"] > 1]
     if not later:
         return "no retraining after the first was probed"
-    def share(group):
-        return sum(r["joint_limit_moves"] for r in group) / max(1, sum(r["steps"] for r in group))
-
-    limits = (f"the arm refused {share(later):.0%} of the options' moves at a joint limit, against {share(first):.0%} "
-              "of the uniform random iteration's")
+    limits = (f"the arm refused {_refused_share(later):.0%} of the options' moves at a joint limit, against "
+              f"{_refused_share(first):.0%} of the uniform random iteration's")
     fewer = sum(r["states_used"] < r["first_states_used"] for r in later)
     used = (f"{sum(r['states_used'] for r in later)} abstract states in all against the first abstraction's "
-            f"{sum(r['first_states_used'] for r in later)} on the same data")
+            f"{sum(r['first_states_used'] for r in later)} on the same data, balance "
+            f"{np.mean([r['balance'] for r in later]):.2f} against {np.mean([r['first_balance'] for r in later]):.2f} "
+            "on average")
     if fewer == len(later):
         return (f"**the retraining loses abstract states**: every one of the {len(later)} later retrainings probed "
                 f"left fewer abstract states on its data than the first abstraction labels it with ({used}); "
@@ -1574,7 +1602,10 @@ def _retraining_data_block(summary: list) -> list[str]:
              "abstraction's, and the first retraining's (on the uniform random iteration), had it been kept. It "
              "only counts, so the run is the arm's run. The arm `dsaa_first_abstraction` of the same experiment "
              "keeps the first abstraction (`dsaa.walk.retrain_abstraction=false`); its runs are in the section "
-             "above.", ""]
+             "above. The same probe runs the arm with its options learning by the authors' Huber loss "
+             "(`dsaa.options.loss=huber`, where this project's is squared) and with its self-loop by random actions "
+             "(`dsaa.walk.self_loop=random`) instead of the option network's own head, which learns to stay in its "
+             "abstract state and may stay by pushing a joint against its limit.", ""]
     if not archived(name):
         summary.append((name, experiment.claim, "not run yet", "-"))
         return lines + ["Not run yet: no archive.", ""]
@@ -1594,7 +1625,7 @@ def _retraining_data_block(summary: list) -> list[str]:
                          f"({r['first_balance']:.2f}) |")
     probed = sorted({seed for variant, seed in groups if variant == RETRAINING_AS_RUN})
     here = f"`{RETRAINING_AS_RUN}` seeds {', '.join(map(str, probed))}, {len(as_run)} retrainings"
-    verdict = retraining_data_verdict(as_run)
+    verdict = "; ".join([retraining_data_verdict(as_run), *_retraining_variant_contrast(groups)])
     note = _records(name)[0].get("note")
     lines += ["", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "", _provenance(name), ""]
     summary.append((name, experiment.claim, here, verdict))

@@ -157,17 +157,24 @@ def test_the_option_probe_verdict_asks_whether_the_options_lose_half_their_reach
     assert report._option_reach_verdict(report.option_reach_summary(steady)).startswith("no measurable difference")
 
 def test_the_retraining_probe_verdict_compares_each_later_retraining_with_the_first_abstraction(monkeypatch):
-    def row(iteration, used, first_used, refused, steps=100_000, seed=9, balance=0.5):
-        return {"variant": "as_run", "seed": seed, "iteration": iteration, "steps": steps,
+    def row(iteration, used, first_used, refused, steps=100_000, seed=9, balance=0.5, variant="as_run"):
+        return {"variant": variant, "seed": seed, "iteration": iteration, "steps": steps,
                 "joint_limit_moves": refused, "states_used": used, "balance": balance,
-                "first_states_used": first_used}
+                "first_states_used": first_used, "first_balance": 0.75}
 
-    rows = [row(1, 7, 7, 0), row(2, 1, 7, 40_000), row(3, 2, 6, 20_000)]
+    rows = [row(1, 7, 7, 0), row(2, 1, 7, 40_000, balance=0.0), row(3, 2, 6, 20_000)]
     assert report.retraining_data_verdict(rows) == (
         "**the retraining loses abstract states**: every one of the 2 later retrainings probed left fewer abstract "
         "states on its data than the first abstraction labels it with (3 abstract states in all against the first "
-        "abstraction's 13 on the same data); the arm refused 30% of the options' moves at a joint limit, against "
-        "0% of the uniform random iteration's")
+        "abstraction's 13 on the same data, balance 0.25 against 0.75 on average); the arm refused 30% of the "
+        "options' moves at a joint limit, against 0% of the uniform random iteration's")
+    huber = [row(1, 7, 7, 0, variant="huber"), row(2, 5, 7, 10_000, variant="huber")]
+    contrast, = report._retraining_variant_contrast({("as_run", 9): rows, ("huber", 9): huber,
+                                                     ("huber", 4): huber})  # seed 4: no as_run to compare with
+    assert contrast == ("`huber` against `as_run` after the first retraining (seed 9: 10% vs 30% of the moves "
+                        "refused at a joint limit, 5 vs 3 abstract states retrained): fewer moves refused at a joint "
+                        "limit on every seed probed")
+    assert report._retraining_variant_contrast({("as_run", 9): rows}) == []
     assert report.retraining_data_verdict(rows[:1] + [row(2, 7, 7, 10)]).startswith(
         "the retraining keeps the abstract states: no later retraining left fewer")
     assert report.retraining_data_verdict(rows + [row(4, 6, 6, 0)]).startswith(
@@ -175,7 +182,7 @@ def test_the_retraining_probe_verdict_compares_each_later_retraining_with_the_fi
     assert report.retraining_data_verdict(rows[:1]) == "no retraining after the first was probed"
     # the probe's repeat is checked against the archived run's retrainings, seed and retraining by seed
     archived_run = {"method": "dsaa", "seed": 9, "provenance": {"pretrain": {"online_iterations": [
-        {"states_used": 7, "balance": 0.5}, {"states_used": 1, "balance": 0.5}]}}}
+        {"states_used": 7, "balance": 0.5}, {"states_used": 1, "balance": 0.0}]}}}
     monkeypatch.setattr(report, "experiment_runs", lambda name: [archived_run, {**archived_run, "method": "x"}])
     assert report._matching_archived_retrainings(rows + [row(1, 7, 7, 0, seed=4)], "dsaa", "e") == (2, 2)
     assert report._matching_archived_retrainings([row(1, 6, 7, 0)], "dsaa", "e") == (0, 1)
