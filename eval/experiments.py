@@ -135,6 +135,11 @@ DSAA_REWARD_X1 = {"dsaa_task_reward_x1": Arm("dsaa", ("dsaa.options.task_reward_
 #: and the options still are. What it tests: the options' data piles up at the joint limits, and on figure7e_hard
 #: a retraining on it left DSAA few abstract states (the report's figure7e_hard section measures both)
 DSAA_FIRST_ABSTRACTION = {"dsaa_first_abstraction": Arm("dsaa", ("dsaa.walk.retrain_abstraction=false",))}
+#: DSAA whose options learn by the authors' Huber loss (their update_models.py: smooth_l1_loss) rather than the
+#: squared TD error. What it tests: with the task reward x 400 the squared loss's gradients on far targets are
+#: thousands times the Huber's; the retraining probe (retraining_data) counts the moves the options then push
+#: against a joint limit
+DSAA_HUBER = {"dsaa_huber_options": Arm("dsaa", ("dsaa.options.loss=huber",))}
 #: the variants run beside the fair protocol's methods on arm2d_easy_code, where they are compared
 EASY_CODE_VARIANTS = SOFT_Q_DIVERGING | DSAA_KEEPING | DSAA_OPTIONS_GAMMA | DSAA_FIRST_CREDIT | DSAA_REWARD_X1
 # that soft Q, and one change each to its learner that may keep its values bounded (eval.probe_soft_q: the
@@ -175,11 +180,12 @@ EXPERIMENTS: dict[str, Experiment] = {e.name: e for e in (
                   "paper", "paper", FIGURE7E_METHODS),
     # on the hard line, where DSAA misses the target on some seeds, variants beside it that may keep a found
     # reward: the authors' one abstraction trained on through the iterations, the paper's task reward x 1 in
-    # the options, the first abstraction never retrained (each comment above says what it tests). The authors'
-    # graph (walk.graph_edges="observed") is not among them: the planner probe (planner_route) found a path to
-    # the rewarded pair's source every time
+    # the options, the first abstraction never retrained, the options' Huber loss (each comment above says what
+    # it tests). The authors' graph (walk.graph_edges="observed") is not among them: the planner probe
+    # (planner_route) found a path to the rewarded pair's source every time
     RunExperiment("figure7e_hard", "Figure 7e: DSAA converges on every seed, soft Q more slowly", "arm2d_hard_code",
-                  "paper", "paper", FIGURE7E_METHODS | DSAA_KEEPING | DSAA_REWARD_X1 | DSAA_FIRST_ABSTRACTION),
+                  "paper", "paper", FIGURE7E_METHODS | DSAA_KEEPING | DSAA_REWARD_X1 | DSAA_FIRST_ABSTRACTION |
+                  DSAA_HUBER),
     # the fair reward protocol: the same 200 online episodes for every method, every method learning from the
     # reward from its first step, no early stop (arm10_hard: not in the paper; the task's reference runs)
     *(RunExperiment(f"reward_{task}", "Figure 7e: DSAA beats soft Q on the arms", task, "fair", "paper",

@@ -41,6 +41,7 @@ ARM_NAMES = {"random": "random actions", "soft_q": "soft Q", "soft_q_authors": "
              "dsaa_first_reward_credit": "DSAA, first reward credited",
              "dsaa_task_reward_x1": "DSAA, options' task reward x 1",
              "dsaa_first_abstraction": "DSAA, first abstraction kept as is",
+             "dsaa_huber_options": "DSAA, options' Huber loss",
              "dsaa_walk_only": "DSAA, walk alone", "eigenoptions": "eigenoptions",
              "successor_options": "successor options", "contrastive": "contrastive"}
 
@@ -819,7 +820,9 @@ PAIRED_VARIANTS = {"dsaa_keep_abstraction": ("dsaa", "its abstraction trained on
                    "dsaa_task_reward_x1": ("dsaa", "its options seeing the task reward x 1 per rewarded step, "
                                                    "the paper's text, rather than the authors' x 400"),
                    "dsaa_first_abstraction": ("dsaa", "its abstraction trained once, on the uniform random "
-                                                      "iteration, and never retrained (the graph and options are)")}
+                                                      "iteration, and never retrained (the graph and options are)"),
+                   "dsaa_huber_options": ("dsaa", "its options learning by the authors' Huber loss rather than "
+                                                  "the squared TD error")}
 
 
 def _paired_runs(runs: list[dict], variant: str, base: str) -> list[tuple[dict, dict]]:
@@ -1624,7 +1627,8 @@ def _retraining_data_block(summary: list) -> list[str]:
                          f"{r['states_used']} ({r['balance']:.2f}) | {r['first_states_used']} "
                          f"({r['first_balance']:.2f}) |")
     probed = sorted({seed for variant, seed in groups if variant == RETRAINING_AS_RUN})
-    here = f"`{RETRAINING_AS_RUN}` seeds {', '.join(map(str, probed))}, {len(as_run)} retrainings"
+    here = (f"the arm as run (`{RETRAINING_AS_RUN}`) on seeds {', '.join(map(str, probed))}: {len(as_run)} "
+            "retrainings probed")
     verdict = "; ".join([retraining_data_verdict(as_run), *_retraining_variant_contrast(groups)])
     note = _records(name)[0].get("note")
     lines += ["", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "", _provenance(name), ""]
