@@ -820,7 +820,8 @@ PAIRED_VARIANTS = {"dsaa_keep_abstraction": ("dsaa", "its abstraction trained on
                    "dsaa_task_reward_x1": ("dsaa", "its options seeing the task reward x 1 per rewarded step, "
                                                    "the paper's text, rather than the authors' x 400"),
                    "dsaa_first_abstraction": ("dsaa", "its abstraction trained once, on the uniform random "
-                                                      "iteration, and never retrained (the graph and options are)"),
+                                                      "iteration, and never retrained, where the graph and the "
+                                                      "options are"),
                    "dsaa_huber_options": ("dsaa", "its options learning by the authors' Huber loss rather than "
                                                   "the squared TD error")}
 
