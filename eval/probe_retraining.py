@@ -1,7 +1,8 @@
 """What DSAA on the arms retrains its abstraction on, and how many abstract states the retraining leaves.
 
     python -m eval.probe_retraining --out runs/experiments/retraining_data --experiment figure7e_hard \
-        --seeds 5,9 --episodes 41
+        --seeds 5,9 --episodes 41 \
+        --variants "as_run;huber:dsaa.options.loss=huber;self_loop_random:dsaa.walk.self_loop=random"
 
 Between its online iterations DSAA retrains its abstraction on the latest transitions (`DSAARewardAgent.
 retrain`). The first retraining learns from the uniform random actions of the first iteration; every later

@@ -1026,8 +1026,7 @@ def _one_action_block(summary: list) -> list[str]:
              "that policy for every action, and uniform actions, for 20 episodes of 5000 steps per task "
              "(seeded), and counts the episodes that earn any reward.", ""]
     if not archived(name):
-        summary.append((name, experiments.get(name).claim, "not run yet", "-"))
-        return lines + ["Not run yet: no archive.", ""]
+        return _not_run_yet(name, lines, summary)
     rows = table(name, "one_action")
     lines += ["| task | policy | episodes with reward | median step of the first reward |", "|---|---|---|---|"]
     lines += [f"| `{r['task']}` | {r['policy']} | {r['successes']} of {r['episodes']} | "
@@ -1231,8 +1230,7 @@ def _soft_q_loss_block(summary: list) -> list[str]:
              "reward is at most 1 a step and the entropy bonus at most alpha log 6. The same probe runs variants "
              "of the arm, one setting of the learner changed each.", ""]
     if not archived(name):
-        summary.append((name, experiment.claim, "not run yet", "-"))
-        return lines + ["Not run yet: no archive.", ""]
+        return _not_run_yet(name, lines, summary)
     tables = soft_q_probe_tables()
     rows = tables[SOFT_Q_FIRST]
     same, _ = _matching_archived_returns(rows, "soft_q_gamma_0.999")
@@ -1260,6 +1258,20 @@ def _soft_q_loss_block(summary: list) -> list[str]:
     lines += ["", f"So {here}. Verdict: {verdict}.", "", _provenance(name), ""]
     summary.append((name, experiment.claim, here, verdict))
     return lines
+
+
+def _not_run_yet(name: str, lines: list[str], summary: list) -> list[str]:
+    """A block whose experiment has no archive yet: `lines` and a line saying so; its summary row too."""
+    summary.append((name, experiments.get(name).claim, "not run yet", "-"))
+    return lines + ["Not run yet: no archive.", ""]
+
+
+def _probe_conclusion(name: str, here: str, verdict: str, summary: list) -> list[str]:
+    """A probe block's closing lines ("So HERE. Verdict: VERDICT." with the archive's note, then where its runs
+    are), its summary row added."""
+    note = _records(name)[0].get("note")
+    summary.append((name, experiments.get(name).claim, here, verdict))
+    return ["", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "", _provenance(name), ""]
 
 
 OPTIONS_AS_RUN = "x400"  # the option probe's variant that is the dsaa arm as the fair runs ran it
@@ -1344,7 +1356,6 @@ def _option_reward_contrast(summary: list[dict]) -> list[str]:
 def _option_reach_block(summary: list) -> list[str]:
     """DSAA's fair-protocol runs repeated through an agent that measures its options (eval.probe_options)."""
     name = "option_reach"
-    experiment = experiments.get(name)
     lines = ["### DSAA's options after it found the reward: reaching their targets, and the reward", "",
              _command(name), "",
              "Under the fair protocol many of DSAA's episodes stall after it found the reward (the stalled counts "
@@ -1357,8 +1368,7 @@ def _option_reach_block(summary: list) -> list[str]:
              "stream of its own, so the run is the arm's run. The same probe runs the arm with the options' task "
              "reward x 1, the paper's text (the arm `dsaa_task_reward_x1`), instead of the authors' x 400.", ""]
     if not archived(name):
-        summary.append((name, experiment.claim, "not run yet", "-"))
-        return lines + ["Not run yet: no archive.", ""]
+        return _not_run_yet(name, lines, summary)
     groups = option_reach_rows()
     same, compared = _matching_archived_returns([r for (variant, _), rows in groups.items()
                                                  if variant == OPTIONS_AS_RUN for r in rows if r["after"] == "episode"],
@@ -1382,10 +1392,7 @@ def _option_reach_block(summary: list) -> list[str]:
         + " episodes with options earned reward" for variant in dict.fromkeys(s["variant"] for s in results))
     here += " (seeds " + ", ".join(str(s["seed"]) for s in results if s["variant"] == results[0]["variant"]) + ")"
     verdict = "; ".join([_option_reach_verdict(results), *_option_reward_contrast(results)])
-    note = _records(name)[0].get("note")
-    lines += ["", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "", _provenance(name), ""]
-    summary.append((name, experiment.claim, here, verdict))
-    return lines
+    return lines + _probe_conclusion(name, here, verdict, summary)
 
 
 PLANNER_AS_RUN = "as_run"  # the planner probe's variant that is the dsaa arm as its experiment ran it
@@ -1481,8 +1488,7 @@ def _planner_route_block(summary: list) -> list[str]:
              "(`dsaa.walk.reward_credit=first`, the arm `dsaa_first_reward_credit`) instead of the one that "
              "collected the most, mostly while the ball already sat below the line (the authors').", ""]
     if not archived(name):
-        summary.append((name, experiment.claim, "not run yet", "-"))
-        return lines + ["Not run yet: no archive.", ""]
+        return _not_run_yet(name, lines, summary)
     groups = planner_route_rows()
     same, compared = _matching_archived_returns([r for (variant, _), rows in groups.items()
                                                  if variant == PLANNER_AS_RUN for r in rows], "dsaa", source)
@@ -1512,10 +1518,7 @@ def _planner_route_block(summary: list) -> list[str]:
                      f"{s['planned_rewarded']} of them rewarded" for variant, mine in by_variant.items() for s in mine)
     verdict = "; ".join([_planner_route_verdict(by_variant.get(PLANNER_AS_RUN, [])),
                          *_planner_variant_contrast(by_variant)])
-    note = _records(name)[0].get("note")
-    lines += ["", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "", _provenance(name), ""]
-    summary.append((name, experiment.claim, here, verdict))
-    return lines
+    return lines + _probe_conclusion(name, here, verdict, summary)
 
 
 RETRAINING_AS_RUN = "as_run"  # the retraining probe's variant that is the dsaa arm as its experiment ran it
@@ -1611,8 +1614,7 @@ def _retraining_data_block(summary: list) -> list[str]:
              "(`dsaa.walk.self_loop=random`) instead of the option network's own head, which learns to stay in its "
              "abstract state and may stay by pushing a joint against its limit.", ""]
     if not archived(name):
-        summary.append((name, experiment.claim, "not run yet", "-"))
-        return lines + ["Not run yet: no archive.", ""]
+        return _not_run_yet(name, lines, summary)
     groups = retraining_data_rows()
     as_run = [r for (variant, _), rows in groups.items() if variant == RETRAINING_AS_RUN for r in rows]
     same, compared = _matching_archived_retrainings(as_run, "dsaa", source)
@@ -1624,17 +1626,14 @@ def _retraining_data_block(summary: list) -> list[str]:
     for (variant, seed), rows in groups.items():
         for r in rows:
             lines.append(f"| `{variant}` | {seed} | {r['iteration']} | {r['steps']} | {r['joint_limit_moves']} "
-                         f"({r['joint_limit_moves'] / max(1, r['steps']):.0%}) | {r['rewarded_transitions']} | "
+                         f"({_refused_share([r]):.0%}) | {r['rewarded_transitions']} | "
                          f"{r['states_used']} ({r['balance']:.2f}) | {r['first_states_used']} "
                          f"({r['first_balance']:.2f}) |")
     probed = sorted({seed for variant, seed in groups if variant == RETRAINING_AS_RUN})
     here = (f"the arm as run (`{RETRAINING_AS_RUN}`) on seeds {', '.join(map(str, probed))}: {len(as_run)} "
             "retrainings probed")
     verdict = "; ".join([retraining_data_verdict(as_run), *_retraining_variant_contrast(groups)])
-    note = _records(name)[0].get("note")
-    lines += ["", f"So {here}. Verdict: {verdict}." + (f" Note: {note}" if note else ""), "", _provenance(name), ""]
-    summary.append((name, experiment.claim, here, verdict))
-    return lines
+    return lines + _probe_conclusion(name, here, verdict, summary)
 
 
 def online_arms_section() -> Section:
