@@ -856,6 +856,12 @@ def _paired_sentences(runs: list[dict]) -> list[str]:
     return sentences
 
 
+def _rewarded_of_run(run: dict) -> str:
+    """One run's episodes with reward of its episodes run, e.g. "31 of 200" (a run that met the rule stops)."""
+    rewarded, episodes = rewarded_episodes([run])
+    return f"{rewarded} of {episodes}"
+
+
 def _paired_threshold_sentences(runs: list[dict]) -> list[str]:
     """Per variant with runs: its episodes to the threshold per seed against its base method's."""
     sentences = []
@@ -867,7 +873,9 @@ def _paired_threshold_sentences(runs: list[dict]) -> list[str]:
                 f"{ARM_NAMES[variant]} ({what}), on the seeds both ran ({_span([r['seed'] for r in mine])}): at the "
                 f"threshold on {threshold_met(mine)} of {len(pairs)} against {ARM_NAMES[base]}'s "
                 f"{threshold_met(theirs)}; episodes to it per seed (variant vs base): " +
-                ", ".join(f"{_episodes_cell(a)} vs {_episodes_cell(b)}" for a, b in pairs) + ".")
+                ", ".join(f"{_episodes_cell(a)} vs {_episodes_cell(b)}" for a, b in pairs) +
+                "; episodes rewarded per seed, of those run (variant vs base): " +
+                ", ".join(f"{_rewarded_of_run(a)} vs {_rewarded_of_run(b)}" for a, b in pairs) + ".")
     return sentences
 
 

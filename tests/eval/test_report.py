@@ -318,7 +318,8 @@ def test_a_paper_protocol_variant_is_paired_by_episodes_to_the_threshold():
         (1, "48", ">200"), (3, "48", "38")]
     sentence, = report._paired_threshold_sentences(base + variant)
     assert "(1,3): at the threshold on 2 of 2 against DSAA's 1; " in sentence and sentence.endswith(
-        "48 vs >200, 48 vs 38.")
+        "48 vs >200, 48 vs 38; episodes rewarded per seed, of those run (variant vs base): "
+        "10 of 50 vs 0 of 200, 10 of 50 vs 10 of 40.")
     assert report._paired_threshold_sentences(base) == []
 
 
