@@ -34,7 +34,9 @@ TD_LOSSES = ("squared", "huber")  # OptionConfig.loss
 
 @dataclass(frozen=True)
 class OptionConfig:
-    # gamma 0.95, target copy every 20 updates, batch 512, replay 100k: the authors' config. alpha 1, not
+    # gamma 0.95, batch 512, replay 100k: the authors' config. The target copy every 20 updates reads their
+    # config's ddqn_target_update_steps 20, but their counter (update_models.py) steps once per head, so their
+    # options' target is copied every 20 / N updates (2.5 on the arms' N = 8): not followed here. alpha 1, not
     # their 0.1: that was for their nonstandard soft value; with the canonical one and a reward of 200,
     # alpha 0.1 acts greedily on approximation error and options stick against walls (measured on
     # fourrooms_grid, 200 starts: 81% of options reach their target with 0.1, 97.5% with 1).
